@@ -9,6 +9,7 @@
 #include "calibration/linear_calibration.h"
 #include "convert.h"
 #include "core/horn_absolute_orientation.h"
+#include "core/validate.h"
 
 namespace cm::py_bindings {
 
@@ -150,13 +151,16 @@ void bind_calibration(py::module_& m) {
           "Handheld coil calibration, Eq. 15: Y = X B_a^-1 C_a.");
   cal.def("coil_frame", &coil_frame_from_points, py::arg("c0"), py::arg("c1"), py::arg("c2"),
           py::arg("offset_along_z") = 0.0,
-          "Thesis Eqs 3.2-3.5: coil frame from centre c0, front point c1, +y side point c2 (mm).");
+          "[Matthaeus2008] Eqs 3.2-3.5: coil frame from centre c0, front point c1 (away from the handle), right-rim "
+          "point c2 (mm), returned as the package coil frame (x = right rim, y = handle = -front, z into the head), the "
+          "frame planning.target returns.");
   cal.def("orthonormalise", &orthonormalise, py::arg("T"),
           "Rotation part replaced by U V^T of its SVD (det +1), translation kept.");
   cal.def(
       "horn",
       [](const PointMatrix& source, const PointMatrix& target) {
         if (source.rows() != target.rows()) throw py::value_error("source and target need the same N");
+        require_finite(source, "source"), require_finite(target, "target");
         return horn_absolute_orientation(source.transpose(), target.transpose());
       },
       py::arg("source"), py::arg("target"),

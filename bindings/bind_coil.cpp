@@ -47,6 +47,7 @@ Coil from_elements(const std::optional<Rows>& segments, const std::optional<Rows
     c.rings.push_back({r.row(i).head<3>(), normal.normalized(), r(i, 6), r(i, 7)});
   }
   for (long i = 0; i < d.rows(); ++i) c.dipoles.push_back({d.row(i).head<3>(), d.row(i).segment<3>(3)});
+  coil::validate_coil(c, "Coil.from_elements");
   return finish(c, name, source, didt_max);
 }
 

@@ -1,5 +1,7 @@
 // corticomap.io: surface meshes in (VTK, STL, PLY, OBJ, GIFTI, FreeSurfer) and maps out (.vtp,
 // NIfTI). Vertices (N, 3) float64 mm, faces (F, 3) int32 0-based, normals (N, 3) unit.
+#include <variant>
+
 #include "convert.h"
 #include "io/nifti_file.h"
 #include "io/read_mesh.h"
@@ -22,7 +24,7 @@ void bind_io(py::module_& m) {
       "write_vtp",
       [](const std::string& path, const PointMatrix& vertices, const MeshFaces& faces,
          const std::map<std::string, Eigen::MatrixXd>& arrays) {
-        TriangleMesh t{vertices, faces};
+        const TriangleMesh t = mesh_from_numpy(vertices, faces, "write_vtp");
         io::PointArrays point_arrays;
         for (const auto& [name, a] : arrays) {
           if (a.rows() != vertices.rows() || !(a.cols() == 1 || a.cols() == 3))
@@ -39,13 +41,12 @@ void bind_io(py::module_& m) {
       "read_vtp_arrays",
       [](const std::string& path) {
         long n = 0;
-        const io::PointArrays arrays = io::read_vtp_arrays(path, &n);
-        py::dict out;
-        for (const auto& [name, values] : arrays) {
-          const py::ssize_t rows = n > 0 ? n : py::ssize_t(values.size()), cols = py::ssize_t(values.size()) / rows;
-          py::array_t<double> a = cols == 1 ? py::array_t<double>(rows) : py::array_t<double>({rows, cols});
-          std::copy(values.begin(), values.end(), a.mutable_data());
-          out[py::str(name)] = a;
+        using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+        std::map<std::string, std::variant<std::vector<double>, Rows>> out;
+        for (auto& [name, values] : io::read_vtp_arrays(path, &n)) {
+          const Eigen::Index rows = n > 0 ? n : Eigen::Index(values.size()), cols = Eigen::Index(values.size()) / rows;
+          if (cols == 1) out[name] = std::move(values);
+          else out[name] = Rows(Eigen::Map<const Rows>(values.data(), rows, cols));
         }
         return out;
       },

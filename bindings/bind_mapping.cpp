@@ -35,6 +35,13 @@ void bind_mapping(py::module_& m) {
                                "the connected regions within 5 % of it (thesis §4.5.3)"),
          "muscle", &Hotspot::muscle, "stat", &Hotspot::stat, "vertex", &Hotspot::vertex, "position_mm",
          &Hotspot::position_mm, "value", &Hotspot::value, "n_max_regions", &Hotspot::n_max_regions);
+  using AZ = ArtificialZeros;
+  fields(py::class_<AZ>(mp, "ArtificialZeros",
+                        "[Matthaeus2008] §4.5.3.1-2: the sites added far from the stimulated region: poses (n, 4, 4) "
+                        "^M T_C, their response value, radius_mm (the ring's geodesic distance), sphere_centre and "
+                        "sphere_radius (mm)"),
+         "poses", &AZ::poses, "value", &AZ::value, "radius_mm", &AZ::radius_mm, "sphere_centre", &AZ::sphere_centre,
+         "sphere_radius", &AZ::sphere_radius);
   result_class<MapResult>(mp, "MapResult", "a mapping run; to_dict() is the CLI's summary JSON")
       .def_property_readonly("maps", [](const MapResult& r) {
         std::map<std::string, Eigen::VectorXd> maps;
@@ -47,17 +54,19 @@ void bind_mapping(py::module_& m) {
       .def_property_readonly("device", [](const MapResult& r) { return r.map.device; })
       .def_property_readonly("field_mean", [](const MapResult& r) { return r.map.field_mean; }, "with field_summary")
       .def_property_readonly("field_max", [](const MapResult& r) { return r.map.field_max; }, "with field_summary")
+      .def_property_readonly("artificial_zeros", [](const MapResult& r) { return r.map.artificial; })
       .def_readonly("n_vertices", &MapResult::n_vertices)
       .def_readonly("n_pulses", &MapResult::n_pulses);
 
-  const MapOptions o;
+  const MapOptions d;
   mp.def(
       "map",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,
          const Eigen::MatrixXd& responses, const coil::Coil& coil, const Stats& stat, const std::string& quantity,
          const std::string& field, const std::string& response_kind, const std::string& device,
          const std::optional<std::vector<std::string>>& muscles, const Floats& didt,
-         const std::optional<PointMatrix>& normals, double grid_spacing, bool field_summary) {
+         const std::optional<PointMatrix>& normals, double grid_spacing, bool field_summary, double no_response_value,
+         int artificial_zeros, double artificial_radius) {
         const TriangleMesh cortex = cortex_mesh(vertices, faces, normals);
         const StimulationRecords rec =
             make_stimulation_records(poses, responses, muscles.value_or(std::vector<std::string>{}), didt.value_or(std::vector<double>{}));
@@ -71,15 +80,18 @@ void bind_mapping(py::module_& m) {
         o.device = field::parse_device(device);
         o.grid_spacing = grid_spacing;
         o.field_summary = field_summary;
+        o.no_response_value = no_response_value, o.artificial_zeros = artificial_zeros;
+        o.artificial_radius = artificial_radius;
         py::gil_scoped_release release;
         return run_map(cortex, rec, coil, o);
       },
       py::arg("vertices"), py::arg("faces"), py::arg("poses"), py::arg("responses"), py::arg("coil"),
-      py::arg("stat") = stats::statistic_name(o.statistics[0]), py::arg("quantity") = field_quantity_name(o.quantity),
-      py::arg("field") = field_mode_name(o.field), py::arg("response_kind") = stats::response_kind_name(o.kind),
-      py::arg("device") = field::device_name(o.device), py::arg("muscles") = py::none(), py::arg("didt") = py::none(),
-      py::arg("normals") = py::none(), py::arg("grid_spacing") = o.grid_spacing,
-      py::arg("field_summary") = o.field_summary,
+      py::arg("stat") = stats::statistic_name(d.statistics[0]), py::arg("quantity") = field_quantity_name(d.quantity),
+      py::arg("field") = field_mode_name(d.field), py::arg("response_kind") = stats::response_kind_name(d.kind),
+      py::arg("device") = field::device_name(d.device), py::arg("muscles") = py::none(), py::arg("didt") = py::none(),
+      py::arg("normals") = py::none(), py::arg("grid_spacing") = d.grid_spacing,
+      py::arg("field_summary") = d.field_summary, py::arg("no_response_value") = d.no_response_value,
+      py::arg("artificial_zeros") = d.artificial_zeros, py::arg("artificial_radius") = d.artificial_radius,
       "Maps of every muscle (response column) and statistic (a name, 'all' or a list) over the cortex (vertices "
       "(N, 3) mm, faces (F, 3)) from coil poses (n, 4, 4) ^M T_C and responses (n,) or (n, m); same names and "
       "defaults as `corticomap map`. Returns a MapResult.");
@@ -104,8 +116,8 @@ void bind_mapping(py::module_& m) {
         return X;
       },
       py::arg("vertices"), py::arg("normals"), py::arg("poses"), py::arg("coil"), py::arg("didt") = py::none(),
-      py::arg("quantity") = field_quantity_name(o.quantity), py::arg("field") = field_mode_name(o.field),
-      py::arg("grid_spacing") = o.grid_spacing,
+      py::arg("quantity") = field_quantity_name(d.quantity), py::arg("field") = field_mode_name(d.field),
+      py::arg("grid_spacing") = d.grid_spacing,
       "x_i(p): the (n_vertices, n_pulses) field-quantity matrix of a session (CPU, double); same defaults as map");
   mp.def(
       "benchmark",
@@ -116,9 +128,29 @@ void bind_mapping(py::module_& m) {
       },
       py::arg("cortex"), py::arg("head"), py::arg("coil"), py::arg("cpu") = true, py::arg("large_n") = true,
       py::call_guard<py::gil_scoped_release>(), "native mapping throughput (see corticomap bench map)");
+  using Muscles = std::vector<std::string>;
+  auto records = [](const std::vector<Pose>& poses, const Eigen::MatrixXd& responses, const Muscles& muscles,
+                    const Floats& didt) {
+    return make_stimulation_records(poses, responses, muscles, didt.value_or(std::vector<double>{}));
+  };
+  mp.def(
+      "check_stimuli",
+      [records](const std::vector<Pose>& poses, const Eigen::MatrixXd& responses, const Muscles& muscles,
+                const Floats& didt) { records(poses, responses, muscles, didt); },
+      py::arg("poses"), py::arg("responses"), py::arg("muscles") = Muscles{}, py::arg("didt") = py::none(),
+      "raises ValueError where write_stimuli would (>= 3 pulses, rigid poses, finite)");
+  mp.def(
+      "write_stimuli",
+      [records](const std::string& path, const std::vector<Pose>& poses, const Eigen::MatrixXd& responses,
+                const Muscles& muscles, const Floats& didt) {
+        write_stimulation_records(path, records(poses, responses, muscles, didt));
+      },
+      py::arg("path"), py::arg("poses"), py::arg("responses"), py::arg("muscles") = Muscles{},
+      py::arg("didt") = py::none(),
+      "writes stimulation records CSV (the input of `corticomap map`): poses (n, 4, 4), responses (n,) or (n, m)");
   mp.def("read_stimuli", [](const std::string& path) { return read_stimulation_records(path); }, py::arg("path"),
          "stimulation records CSV -> StimulationRecords (poses (n,4,4), didt (n,), muscles, responses (n,m))");
-  const MappingSimulation s;
+  const MappingSimulation sd;
   mp.def(
       "simulate",
       [](const PointMatrix& cv, const MeshFaces& cf, const PointMatrix& sv, const MeshFaces& sf, const coil::Coil& coil,
@@ -132,9 +164,9 @@ void bind_mapping(py::module_& m) {
         return simulate_mapping(cortex, scalp, coil, s);
       },
       py::arg("cortex_vertices"), py::arg("cortex_faces"), py::arg("scalp_vertices"), py::arg("scalp_faces"),
-      py::arg("coil"), py::arg("hotspot_vertex"), py::arg("n") = s.n_pulses, py::arg("seed") = s.seed,
-      py::arg("noise") = s.noise, py::arg("spread") = s.spread, py::arg("yaw_jitter") = s.yaw_jitter,
-      py::arg("muscle") = s.muscle, py::arg("didt") = s.didt,
+      py::arg("coil"), py::arg("hotspot_vertex"), py::arg("n") = sd.n_pulses, py::arg("seed") = sd.seed,
+      py::arg("noise") = sd.noise, py::arg("spread") = sd.spread, py::arg("yaw_jitter") = sd.yaw_jitter,
+      py::arg("muscle") = sd.muscle, py::arg("didt") = sd.didt,
       "a synthetic mapping session (see corticomap simulate mapping) as StimulationRecords");
 }
 

@@ -1,6 +1,9 @@
 // corticomap.planning: joint-solution choice along trajectories (thesis Sec. 3.4.3), motion
 // compensation (Sec. 3.4.4) and speed-monitor stop distances (Sec. 3.5.2). Degrees and mm.
+#include <variant>
+
 #include "convert.h"
+#include "core/validate.h"
 #include "planning/arc_trajectory.h"
 #include "planning/layered_path.h"
 #include "planning/orientation_change.h"
@@ -22,7 +25,7 @@ PathRequest make_request(const Joints& start, const std::vector<Pose>& coil_pose
                          const std::optional<std::vector<int>>& configurations, const OptJoints& alpha, int intervals) {
   PathRequest r;
   r.start_deg = start, r.coil_poses = coil_poses, r.flange_to_coil = tool.value_or(Pose::Identity());
-  r.objective = parse_path_objective(objective), r.solver = parse_path_solver(solver);
+  r.objective = parse_objective(objective), r.solver = parse_solver(solver);
   r.relax = relax, r.relaxation = relaxation, r.head_distance_mm = head_distance.value_or(std::vector<double>{});
   if (configurations) r.configuration_mask = 0;
   for (int c : configurations.value_or(std::vector<int>{})) {
@@ -49,8 +52,8 @@ auto planner(std::optional<std::string> fixed_solver) {
 const PathRequest kRequest;
 #define CM_PATH_HEAD py::arg("robot"), py::arg("start"), py::arg("coil_poses")
 #define CM_PATH_ARGS                                                                                             \
-  CM_PATH_HEAD, py::arg("tool") = py::none(), py::arg("objective") = path_objective_name(kRequest.objective),    \
-      py::arg("solver") = path_solver_name(kRequest.solver), py::arg("relax") = kRequest.relax,                 \
+  CM_PATH_HEAD, py::arg("tool") = py::none(), py::arg("objective") = objective_name(kRequest.objective),    \
+      py::arg("solver") = solver_name(kRequest.solver), py::arg("relax") = kRequest.relax,                 \
       py::arg("pitch_min") = kRequest.relaxation.min_deg, py::arg("pitch_max") = kRequest.relaxation.max_deg,    \
       py::arg("pitch_step") = kRequest.relaxation.step_deg,                                                      \
       py::arg("full_range_distance") = kRequest.relaxation.full_range_distance_mm,                               \
@@ -76,8 +79,8 @@ void bind_planning(py::module_& m) {
                                  "flange_poses ^R T_E and coil_poses ^R T_C (n, 4, 4)"),
          "robot", &RobotPath::robot, "start_joints_deg", &RobotPath::start_joints_deg, "path", &RobotPath::path,
          "flange_poses", &RobotPath::flange_poses, "coil_poses", &RobotPath::coil_poses)
-      .def_property_readonly("objective", [](const RobotPath& x) { return path_objective_name(x.objective); })
-      .def_property_readonly("solver", [](const RobotPath& x) { return path_solver_name(x.solver); });
+      .def_property_readonly("objective", [](const RobotPath& x) { return objective_name(x.objective); })
+      .def_property_readonly("solver", [](const RobotPath& x) { return solver_name(x.solver); });
   using CS = CompensationStep;
   fields(result_class<CS>(p, "CompensationStep",
                           "one motion-compensation command (Sec. 3.4.4): moved (False: refused, joints_deg = the "
@@ -136,37 +139,42 @@ void bind_planning(py::module_& m) {
         [](const Robot& robot, const Joints& start, const std::vector<Pose>& poses, double max_value_deg,
            const std::optional<Pose>& tool, const std::string& objective, const std::optional<std::vector<double>>& dist,
            const std::optional<std::vector<int>>& cfg) {
-          const PathRequest r = make_request(start, poses, tool, objective, path_solver_name(kRequest.solver), false,
+          const PathRequest r = make_request(start, poses, tool, objective, solver_name(kRequest.solver), false,
                                              kRequest.relaxation, dist, cfg, std::nullopt, kRequest.coc_intervals);
           return plan_robot_path(robot, r, max_value_deg);
         },
         CM_PATH_HEAD, py::arg("max_value_deg"), py::arg("tool") = py::none(),
-        py::arg("objective") = path_objective_name(kRequest.objective), py::arg("head_distance") = py::none(),
+        py::arg("objective") = objective_name(kRequest.objective), py::arg("head_distance") = py::none(),
         py::arg("configurations") = py::none(),
         "Sec. 3.4.3.6: tangential first, relaxed by pitch only if infeasible or above max_value_deg.");
   p.def("layered_minmax_path",
         [](const std::vector<Eigen::MatrixXd>& weights, const std::string& solver) {
           std::vector<int> sizes = {1};
-          for (const auto& w : weights) {
-            if (w.rows() != sizes.back()) throw py::value_error("weights[i] must have shape (K_i, K_{i+1}), K_0 = 1");
-            sizes.push_back(int(w.cols()));
+          for (size_t i = 0; i < weights.size(); ++i) {
+            const std::string name = "weights[" + std::to_string(i) + "]";
+            require_finite(weights[i], name);
+            if (weights[i].rows() != sizes.back()) throw py::value_error(name + " must have shape (K_i, K_{i+1}), K_0 = 1");
+            sizes.push_back(int(weights[i].cols()));
           }
           const EdgeWeight w = [&](int i, int a, int b) { return weights[size_t(i)](a, b); };
-          const PathSolver s = parse_path_solver(solver);
+          const PathSolver s = parse_solver(solver);
           const LayeredPath r = s == PathSolver::graph ? graph_algorithm_path(sizes, w)
                                 : s == PathSolver::dp  ? minmax_dp_path(sizes, w)
                                 : s == PathSolver::greedy ? greedy_path(sizes, w)
                                                           : minmax_path_lazy(sizes, w, w);
           return std::make_pair(r.value, r.vertex);
         },
-        py::arg("weights"), py::arg("solver") = path_solver_name(kRequest.solver),
+        py::arg("weights"), py::arg("solver") = solver_name(kRequest.solver),
         "Min-max path through explicit layer-to-layer weight matrices; (value, vertex per layer).");
   p.def("thesis_like_example",
         [](const Robot& viper) {
           const PathRequest r = thesis_like_request(viper);
-          return py::dict(py::arg("start") = r.start_deg, py::arg("coil_poses") = r.coil_poses,
-                          py::arg("tool") = r.flange_to_coil, py::arg("head_distance") = r.head_distance_mm,
-                          py::arg("configurations") = std::vector<int>{0, 4});
+          using Value = std::variant<Joints, std::vector<Pose>, Pose, std::vector<double>, std::vector<int>>;
+          return std::map<std::string, Value>{{"start", r.start_deg},
+                                              {"coil_poses", r.coil_poses},
+                                              {"tool", r.flange_to_coil},
+                                              {"head_distance", r.head_distance_mm},
+                                              {"configurations", std::vector<int>{0, 4}}};
         },
         py::arg("viper"),
         "The left-to-right temporal example (Sec. 3.4.3.5) on the Viper s850, as keyword arguments of optimal_path.");
@@ -187,11 +195,7 @@ void bind_planning(py::module_& m) {
   p.def("average_rotation", [](const std::vector<Eigen::Matrix3d>& R) { return Eigen::Matrix3d(average_rotation(R)); },
         py::arg("rotations"), "Markley et al. 2007 (k, 3, 3): eigenvector of sum q q^T.");
   p.def("average_pose",
-        [](const std::vector<Pose>& poses) {
-          PoseAverage a(std::max<size_t>(1, poses.size()));
-          for (const auto& T : poses) a.add(T);
-          return Pose(a.mean());
-        },
+        [](const std::vector<Pose>& poses) { return Pose(average_pose(poses, "poses")); },
         py::arg("poses"), "Mean translation and Markley rotation average of (k, 4, 4) poses.");
   p.def("simulate_compensation",
         [](const Robot& viper, double rate_hz, double jitter_mm, double jitter_deg, size_t window, double duration_s,

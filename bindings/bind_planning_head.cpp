@@ -2,10 +2,12 @@
 // method 3), trajectory (Sec. 3.4.2), casing collision checks and the plan_trajectory workflow
 // (trajectory -> collision check -> joint path -> FK). mm and degrees, image coordinates.
 #include <cmath>
+#include <variant>
 
 #include "convert.h"
 #include "headsurface/head_surface.h"
 #include "io/read_mesh.h"
+#include "planning/plan_trajectory.h"
 #include "planning/planning_json.h"
 
 namespace cm::py_bindings {
@@ -13,6 +15,16 @@ namespace {
 using headsurface::HeadSurface;
 using namespace cm::planning;
 using V3 = Eigen::Vector3d;
+
+// Per-query results of HeadSurface queries, bound as classes of columns (arrays).
+struct RayHits {
+  std::vector<headsurface::RayHit> hits;
+};
+struct ClosestPoints {
+  std::vector<headsurface::ClosestPoint> points;
+};
+using headsurface::ClosestPoint;
+using headsurface::RayHit;
 
 TargetFrame frame_arg(const V3& anterior, const V3& superior, double radius) { return {anterior, superior, radius}; }
 
@@ -31,6 +43,8 @@ const CoilCasing kCasing;
 #define CM_CASING_ARGS                                                                                              \
   py::arg("casing") = std::array{kCasing.x_min, kCasing.x_max, kCasing.y_min, kCasing.y_max, kCasing.z_min,        \
                                  kCasing.z_max},                                                                    \
+      py::arg("handle") = std::array{kCasing.handle_length_mm, kCasing.handle_x_min, kCasing.handle_x_max,          \
+                                     kCasing.handle_z_min, kCasing.handle_z_max},                                   \
       py::arg("spacing") = kCasing.sample_spacing_mm, py::arg("contact_tolerance") = kCasing.contact_tolerance_mm
 
 TrajectoryHeuristic heuristic(std::tuple<double, double, double> lift, std::pair<double, int> arc,
@@ -43,8 +57,10 @@ TrajectoryHeuristic heuristic(std::tuple<double, double, double> lift, std::pair
   return P;
 }
 
-CoilCasing casing(const std::array<double, 6>& b, double spacing, double tolerance) {
-  return {b[0], b[1], b[2], b[3], b[4], b[5], spacing, tolerance};
+using Box = std::array<double, 6>;
+using Handle = std::array<double, 5>;
+CoilCasing casing(const Box& b, const Handle& h, double spacing, double tolerance) {
+  return {b[0], b[1], b[2], b[3], b[4], b[5], spacing, tolerance, h[0], h[1], h[2], h[3], h[4]};
 }
 
 const char* kFrameDoc =
@@ -71,27 +87,17 @@ void bind_planning_head(py::module_& m) {
           "ray_cast",
           [](const HeadSurface& s, const PointMatrix& origins, const PointMatrix& directions) {
             if (origins.rows() != directions.rows()) throw py::value_error("origins and directions differ in number");
-            const auto hits = s.ray_cast(origins, directions);
-            const V3 nan = V3::Constant(std::nan(""));
-            return py::dict(
-                py::arg("hit") = py::array(py::cast(column(hits, [](const auto& h) { return h.hit; }))),
-                py::arg("distance") = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
-                    column(hits, [](const auto& h) { return h.hit ? h.distance_mm : std::nan(""); }).data(),
-                    Eigen::Index(hits.size()))),
-                py::arg("point") = column(hits, [&](const auto& h) { return h.hit ? h.point : nan; }),
-                py::arg("face") = py::array(py::cast(column(hits, [](const auto& h) { return h.face; }))));
+            return RayHits{s.ray_cast(origins, directions)};
           },
-          py::arg("origins"), py::arg("directions"), "first hits (rtcIntersect16) as arrays; NaN where a ray misses")
+          py::arg("origins"), py::arg("directions"), "first hits (rtcIntersect16) as RayHits")
       .def(
           "closest_point",
           [](const HeadSurface& s, const PointMatrix& points) {
-            std::vector<headsurface::ClosestPoint> c;
-            for (Eigen::Index i = 0; i < points.rows(); ++i) c.push_back(s.closest_point(points.row(i).transpose()));
-            return py::dict(py::arg("point") = column(c, [](const auto& x) { return x.point; }),
-                            py::arg("distance") = py::array(py::cast(column(c, [](const auto& x) { return x.distance_mm; }))),
-                            py::arg("face") = py::array(py::cast(column(c, [](const auto& x) { return x.face; }))));
+            ClosestPoints c;
+            for (Eigen::Index i = 0; i < points.rows(); ++i) c.points.push_back(s.closest_point(points.row(i).transpose()));
+            return c;
           },
-          py::arg("points"), "closest surface points as arrays: point (N, 3), distance (N,), face (N,)")
+          py::arg("points"), "closest surface points as ClosestPoints")
       .def("normal", &HeadSurface::normal, py::arg("point"), py::arg("radius") = 10.0,
            "unit outward normal from the faces within radius (mm)")
       .def(
@@ -103,6 +109,22 @@ void bind_planning_head(py::module_& m) {
           },
           py::arg("points"), "mm, + outside, - inside (ray parity: the mesh must be closed)")
       .def("centroid", &HeadSurface::centroid);
+
+  const V3 nan = V3::Constant(std::nan(""));
+  auto hits = [](auto f) { return [f](const RayHits& h) { return column(h.hits, f); }; };
+  py::class_<RayHits>(hs, "RayHits", "first hits of rays: hit (N,) bool, distance (N,) mm, point (N, 3), face (N,); "
+                                    "NaN distance and point, face -1 where a ray misses")
+      .def_property_readonly("hit", [](const RayHits& h) { return to_numpy(column(h.hits, [](const RayHit& x) { return x.hit; })); })
+      .def_property_readonly("distance", hits([](const RayHit& h) { return h.hit ? h.distance_mm : std::nan(""); }))
+      .def_property_readonly("point", hits([nan](const RayHit& h) { return h.hit ? h.point : nan; }))
+      .def_property_readonly("face", [](const RayHits& h) { return to_numpy(column(h.hits, [](const RayHit& x) { return x.face; })); });
+  auto closest = [](auto f) { return [f](const ClosestPoints& c) { return column(c.points, f); }; };
+  py::class_<ClosestPoints>(hs, "ClosestPoints", "closest surface points: point (N, 3), distance (N,) mm, face (N,)")
+      .def_property_readonly("point", closest([](const ClosestPoint& c) { return c.point; }))
+      .def_property_readonly("distance", closest([](const ClosestPoint& c) { return c.distance_mm; }))
+      .def_property_readonly("face", [](const ClosestPoints& c) {
+        return to_numpy(column(c.points, [](const ClosestPoint& x) { return x.face; }));
+      });
 
   auto pl = m.def_submodule("planning");
   fields(result_class<CoilTarget>(pl, "CoilTarget",
@@ -141,12 +163,29 @@ void bind_planning_head(py::module_& m) {
          "first_colliding_pose", &PathCollision::first_colliding_pose, "penetration_mm", &PathCollision::penetration_mm,
          "clearance_mm", &PathCollision::clearance_mm);
   using TP = TrajectoryPlan;
+  auto pose_column = [](auto f) { return [f](const TP& p) { return column(p.poses, f); }; };
   fields(result_class<TP>(pl, "TrajectoryPlan",
-                          "CLI `plan trajectory`: the trajectory, head_distance_mm (signed) and casing_clearance_mm "
-                          "(NaN: not checked) per pose; with a robot its name, the joint path along the moves and the "
-                          "FK coil poses ^R T_C"),
-         "trajectory", &TP::trajectory, "head_distance_mm", &TP::head_distance_mm, "casing_clearance_mm",
-         &TP::casing_clearance_mm, "robot", &TP::robot, "path", &TP::path, "robot_coil_poses", &TP::robot_coil_poses);
+                          "CLI `plan trajectory`: the trajectory (HeuristicTrajectory, image coordinates), per pose "
+                          "head_distance_mm (signed, coil centre) and casing_clearance_mm (casing + handle; NaN for "
+                          "the start and unchecked poses); with a robot its name, the objective, the path "
+                          "(PlannedPath: one pose per move), joints_deg (n+1, 6; the start first) and robot_coil_poses "
+                          "(n, 4, 4) ^R T_C by FK"),
+         "trajectory", &TP::heuristic, "path", &TP::path, "robot", &TP::robot_name, "objective", &TP::objective)
+      .def_property_readonly("poses", pose_column([](const TrajectoryPose& p) { return p.pose; }))
+      .def_property_readonly("head_distance_mm", pose_column([](const TrajectoryPose& p) { return p.head_distance_mm; }))
+      .def_property_readonly("casing_clearance_mm", pose_column([](const TrajectoryPose& p) {
+                               return p.casing_clearance_mm.value_or(std::nan(""));
+                             }))
+      .def_property_readonly("joints_deg", [](const TP& p) {
+        return p.path ? column(p.poses, [](const TrajectoryPose& q) { return *q.joints_deg; }) : std::vector<robot::Joints>{};
+      })
+      .def_property_readonly("robot_coil_poses", [](const TP& p) {
+        return p.path ? column(std::vector<TrajectoryPose>(p.poses.begin() + 1, p.poses.end()),
+                               [](const TrajectoryPose& q) { return *q.robot_coil_pose; })
+                      : std::vector<Pose>{};
+      })
+      .def_property_readonly("value_deg", [](const TP& p) { return p.path ? p.path->value : std::nan(""); },
+                             "objective value of the joint path (NaN without a robot)");
 
   pl.def(
       "target",
@@ -190,41 +229,55 @@ void bind_planning_head(py::module_& m) {
       "arc_poses = (deg per pose, max), lower_poses = (deg per extra pose, max).");
   pl.def(
       "check_collision",
-      [](const HeadSurface& head, const std::vector<Pose>& poses, const std::array<double, 6>& box, double spacing,
-         double tolerance) { return check_path_collision(head, poses, casing(box, spacing, tolerance)); },
+      [](const HeadSurface& head, const std::vector<Pose>& poses, const Box& box, const Handle& handle, double spacing,
+         double tolerance) { return check_path_collision(head, poses, casing(box, handle, spacing, tolerance)); },
       py::arg("head"), py::arg("poses"), CM_CASING_ARGS,
-      "Coil casing box (x_min, x_max, y_min, y_max, z_min, z_max in the coil frame, mm) sampled every `spacing` mm "
-      "against the head along coil poses (n, 4, 4).");
+      "Coil casing box (x_min, x_max, y_min, y_max, z_min, z_max in the coil frame, mm) and handle box (length, "
+      "x_min, x_max, z_min, z_max; length 0: none) sampled every `spacing` mm against the head along coil poses "
+      "(n, 4, 4).");
   const TrajectoryRequest rd;
   pl.def(
       "plan_trajectory",
       [](const HeadSurface& head, const Pose& target, const std::optional<Pose>& start,
-         const std::optional<robot::Robot>& robot, const std::optional<robot::Joints>& start_joints,
-         const std::optional<Pose>& image_to_robot, const std::optional<Pose>& tool, const std::optional<V3>& centre,
-         std::tuple<double, double, double> lift, std::pair<double, int> arc_poses, std::pair<double, int> lower_poses,
-         double skip_lift_beyond, bool collision_check, const std::array<double, 6>& box, double spacing,
-         double tolerance, const std::string& objective, std::optional<double> two_step) {
+         const std::optional<std::variant<robot::Robot, std::string>>& robot,
+         const std::optional<robot::Joints>& start_joints, const std::optional<Pose>& image_to_robot,
+         const std::optional<Pose>& tool, const std::optional<V3>& centre, std::tuple<double, double, double> lift,
+         std::pair<double, int> arc_poses, std::pair<double, int> lower_poses, double skip_lift_beyond,
+         bool check_collisions, const Box& box, const Handle& handle, double spacing, double tolerance,
+         std::pair<double, double> max_step, bool check_links, const std::string& objective, const std::string& solver,
+         bool relax, std::optional<double> two_step) {
         if (robot.has_value() == start.has_value() || robot.has_value() != start_joints.has_value())
           throw py::value_error("give start (a coil pose) or robot and start_joints (the start follows by FK)");
         TrajectoryRequest r;
         r.start = start.value_or(Pose::Identity()), r.target = target, r.centre = centre;
+        r.start_joints = start_joints.value_or(robot::Joints::Zero());
         r.heuristic = heuristic(lift, arc_poses, lower_poses, skip_lift_beyond);
-        if (!collision_check) r.casing.reset();
-        else r.casing = casing(box, spacing, tolerance);
+        r.check_collisions = check_collisions;
+        r.collision.casing = casing(box, handle, spacing, tolerance);
+        std::tie(r.collision.max_step_mm, r.collision.max_step_deg) = max_step;
+        r.collision.check_links = check_links;
+        r.objective = parse_objective(objective), r.solver = parse_solver(solver), r.relax = relax;
+        r.two_step_deg = two_step;
+        std::optional<RobotPlacement> placement;
         if (robot)
-          r.robot = RobotSetup{*robot, image_to_robot.value_or(Pose::Identity()), tool.value_or(Pose::Identity())};
-        r.start_joints_deg = start_joints.value_or(robot::Joints::Zero());
-        r.objective = parse_path_objective(objective), r.two_step_deg = two_step;
+          placement = RobotPlacement{std::holds_alternative<robot::Robot>(*robot)
+                                         ? std::get<robot::Robot>(*robot)
+                                         : robot::Robot::load(std::get<std::string>(*robot)),
+                                     image_to_robot.value_or(Pose::Identity()), tool.value_or(Pose::Identity())};
         py::gil_scoped_release release;
-        return plan_trajectory(head, r);
+        return plan_trajectory(head, r, placement ? &*placement : nullptr);
       },
       py::arg("head"), py::arg("target"), py::arg("start") = py::none(), py::arg("robot") = py::none(),
       py::arg("start_joints") = py::none(), py::arg("image_to_robot") = py::none(), py::arg("tool") = py::none(),
-      CM_HEURISTIC_ARGS, py::arg("collision_check") = rd.casing.has_value(), CM_CASING_ARGS,
-      py::arg("objective") = path_objective_name(rd.objective), py::arg("two_step") = py::none(),
-      "The CLI's `plan trajectory` as one call: lift-arc-lower trajectory from the start (a coil pose, or the robot's "
-      "FK of start_joints) to the target, casing collision check of every move (InputError naming the first "
-      "colliding pose), and with a robot the optimal joint path and FK coil poses. Returns a TrajectoryPlan.");
+      CM_HEURISTIC_ARGS, py::arg("check_collisions") = rd.check_collisions, CM_CASING_ARGS,
+      py::arg("max_step") = std::pair(rd.collision.max_step_mm, rd.collision.max_step_deg),
+      py::arg("check_links") = rd.collision.check_links, py::arg("objective") = objective_name(rd.objective),
+      py::arg("solver") = solver_name(rd.solver), py::arg("relax") = rd.relax, py::arg("two_step") = py::none(),
+      "The CLI's `plan trajectory` as one call (planning/plan_trajectory.h): lift-arc-lower trajectory from the start "
+      "(a coil pose, or the FK of start_joints of robot, a Robot or a shipped name) to the target; without a robot "
+      "every move's casing and handle are checked (InputError naming the first colliding pose), with a robot the "
+      "optimal joint path among collision-free paths (casing, handle and links checked at every candidate and along "
+      "every joint-interpolated move, max_step = (mm, deg) apart). Returns a TrajectoryPlan.");
 }
 
 }  // namespace cm::py_bindings

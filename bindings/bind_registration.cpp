@@ -3,6 +3,7 @@
 // ^I T_H (image <- head marker).
 #include "convert.h"
 #include "core/horn_absolute_orientation.h"
+#include "core/validate.h"
 #include "registration/icp_registration.h"
 #include "registration/simulate_digitization.h"
 
@@ -10,11 +11,7 @@ namespace cm::py_bindings {
 namespace {
 using namespace cm::registration;
 
-Eigen::Array<bool, Eigen::Dynamic, 1> flags(const std::vector<char>& v) {
-  Eigen::Array<bool, Eigen::Dynamic, 1> a(Eigen::Index(v.size()));
-  for (size_t i = 0; i < v.size(); ++i) a[Eigen::Index(i)] = v[i] != 0;
-  return a;
-}
+py::array flags(const std::vector<char>& v) { return to_numpy(column(v, [](char c) { return c != 0; })); }
 
 IcpOptions icp_options(bool reject, double factor, double tolerance, int max_iterations) {
   IcpOptions o;
@@ -57,6 +54,7 @@ void bind_registration(py::module_& m) {
 
   reg.def("horn", [](const PointMatrix& P, const PointMatrix& Q) {
         if (P.rows() != Q.rows()) throw py::value_error("P and Q need the same number of points");
+        require_finite(P, "P"), require_finite(Q, "Q");
         return horn_absolute_orientation(P.transpose(), Q.transpose());
       },
       py::arg("P"), py::arg("Q"), "Horn's closed form: rigid 4x4 T minimising sum |Q_i - T P_i|^2; (N, 3) arrays, mm.");
@@ -106,6 +104,7 @@ void bind_registration(py::module_& m) {
       py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("head_landmarks"), py::arg("image_landmarks"),
       CM_ICP_ARGS, py::arg("landmark_names") = py::none(), "Thesis §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).");
   reg.def("target_errors", [](const Pose& T, const PointMatrix& head, const PointMatrix& image) {
+        require_rigid(T, "T");
         return Eigen::VectorXd(target_errors(T, head, image));
       },
       py::arg("T"), py::arg("head"), py::arg("image"), "|T head_i - image_i| (mm).");

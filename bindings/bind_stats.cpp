@@ -70,23 +70,30 @@ void bind_stats(py::module_& m) {
   st.def(
       "centre_of_gravity",
       [](const PointMatrix& vertices, const PointMatrix& coil_centres, const std::vector<double>& y,
-         const std::string& kind) {
-        const CentreOfGravity g = centre_of_gravity(vertices, coil_centres, y, parse_response_kind(kind));
+         const std::string& kind, double no_response_value) {
+        const CentreOfGravity g =
+            centre_of_gravity(vertices, coil_centres, y, parse_response_kind(kind), no_response_value);
         warn_if(g.constant_responses);
         return g.map;
       },
       py::arg("vertices"), py::arg("coil_centres"), py::arg("y"), py::arg("response_kind") = response_kind_name(d.kind),
-      "Centre-of-gravity map (thesis 4.15): normalised distance of each vertex (N, 3) mm to the "
+      py::arg("no_response_value") = kDefaultNoResponseValue,
+      "Centre-of-gravity map ([Matthaeus2008] Eq. 4.15): normalised distance of each vertex (N, 3) mm to the "
       "response-weighted mean of the coil centres (n, 3) mm; nearest 0, farthest 1 (hotspot = minimum).");
   st.def(
       "centre_of_gravity_point",
-      [](const PointMatrix& coil_centres, const std::vector<double>& y, const std::string& kind) {
-        const CentreOfGravity g = centre_of_gravity(PointMatrix(0, 3), coil_centres, y, parse_response_kind(kind));
+      [](const PointMatrix& coil_centres, const std::vector<double>& y, const std::string& kind,
+         double no_response_value) {
+        const CentreOfGravity g =
+            centre_of_gravity(PointMatrix(0, 3), coil_centres, y, parse_response_kind(kind), no_response_value);
         warn_if(g.constant_responses);
         return g.point;
       },
       py::arg("coil_centres"), py::arg("y"), py::arg("response_kind") = response_kind_name(d.kind),
-      "The weighted centre p_cog (3,) mm of Eq. 4.15 (threshold data: weights max(y) - y, Eq. 4.18).");
+      py::arg("no_response_value") = kDefaultNoResponseValue,
+      "The weighted centre p_cog (3,) mm of Eq. 4.15 (threshold data, Eq. 4.18: sites with y >= "
+      "no_response_value are non-responders and carry no weight; y_max is the largest responder threshold, "
+      "weights y_max - y).");
   st.def("sturges_bins", &sturges_bins, py::arg("n"), "NMI bin count for n pulses: ceil(log2 n) + 1.");
   st.def(
       "run_benchmark",

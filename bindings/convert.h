@@ -15,8 +15,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/point_matrix.h"
@@ -73,11 +76,20 @@ py::object json_to_python(const nlohmann::json& j);
 
 // A result struct as a Python class: read-only attributes (def_readonly ...) are added by the
 // caller; to_dict() is the struct's to_json (lib), i.e. the CLI's JSON keys and units.
+// The lib's to_json is either nlohmann's `void to_json(json&, const T&)` or `json to_json(const T&)`.
+template <class T, class = void>
+struct returns_json : std::false_type {};
+template <class T>
+struct returns_json<T, std::void_t<decltype(to_json(std::declval<const T&>()))>> : std::true_type {};
+
 template <class T>
 py::class_<T> result_class(py::handle scope, const char* name, const char* doc) {
   py::class_<T> c(scope, name, doc);
-  c.def("to_dict", [](const T& r) { return nlohmann::json(r); },
-        "the result as plain Python values: the keys and units of the CLI's JSON");
+  c.def("to_dict", [](const T& r) {
+        if constexpr (returns_json<T>::value) return nlohmann::json(to_json(r));
+        else return nlohmann::json(r);
+      },
+      "the result as plain Python values: the keys and units of the CLI's JSON");
   return c;
 }
 
@@ -101,6 +113,14 @@ auto column(const std::vector<T>& v, F f) {
   return out;
 }
 
+// A 1-D numpy array of a vector of numbers or bools (std::vector<double> converts by itself).
+template <class T>
+py::array to_numpy(const std::vector<T>& v) {
+  py::array_t<T> a(py::ssize_t(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
 // A mesh from numpy vertices (N, 3) mm and faces (F, 3), validated (cm::InputError naming `what`),
 // with area-weighted vertex normals.
 TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces, const char* what = "surface");
@@ -113,10 +133,12 @@ void bind_calibration(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_planning_head(py::module_& m);
+void bind_planning_safety(py::module_& m);
 void bind_stats(py::module_& m);
 void bind_mapping(py::module_& m);
 void bind_registration(py::module_& m);
 void bind_headmodel(py::module_& m);
+void bind_navigator(py::module_& m);
 
 }  // namespace cm::py_bindings
 
@@ -207,6 +229,44 @@ struct type_caster<std::vector<double>> {
   PYBIND11_TYPE_CASTER(std::vector<double>, const_name("numpy.ndarray"));
 };
 
+// MeshFaces (F, 3): any integer dtype, or floats holding whole numbers, checked before narrowing to
+// int (an int64 index 2^32 + 1 must not wrap to 1); the range [0, n_vertices) is validate_mesh's.
+template <>
+struct type_caster<cm::MeshFaces> {
+  bool load(handle src, bool convert) {
+    if (!convert && !isinstance<array>(src)) return false;
+    const array a = module_::import("numpy").attr("asarray")(src);  // lists of lists too
+    if (a.ndim() != 2 || a.shape(1) != 3)
+      throw value_error("expected faces of shape (F, 3), got shape " + cm::py_bindings::shape_of(a));
+    const char kind = a.dtype().kind();
+    if (kind == 'f') {
+      const auto d = array_t<double, array::c_style | array::forcecast>::ensure(a);
+      for (ssize_t i = 0; i < d.size(); ++i)
+        if (!(d.data()[i] == std::floor(d.data()[i])))
+          throw value_error("faces: face " + std::to_string(i / 3) + " has the non-integer index " +
+                            std::to_string(d.data()[i]) + " (expected integer vertex indices)");
+    } else if (kind != 'i' && kind != 'u') {
+      throw value_error("faces must hold integer vertex indices (got dtype " + std::string(str(a.dtype())) + ")");
+    }
+    const auto f = array_t<long long, array::c_style | array::forcecast>::ensure(a);
+    value.resize(a.shape(0), 3);
+    for (ssize_t i = 0; i < f.size(); ++i) {
+      const long long v = f.data()[i];
+      if (v < 0 || v > std::numeric_limits<int>::max())
+        throw value_error("faces: face " + std::to_string(i / 3) + " refers to vertex " + std::to_string(v) +
+                          " (expected a vertex index)");
+      value.data()[i] = int(v);
+    }
+    return true;
+  }
+  static handle cast(const cm::MeshFaces& v, return_value_policy policy, handle) {
+    array_t<int> a({ssize_t(v.rows()), ssize_t(3)});
+    Eigen::Map<cm::MeshFaces>(a.mutable_data(), v.rows(), 3) = v;
+    return finish_array(a, policy);
+  }
+  PYBIND11_TYPE_CASTER(cm::MeshFaces, const_name("numpy.ndarray"));
+};
+
 #define CM_MATRIX_CASTER(T) \
   template <>               \
   struct type_caster<T> : cm_matrix_caster<T> {}
@@ -218,7 +278,6 @@ CM_MATRIX_CASTER(Eigen::Matrix3d);
 CM_MATRIX_CASTER(Eigen::Vector3d);
 CM_MATRIX_CASTER(cm::robot::Joints);
 CM_MATRIX_CASTER(cm::PointMatrix);
-CM_MATRIX_CASTER(cm::MeshFaces);
 CM_STACK_CASTER(Eigen::Matrix4d);
 CM_STACK_CASTER(Eigen::Matrix3d);
 CM_STACK_CASTER(Eigen::Vector3d);

@@ -1,4 +1,5 @@
 #include "convert.h"
+#include "core/data_dir.h"
 #include "core/input_error.h"
 #include "io/per_vertex_normals.h"
 
@@ -20,6 +21,10 @@ void bind_core(py::module_& m) {
   core.def("read_pose_file", &read_pose_file, py::arg("path"), py::arg("tolerance") = 1e-3,
            "4x4 pose from a file of 4 rows of 4 numbers (^A T_B, row-major).");
   core.def("rigid_inverse", &rigid_inverse, py::arg("T"));
+  core.def("data_directory", &data_directory,
+           "The folder of the shipped data (coils/, robots/): $CORTICOMAP_DATA_DIR, else the installed one.");
+  core.def("set_data_directory", &set_data_directory, py::arg("path"),
+           "Data folder used when CORTICOMAP_DATA_DIR is unset (the package sets the installed one).");
 }
 
 }  // namespace cm::py_bindings
@@ -29,7 +34,7 @@ PYBIND11_MODULE(_corticomap, m) {
   m.doc() = "corticomap native core (use the corticomap package, not this module)";
   pybind11::register_exception<cm::InputError>(m, "InputError", PyExc_ValueError);
   for (auto bind : {b::bind_core, b::bind_io, b::bind_coil, b::bind_field, b::bind_calibration, b::bind_robot,
-                    b::bind_planning, b::bind_planning_head, b::bind_stats, b::bind_mapping, b::bind_registration,
-                    b::bind_headmodel})
+                    b::bind_planning, b::bind_planning_head, b::bind_planning_safety, b::bind_stats, b::bind_mapping,
+                    b::bind_registration, b::bind_headmodel, b::bind_navigator})
     bind(m);
 }

@@ -12,8 +12,9 @@ N_SHOW = [5, 6, 8, 10, 15, 20, 50, 100, 250]
 
 
 def run(s, method, n_max=250, use_raw=True):
-    return cal.convergence(s["A"], s["B"], s["C"], method=method, n_min=5, n_max=n_max, test_first=251,
-                           test_last=500, use_raw=use_raw)
+    rows = cal.convergence(s.A, s.B, s.C, method=method, n_min=5, n_max=n_max, test_first=251, test_last=500,
+                           use_raw=use_raw)
+    return [r.to_dict() for r in rows]
 
 
 def first_below(rows, key, thr):
@@ -69,16 +70,16 @@ def contaminated():
     for seed in SEEDS:
         s = cal.simulate(500, seed=seed)
         rng = np.random.default_rng(1000 + seed)
-        B = s["B"].copy()
+        B = s.B.copy()
         bad = rng.choice(250, 25, replace=False)
         d = rng.normal(size=(25, 3))
         B[bad, :3, 3] += d / np.linalg.norm(d, axis=1)[:, None] * rng.uniform(5, 20, (25, 1))
         for m in res:
             for n in res[m]:
-                r = cal.calibrate(s["A"][:n], B[:n], s["C"][:n], method=m)
+                r = cal.calibrate(s.A[:n], B[:n], s.C[:n], method=m)
                 use = ("X", "Y", "Z", "Z") if m == "refined" else ("X_raw", "Y_raw", "Z_raw", "Z_raw")
-                e = cal.errors(s["A"][250:], s["B"][250:], s["C"][250:], X=r[use[0]], Y=r[use[1]], Z=r[use[2]])
-                res[m][n].append(e["e_t"])
+                e = cal.errors(s.A[250:], s.B[250:], s.C[250:], X=getattr(r, use[0]), Y=getattr(r, use[1]), Z=getattr(r, use[2]))
+                res[m][n].append(e.e_t)
     for m in res:
         print(f"| {m} | " + " | ".join(f"{np.mean(v):.4f}" for v in res[m].values()) + " |")
 
@@ -102,9 +103,9 @@ def opencv():
     s = cal.simulate(500, seed=2018)
     ang = lambda R1, R2: np.degrees(np.arccos(np.clip((np.trace(R1.T @ R2) - 1) / 2, -1, 1)))
     for n in (10, 20, 250):
-        A, B = s["A"][:n], s["B"][:n]
+        A, B = s.A[:n], s.B[:n]
         q = cal.qr24(A, B)
-        rows = [("QR24", q["X"], q["Z"])]
+        rows = [("QR24", q.X, q.Z)]
         for name in ("SHAH", "LI"):
             Rx, tx, Rz, tz = cv2.calibrateRobotWorldHandEye(
                 [a[:3, :3] for a in A], [a[:3, 3:].copy() for a in A], [b[:3, :3] for b in B],
@@ -113,10 +114,10 @@ def opencv():
             X[:3, :3], X[:3, 3], Z[:3, :3], Z[:3, 3] = Rx, tx.ravel(), Rz, tz.ravel()
             rows.append(("OpenCV " + name, X, Z))
         for name, X, Z in rows:
-            print(f"| {n} | {name} | {np.linalg.norm(X[:3, 3] - q['X'][:3, 3]):.4f} | "
-                  f"{np.linalg.norm(Z[:3, 3] - q['Z'][:3, 3]):.4f} | {ang(X[:3, :3], q['X'][:3, :3]):.5f} | "
-                  f"{ang(Z[:3, :3], q['Z'][:3, :3]):.5f} | {np.linalg.norm(X[:3, 3] - s['X'][:3, 3]):.4f} | "
-                  f"{np.linalg.norm(Z[:3, 3] - s['Z'][:3, 3]):.4f} |")
+            print(f"| {n} | {name} | {np.linalg.norm(X[:3, 3] - q.X[:3, 3]):.4f} | "
+                  f"{np.linalg.norm(Z[:3, 3] - q.Z[:3, 3]):.4f} | {ang(X[:3, :3], q.X[:3, :3]):.5f} | "
+                  f"{ang(Z[:3, :3], q.Z[:3, :3]):.5f} | {np.linalg.norm(X[:3, 3] - s.X[:3, 3]):.4f} | "
+                  f"{np.linalg.norm(Z[:3, 3] - s.Z[:3, 3]):.4f} |")
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
 // corticomap map: motor-cortex maps from coil poses and muscle responses (thesis ch. 4).
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -18,17 +19,24 @@ namespace cm::cli {
 int run_map(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
+  const mapping::MapOptions d;
   opts.add_options()
       ("cortex", po::value<std::string>(), "cortex surface (.vtp .vtk .stl .ply .obj .gii[.gz], FreeSurfer lh.pial)")
       ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI (thesis 4.5.2.1)")
       ("stimuli", po::value<std::string>()->required(), "stimulation records CSV (pose columns, optional didt, one column per muscle)")
       ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
-      ("stat", po::value<std::string>()->default_value("kendall"), "kendall|pearson|ratio|nmi|cog|all or a comma list")
-      ("quantity", po::value<std::string>()->default_value("magnitude"), "field quantity: magnitude|normal|tangential")
-      ("field", po::value<std::string>()->default_value("grid"), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
-      ("grid-spacing", po::value<double>()->default_value(1.5), "spacing (mm) of the coil's field table for --field grid")
-      ("response-kind", po::value<std::string>()->default_value("amplitude"), "amplitude (MEP) or threshold (|tau|, |rho|)")
-      ("device", po::value<std::string>()->default_value("auto"), "auto|cpu|opencl")
+      ("stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])), "kendall|pearson|ratio|nmi|cog|all or a comma list")
+      ("quantity", po::value<std::string>()->default_value(mapping::field_quantity_name(d.quantity)), "field quantity: magnitude|normal|tangential")
+      ("field", po::value<std::string>()->default_value(mapping::field_mode_name(d.field)), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
+      ("grid-spacing", po::value<double>()->default_value(d.grid_spacing), "spacing (mm) of the coil's field table for --field grid")
+      ("response-kind", po::value<std::string>()->default_value(stats::response_kind_name(d.kind)), "amplitude (MEP) or threshold (|tau|, |rho|)")
+      ("no-response-value", po::value<double>()->default_value(d.no_response_value),
+       "threshold data: responses at or above this (%MSO) are non-responders (CoG Eq. 4.18, artificial zeros)")
+      ("artificial-zeros", po::value<int>()->default_value(d.artificial_zeros),
+       "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value (threshold), thesis 4.5.3.1-2")
+      ("artificial-radius", po::value<double>()->default_value(d.artificial_radius),
+       "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")
+      ("device", po::value<std::string>()->default_value(field::device_name(d.device)), "auto|cpu|opencl")
       ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
       ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
       ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
@@ -48,6 +56,10 @@ int run_map(const std::vector<std::string>& args) {
   o.kind = stats::parse_response_kind(vm["response-kind"].as<std::string>());
   o.device = field::parse_device(vm["device"].as<std::string>());
   o.field_summary = vm["field-summary"].as<bool>();
+  o.no_response_value = vm["no-response-value"].as<double>();
+  if (!std::isfinite(o.no_response_value)) throw InputError("--no-response-value must be a finite number");
+  o.artificial_zeros = vm["artificial-zeros"].as<int>();
+  o.artificial_radius = vm["artificial-radius"].as<double>();
   const std::string out_path = vm["out"].as<std::string>();
 
   TriangleMesh cortex;

@@ -11,6 +11,7 @@
 #include "core/output_files.h"
 #include "core/input_error.h"
 #include "core/json_eigen.h"
+#include "core/validate.h"
 #include "planning/coil_pose_csv.h"
 #include "planning/planning_json.h"
 #include "verbs.h"
@@ -26,22 +27,8 @@ namespace {
 namespace po = boost::program_options;
 using nlohmann::json;
 
-std::vector<double> number_list(const std::string& text, const std::string& option, size_t expected) {
-  std::vector<double> v;
-  std::string s = text;
-  for (char& c : s)
-    if (c == ',') c = ' ';
-  std::istringstream in(s);
-  double x;
-  while (in >> x) v.push_back(x);
-  if (!in.eof() || v.size() != expected || !std::all_of(v.begin(), v.end(), [](double y) { return std::isfinite(y); }))
-    throw InputError("--" + option + ": expected " + std::to_string(expected) + " numbers separated by commas, got '" +
-                     text + "'");
-  return v;
-}
-
 robot::Joints joints_option(const po::variables_map& vm, const std::string& name) {
-  const auto v = number_list(vm[name].as<std::string>(), name, 6);
+  const auto v = option_numbers(vm, name, 6);
   robot::Joints q;
   for (int i = 0; i < 6; ++i) q[i] = v[i];
   return q;
@@ -50,11 +37,10 @@ robot::Joints joints_option(const po::variables_map& vm, const std::string& name
 Pose pose_option(const po::variables_map& vm) {
   if (vm.count("pose")) return read_pose_file(vm["pose"].as<std::string>());
   if (!vm.count("pose-values")) throw InputError("give the pose: --pose FILE or --pose-values '16 numbers'");
-  const auto v = number_list(vm["pose-values"].as<std::string>(), "pose-values", 16);
+  const auto v = option_numbers(vm, "pose-values", 16);
   Pose T;
   for (int i = 0; i < 16; ++i) T(i / 4, i % 4) = v[i];
-  if (orthonormality_error(T.topLeftCorner<3, 3>()) > 1e-3 || T.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
-    throw InputError("--pose-values: not a rigid transform (rotation not orthonormal or last row not 0 0 0 1)");
+  require_rigid(T, "--pose-values");
   return T;
 }
 
@@ -108,7 +94,7 @@ int plan_ik(const std::vector<std::string>& args) {
   const auto robot = robot::Robot::load(vm["robot"].as<std::string>());
   std::optional<robot::Joints> start;
   if (vm.count("start")) start = joints_option(vm, "start");
-  const auto a = number_list(vm["alpha"].as<std::string>(), "alpha", 6);
+  const auto a = option_numbers(vm, "alpha", 6);
   robot::Joints alpha;
   for (int i = 0; i < 6; ++i) alpha[i] = a[i];
   const planning::InverseReport r = planning::inverse_report(robot, pose_option(vm), tool_option(vm), start, alpha);
@@ -124,8 +110,8 @@ int plan_path(const std::vector<std::string>& args) {
   o.add_options()("poses", po::value<std::string>()->required(),
                   "CSV of coil poses ^R T_C: columns m00..m03, m10..m13, m20..m23 (mm), optional head_distance")(
       "start", po::value<std::string>()->required(), "start joints q1,...,q6 (deg)")(
-      "objective", po::value<std::string>()->default_value(planning::path_objective_name(d.objective)), "coc (Eq. 3.18) or rjm (Eq. 3.10)")(
-      "solver", po::value<std::string>()->default_value(planning::path_solver_name(d.solver)), "optimal | dp | graph | greedy")(
+      "objective", po::value<std::string>()->default_value(planning::objective_name(d.objective)), "coc (Eq. 3.18) or rjm (Eq. 3.10)")(
+      "solver", po::value<std::string>()->default_value(planning::solver_name(d.solver)), "optimal | dp | graph | greedy")(
       "relax", "relax every pose by pitch (Eq. 3.26)")(
       "two-step", po::value<double>(), "tangential first, relax only if infeasible or value > this (deg)")(
       "pitch-min", po::value<double>()->default_value(d.relaxation.min_deg), "deg")(
@@ -147,8 +133,8 @@ int plan_path(const std::vector<std::string>& args) {
   const planning::CoilPoseRows rows = planning::read_coil_pose_csv(vm["poses"].as<std::string>());
   req.coil_poses = rows.poses;
   req.head_distance_mm = rows.head_distance_mm;
-  req.objective = planning::parse_path_objective(vm["objective"].as<std::string>());
-  req.solver = planning::parse_path_solver(vm["solver"].as<std::string>());
+  req.objective = planning::parse_objective(vm["objective"].as<std::string>());
+  req.solver = planning::parse_solver(vm["solver"].as<std::string>());
   req.relax = vm.count("relax") > 0;
   req.relaxation = {vm["pitch-min"].as<double>(), vm["pitch-max"].as<double>(), vm["pitch-step"].as<double>(),
                     vm["full-range-distance"].as<double>()};
@@ -165,7 +151,7 @@ int plan_path(const std::vector<std::string>& args) {
     }
     if (!in.eof() || req.configuration_mask == 0) throw InputError("--configurations: expected indices 0..7");
   }
-  const auto a = number_list(vm["alpha"].as<std::string>(), "alpha", 6);
+  const auto a = option_numbers(vm, "alpha", 6);
   for (int i = 0; i < 6; ++i) {
     if (!(a[i] > 0)) throw InputError("--alpha: weights must be positive (Eq. 3.6)");
     req.alpha[i] = a[i];

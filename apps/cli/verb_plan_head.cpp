@@ -18,6 +18,7 @@
 #include "core/json_eigen.h"
 #include "headsurface/head_surface.h"
 #include "io/read_mesh.h"
+#include "planning/plan_trajectory.h"
 #include "planning/planning_json.h"
 #include "robot/forward_kinematics.h"
 #include "robot/inverse_kinematics.h"
@@ -29,21 +30,8 @@ namespace {
 namespace po = boost::program_options;
 using nlohmann::json;
 
-std::vector<double> numbers(const po::variables_map& vm, const std::string& option, size_t expected) {
-  std::string s = vm[option].as<std::string>();
-  std::replace(s.begin(), s.end(), ',', ' ');
-  std::istringstream in(s);
-  std::vector<double> v;
-  double x;
-  while (in >> x) v.push_back(x);
-  if (!in.eof() || v.size() != expected || !std::all_of(v.begin(), v.end(), [](double y) { return std::isfinite(y); }))
-    throw InputError("--" + option + ": expected " + std::to_string(expected) + " numbers separated by commas, got '" +
-                     vm[option].as<std::string>() + "'");
-  return v;
-}
-
 Eigen::Vector3d vec3(const po::variables_map& vm, const std::string& option) {
-  const auto v = numbers(vm, option, 3);
+  const auto v = option_numbers(vm, option, 3);
   return {v[0], v[1], v[2]};
 }
 
@@ -102,7 +90,7 @@ std::unique_ptr<headsurface::HeadSurface> load_head(const po::variables_map& vm)
   return std::make_unique<headsurface::HeadSurface>(io::read_mesh(path), path);
 }
 
-using planning::RobotSetup;
+using RobotSetup = planning::RobotPlacement;
 
 std::optional<RobotSetup> robot_option(const po::variables_map& vm) {
   if (!vm.count("robot")) return std::nullopt;
@@ -169,7 +157,7 @@ int run_plan_grid(const std::vector<std::string>& args) {
   const auto head = load_head(vm);
   const auto robot = robot_option(vm);
   planning::GridSpec g;
-  const auto s = numbers(vm, "spacing", 2), e = numbers(vm, "extent", 4);
+  const auto s = option_numbers(vm, "spacing", 2), e = option_numbers(vm, "extent", 4);
   g.spacing_x_mm = s[0];
   g.spacing_y_mm = s[1];
   for (double v : e)
@@ -199,6 +187,15 @@ int run_plan_grid(const std::vector<std::string>& args) {
 }
 
 int run_plan_trajectory(const std::vector<std::string>& args) {
+  const planning::TrajectoryRequest D;  // defaults
+  const planning::CoilCasing& C = D.collision.casing;
+  auto csv = [](std::initializer_list<double> v) {
+    std::ostringstream ss;
+    ss.precision(12);
+    bool first = true;
+    for (double x : v) ss << (first ? "" : ",") << x, first = false;
+    return ss.str();
+  };
   po::options_description o("options");
   add_head_options(o);
   add_target_options(o, "target-");
@@ -207,16 +204,29 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
       "start-pose", po::value<std::string>(), "start coil pose ^I T_C^s (4x4 file); without --robot")(
       "start-joints", po::value<std::string>(), "start joints q1..q6 (deg); with --robot (start pose by FK)")(
       "centre", po::value<std::string>(), "head centre m (image, mm; default the surface's area centroid)")(
-      "lift", po::value<std::string>()->default_value("10,0.4,50"), "d = min(max, min + per_deg * phi): min,per_deg,max")(
-      "arc-poses", po::value<std::string>()->default_value("7.5,20"), "n_a = clamp(ceil(phi / deg), 1, max): deg,max")(
-      "lower-poses", po::value<std::string>()->default_value("30,5"), "n_t = clamp(1 + floor(phi / deg), 1, max): deg,max")(
-      "skip-lift-beyond", po::value<double>()->default_value(100), "no lift when the start is farther from the head (mm)")(
-      "casing", po::value<std::string>()->default_value("-80,80,-45,45,-20,0"),
+      "lift", po::value<std::string>()->default_value(csv({D.heuristic.lift_min_mm, D.heuristic.lift_per_deg, D.heuristic.lift_max_mm})),
+      "d = min(max, min + per_deg * phi): min,per_deg,max")(
+      "arc-poses", po::value<std::string>()->default_value(csv({D.heuristic.arc_deg_per_pose, double(D.heuristic.arc_poses_max)})),
+      "n_a = clamp(ceil(phi / deg), 1, max): deg,max")(
+      "lower-poses", po::value<std::string>()->default_value(csv({D.heuristic.lower_deg_per_pose, double(D.heuristic.lower_poses_max)})),
+      "n_t = clamp(1 + floor(phi / deg), 1, max): deg,max")(
+      "skip-lift-beyond", po::value<double>()->default_value(D.heuristic.skip_lift_beyond_mm),
+      "no lift when the start is farther from the head (mm)")(
+      "casing", po::value<std::string>()->default_value(csv({C.x_min, C.x_max, C.y_min, C.y_max, C.z_min, C.z_max})),
       "coil casing box x_min,x_max,y_min,y_max,z_min,z_max (coil frame, mm)")(
-      "casing-spacing", po::value<double>()->default_value(5), "casing sample spacing (mm)")(
-      "contact-tolerance", po::value<double>()->default_value(1), "casing depth inside the head still counted as contact (mm)")(
-      "no-collision-check", "skip the casing collision check")(
-      "objective", po::value<std::string>()->default_value("coc"), "with --robot: coc or rjm")(
+      "handle", po::value<std::string>()->default_value(csv({C.handle_length_mm, C.handle_x_min, C.handle_x_max, C.handle_z_min, C.handle_z_max})),
+      "coil handle box behind y_max: length,x_min,x_max,z_min,z_max (coil frame, mm; length 0: no handle)")(
+      "casing-spacing", po::value<double>()->default_value(C.sample_spacing_mm), "casing sample spacing (mm)")(
+      "contact-tolerance", po::value<double>()->default_value(C.contact_tolerance_mm),
+      "casing depth inside the head still counted as contact (mm)")(
+      "max-step", po::value<std::string>()->default_value(csv({D.collision.max_step_mm, D.collision.max_step_deg})),
+      "with --robot: motion sampling, most mm / deg any coil point moves between checked samples")(
+      "no-link-check", "with --robot: do not check the robot links (capsules of robots/*.json link_radii_mm)")(
+      "no-collision-check", "skip every collision check (casing, handle, links, moves)")(
+      "objective", po::value<std::string>()->default_value(planning::objective_name(D.objective)), "with --robot: coc or rjm")(
+      "solver", po::value<std::string>()->default_value(planning::solver_name(D.solver)),
+      "with --robot: optimal, dp, graph or greedy")(
+      "relax", "with --robot: relax by pitch (Eq. 3.26, about the axis across the handle) in one step")(
       "two-step", po::value<double>(), "with --robot: relax by pitch only if infeasible or value > this (deg)");
   po::variables_map vm;
   if (parse_options(args,
@@ -227,37 +237,44 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   OutputFiles outputs(plan_inputs(vm), option_paths(vm, {"out"}, true));
   const auto head = load_head(vm);
   const auto robot = robot_option(vm);
+  const planning::TargetFrame frame = frame_option(vm);
   planning::TrajectoryRequest req;
   if (vm.count("target-pose") && vm.count("target-point")) throw InputError("give --target-point or --target-pose, not both");
   if (vm.count("target-pose")) req.target = read_pose_file(vm["target-pose"].as<std::string>());
-  else req.target = planning::coil_target(*head, spec_option(vm, "target-point"), frame_option(vm)).pose;
+  else req.target = planning::coil_target(*head, spec_option(vm, "target-point"), frame).pose;
   if (robot) {
     if (!vm.count("start-joints") || vm.count("start-pose"))
       throw InputError("with --robot give --start-joints (the start pose follows by forward kinematics), not --start-pose");
-    const auto q = numbers(vm, "start-joints", 6);
-    for (int i = 0; i < 6; ++i) req.start_joints_deg[i] = q[i];
-    req.robot = *robot;
-    req.objective = planning::parse_path_objective(vm["objective"].as<std::string>());
-    if (vm.count("two-step")) req.two_step_deg = vm["two-step"].as<double>();
+    const auto q = option_numbers(vm, "start-joints", 6);
+    for (int i = 0; i < 6; ++i) req.start_joints[i] = q[i];
   } else {
     if (!vm.count("start-pose")) throw InputError("give the start: --start-pose FILE (or --robot NAME --start-joints q)");
     req.start = read_pose_file(vm["start-pose"].as<std::string>());
   }
-  const auto lift = numbers(vm, "lift", 3), arc = numbers(vm, "arc-poses", 2), lower = numbers(vm, "lower-poses", 2);
   planning::TrajectoryHeuristic& P = req.heuristic;
+  const auto lift = option_numbers(vm, "lift", 3), arc = option_numbers(vm, "arc-poses", 2), lower = option_numbers(vm, "lower-poses", 2);
   P.lift_min_mm = lift[0], P.lift_per_deg = lift[1], P.lift_max_mm = lift[2];
   P.arc_deg_per_pose = arc[0], P.arc_poses_max = static_cast<int>(arc[1]);
   P.lower_deg_per_pose = lower[0], P.lower_poses_max = static_cast<int>(lower[1]);
   P.skip_lift_beyond_mm = vm["skip-lift-beyond"].as<double>();
   if (vm.count("centre")) req.centre = vec3(vm, "centre");
-  if (vm.count("no-collision-check")) {
-    req.casing.reset();
-  } else {
-    const auto c = numbers(vm, "casing", 6);
-    req.casing = planning::CoilCasing{c[0], c[1], c[2], c[3], c[4], c[5], vm["casing-spacing"].as<double>(),
-                                      vm["contact-tolerance"].as<double>()};
-  }
-  json out = planning::plan_trajectory(*head, req);
+  req.check_collisions = !vm.count("no-collision-check");
+  const auto c = option_numbers(vm, "casing", 6), h = option_numbers(vm, "handle", 5), step = option_numbers(vm, "max-step", 2);
+  planning::CoilCasing& casing = req.collision.casing;
+  casing.x_min = c[0], casing.x_max = c[1], casing.y_min = c[2], casing.y_max = c[3], casing.z_min = c[4], casing.z_max = c[5];
+  casing.handle_length_mm = h[0], casing.handle_x_min = h[1], casing.handle_x_max = h[2], casing.handle_z_min = h[3],
+  casing.handle_z_max = h[4];
+  casing.sample_spacing_mm = vm["casing-spacing"].as<double>();
+  casing.contact_tolerance_mm = vm["contact-tolerance"].as<double>();
+  req.collision.max_step_mm = step[0], req.collision.max_step_deg = step[1];
+  req.collision.check_links = !vm.count("no-link-check");
+  if (req.check_collisions) planning::casing_samples(casing);  // validates the boxes before any work
+  req.objective = planning::parse_objective(vm["objective"].as<std::string>());
+  req.solver = planning::parse_solver(vm["solver"].as<std::string>());
+  req.relax = vm.count("relax") > 0;
+  if (vm.count("two-step")) req.two_step_deg = vm["two-step"].as<double>();
+  const auto plan = planning::plan_trajectory(*head, req, robot ? &*robot : nullptr);
+  json out = planning::to_json(plan);
   out["head"] = vm["head"].as<std::string>();
   emit(out, vm, outputs);
   return 0;

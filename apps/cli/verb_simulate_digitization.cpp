@@ -19,8 +19,9 @@ int run_simulate_digitization(const std::vector<std::string>& args) {
   const registration::DigitizationOptions d0;
   opts.add_options()
       ("surface", po::value<std::string>()->required(), "virtual head surface, image coordinates (mm)")
-      ("fiducials", po::value<std::string>()->default_value(CORTICOMAP_SOURCE_DIR "/meshes/fsaverage_fiducials.json"),
-       "fiducials JSON (nasion, lpa, rpa, landmarks_10_20) in the surface's frame")
+      ("fiducials", po::value<std::string>()->required(),
+       "fiducials JSON (nasion, lpa, rpa, landmarks_10_20) in the surface's frame "
+       "(scripts/setup-anatomy.py writes meshes/fsaverage_fiducials.json)")
       ("n", po::value<int>()->default_value(d0.n), "number of digitised points")
       ("noise", po::value<double>()->default_value(d0.noise), "point noise sigma per axis (mm)")
       ("landmark-noise", po::value<double>()->default_value(d0.landmark_noise), "landmark noise sigma per axis (mm)")

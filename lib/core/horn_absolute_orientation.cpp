@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/validate.h"
 
 namespace cm {
 
@@ -14,9 +15,11 @@ Eigen::Matrix4d horn_absolute_orientation(const Eigen::Matrix3Xd& source, const 
   if (source.cols() < 3)
     throw InputError("horn_absolute_orientation: needs at least 3 corresponding points, got " +
                      std::to_string(source.cols()));
+  require_finite(source, "horn_absolute_orientation: source points (columns)");
+  require_finite(target, "horn_absolute_orientation: target points (columns)");
   const Eigen::Vector3d ps = source.rowwise().mean();
   const Eigen::Vector3d pt = target.rowwise().mean();
-  // S(a, b) = sum_i p'_i[a] q'_i[b] (Horn 1987, Sect. 4.A).
+  // S(a, b) = sum_i p'_i[a] q'_i[b] ([Horn1987], Sect. 4.A).
   const Eigen::Matrix3d S = (source.colwise() - ps) * (target.colwise() - pt).transpose();
   const double Sxx = S(0, 0), Sxy = S(0, 1), Sxz = S(0, 2);
   const double Syx = S(1, 0), Syy = S(1, 1), Syz = S(1, 2);

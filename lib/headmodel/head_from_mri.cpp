@@ -12,6 +12,7 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/ends_with.h"
@@ -22,12 +23,37 @@
 #include "io/vtk_polydata.h"
 
 namespace cm::headmodel {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+// Voxel count and data size from the header, before VTK allocates the image: a header of
+// 30000^3 voxels is refused here, an uncompressed file shorter than its header says too.
+void check_declared_size(const std::string& path, const io::NiftiHeader& h, size_t max_voxels) {
+  if (h.spatial_voxels() > double(max_voxels))
+    throw_input_error(path, 0, "NIfTI header declares " + std::to_string((long long)h.spatial_voxels()) +
+                                   " voxels, more than the limit of " + std::to_string(max_voxels) +
+                                   " (headmodel --max-voxels raises it)");
+  if (ends_with(path, ".nii")) {
+    std::ifstream f(path, std::ios::binary | std::ios::ate);
+    const double size = double(f.tellg());
+    if (size < h.data_bytes())
+      throw_input_error(path, 0, "NIfTI header declares " + std::to_string((long long)h.data_bytes()) +
+                                     " bytes of header and image, but the file has " + std::to_string((long long)size) +
+                                     " (truncated?)");
+  }
+}
+
+}  // namespace
 
 MriHead head_from_mri(const std::string& path, const MriHeadOptions& o) {
   if (!ends_with(path, ".nii") && !ends_with(path, ".nii.gz"))
     throw_input_error(path, 0, "expected a NIfTI-1 image (.nii or .nii.gz)");
   if (!std::ifstream(path)) throw_input_error(path, 0, "cannot open file");
-  io::read_nifti_header(path);  // checked before VTK's reader, which trusts it
+  // Checked before VTK's reader, which trusts the header (and would allocate what it declares).
+  check_declared_size(path, io::read_nifti_header(path), o.max_voxels);
   if (o.median_kernel < 1 || o.median_kernel % 2 == 0)
     throw InputError("headmodel: the median kernel must be an odd number of voxels >= 1");
   if (o.decimate < 0 || o.decimate >= 1) throw InputError("headmodel: --decimate must lie in [0, 1)");

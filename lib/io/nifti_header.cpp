@@ -116,6 +116,11 @@ NiftiHeader parse_nifti_header(const std::string& bytes, const std::string& path
     throw_input_error(path, 0, "NIfTI header: the qform (quatern_b..qoffset_z) holds a non-finite value");
   if (h.sform_code > 0 && !finite(280, 12))
     throw_input_error(path, 0, "NIfTI header: the sform (srow_x..srow_z) holds a non-finite value");
+  for (size_t k = 0; k < 3; ++k) {
+    h.quatern[k] = f.f32(256 + 4 * k);
+    h.qoffset[k] = f.f32(268 + 4 * k);
+    for (size_t c = 0; c < 4; ++c) h.srow[k][c] = f.f32(280 + 16 * k + 4 * c);
+  }
   return h;
 }
 

@@ -26,7 +26,7 @@ MapResult run_map(const TriangleMesh& cortex, const StimulationRecords& records,
   r.map = compute_motor_map(cortex, records, coil, options);
   r.hotspots = map_hotspots(r.map, cortex);
   r.n_vertices = size_t(cortex.vertices.rows());
-  r.n_pulses = records.poses.size();
+  r.n_pulses = records.poses.size() + r.map.artificial.poses.size();  // artificial zeros are pulses too
   r.options = options;
   return r;
 }
@@ -65,8 +65,19 @@ void to_json(nlohmann::json& j, const MapResult& r) {
        {"warnings", r.map.warnings},
        {"field", field_mode_name(r.options.field)},
        {"quantity", field_quantity_name(r.options.quantity)},
-       {"response_kind", stats::response_kind_name(r.options.kind)}};
+       {"response_kind", stats::response_kind_name(r.options.kind)},
+       {"no_response_value", r.options.no_response_value}};
   if (r.map.grid_nodes > 0) j["grid"] = {{"nodes", r.map.grid_nodes}, {"spacing_mm", r.map.grid_spacing_mm}};
+  // [Matthaeus2008] §4.5.3.1-2: the artificial zero sites (also counted in n_pulses).
+  const ArtificialZeros& a = r.map.artificial;
+  nlohmann::json positions = nlohmann::json::array();
+  for (const auto& T : a.poses) positions.push_back(Eigen::Vector3d(T.block<3, 1>(0, 3)));
+  j["artificial_zeros"] = {{"count", a.poses.size()},
+                           {"radius_mm", a.radius_mm},
+                           {"value", a.value},
+                           {"sphere_centre_mm", a.sphere_centre},
+                           {"sphere_radius_mm", a.sphere_radius},
+                           {"positions_mm", positions}};
 }
 
 }  // namespace cm::mapping

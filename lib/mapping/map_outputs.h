@@ -5,7 +5,9 @@
 //   {"maps": [{"muscle": "APB", "stat": "kendall", "hotspot_vertex": 123,
 //              "hotspot_mm": [x, y, z], "value": 0.81, "n_max_regions": 1}, ...],
 //    "timing_s": {...}, "device": "...", "n_vertices": N, "n_pulses": n, "warnings": [...],
-//    "field": "grid", "quantity": "magnitude", "response_kind": "amplitude"}
+//    "field": "grid", "quantity": "magnitude", "response_kind": "amplitude", "no_response_value": 111,
+//    "artificial_zeros": {"count", "radius_mm", "value", "sphere_centre_mm", "sphere_radius_mm",
+//                         "positions_mm"}}; n_pulses counts the artificial zero sites.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

@@ -2,6 +2,7 @@
 
 #include "core/csv_table.h"
 #include "core/input_error.h"
+#include "core/validate.h"
 
 namespace cm::planning {
 
@@ -15,8 +16,7 @@ CoilPoseRows read_coil_pose_csv(const std::string& path) {
   for (size_t r = 0; r < t.rows.size(); ++r) {
     Pose T = Pose::Identity();
     for (int k = 0; k < 12; ++k) T(k / 4, k % 4) = t.rows[r][size_t(col[k])];
-    if (orthonormality_error(T.topLeftCorner<3, 3>()) > 1e-6)
-      throw_input_error(path, t.lines[r], "rotation part is not orthonormal (tolerance 1e-6)");
+    require_rigid(T, located(path, t.lines[r], "coil pose"), 1e-6);
     out.poses.push_back(T);
     if (dist_col >= 0) out.head_distance_mm.push_back(t.rows[r][size_t(dist_col)]);
   }

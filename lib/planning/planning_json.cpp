@@ -53,28 +53,10 @@ void to_json(nlohmann::json& j, const PlannedPath& p) {
 
 void to_json(nlohmann::json& j, const RobotPath& p) {
   j = p.path;
-  j["robot"] = p.robot, j["objective"] = path_objective_name(p.objective), j["solver"] = path_solver_name(p.solver);
+  j["robot"] = p.robot, j["objective"] = objective_name(p.objective), j["solver"] = solver_name(p.solver);
   j["start_joints_deg"] = p.start_joints_deg;
   for (size_t i = 0; i < p.flange_poses.size(); ++i)
     j["poses"][i]["flange_pose"] = p.flange_poses[i], j["poses"][i]["coil_pose"] = p.coil_poses[i];
-}
-
-void to_json(nlohmann::json& j, const TrajectoryPlan& p) {
-  j = p.trajectory;
-  auto& poses = j["poses"];
-  for (size_t i = 0; i < poses.size(); ++i) {
-    poses[i]["head_distance_mm"] = p.head_distance_mm[i];
-    if (std::isfinite(p.casing_clearance_mm[i])) poses[i]["casing_clearance_mm"] = p.casing_clearance_mm[i];
-  }
-  if (p.robot.empty()) return;
-  j["robot"] = p.robot, j["objective"] = path_objective_name(p.objective), j["value_deg"] = p.path.value;
-  j["rjm_deg"] = p.path.rjm_deg, j["coc_deg"] = p.path.coc_deg, j["relaxed"] = p.path.relaxed;
-  poses[0]["joints_deg"] = p.start_joints_deg;
-  for (size_t i = 0; i < p.path.poses.size(); ++i) {
-    auto& q = poses[i + 1];
-    q["joints_deg"] = p.path.poses[i].q_deg, q["configuration"] = p.path.poses[i].configuration;
-    q["pitch_deg"] = p.path.poses[i].pitch_deg, q["robot_coil_pose"] = p.robot_coil_poses[i];
-  }
 }
 
 void to_json(nlohmann::json& j, const ForwardReport& r) {

@@ -1,7 +1,8 @@
 #pragma once
 // The one JSON form of each planning result, used by `corticomap plan ...` and by the Python
 // to_dict(): poses as 4 rows of 4 (mm), joints as 6 numbers (deg), image coordinates unless named
-// robot_*; keys carry their units (lift_mm, lower_turn_deg, head_distance_mm, ...).
+// robot_*; keys carry their units (lift_mm, lower_turn_deg, head_distance_mm, ...). The trajectory
+// workflow's to_json is in plan_trajectory.h, the loop and contact simulations' in their headers.
 #include <nlohmann/json.hpp>
 
 #include "planning/compensation_simulation.h"
@@ -9,7 +10,6 @@
 #include "planning/coil_target.h"
 #include "planning/kinematics_report.h"
 #include "planning/path_planning.h"
-#include "planning/plan_trajectory.h"
 #include "planning/target_grid.h"
 #include "planning/trajectory_heuristic.h"
 #include "robot/inverse_kinematics.h"
@@ -32,10 +32,6 @@ void to_json(nlohmann::json& j, const HeuristicTrajectory& t);
 void to_json(nlohmann::json& j, const PlannedPath& p);
 // robot, objective, solver, start_joints_deg and the path's keys, each pose with flange_pose, coil_pose
 void to_json(nlohmann::json& j, const RobotPath& p);
-// The trajectory's keys, each pose with head_distance_mm and casing_clearance_mm (checked moves);
-// with a robot also robot, objective, value_deg, rjm_deg, coc_deg, relaxed and per pose joints_deg
-// (the start too), configuration, pitch_deg, robot_coil_pose.
-void to_json(nlohmann::json& j, const TrajectoryPlan& p);
 // robot, joints_deg, within_limits, configuration, flange_pose, coil_pose
 void to_json(nlohmann::json& j, const ForwardReport& r);
 // robot, target_pose, flange_pose, solutions; nearest and nearest_distance_deg with a start,

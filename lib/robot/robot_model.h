@@ -5,7 +5,7 @@
 // spherical wrist"): link lengths a1, a2, b, c1..c4 (mm), joint offsets (deg) and sign corrections
 // that map the controller's joint values q onto the model angles theta = sign * q - offset.
 // Joint limits in the controller's degrees; a joint whose range exceeds 360 deg can reach one
-// pose angle at q and q +- 360 deg (thesis Sec. 3.2.3, the k * 360 deg rule).
+// pose angle at q and q +- 360 deg ([Matthaeus2008] Sec. 3.2.3, the k * 360 deg rule).
 #include <Eigen/Dense>
 #include <array>
 #include <string>
@@ -27,6 +27,12 @@ struct Robot {
   OpwParameters opw;
   Joints lower_deg = Joints::Constant(-180);
   Joints upper_deg = Joints::Constant(180);
+  // Capsule radii of the 5 links of link_segments (robot/link_geometry.h), mm; empty: links are not
+  // modelled (JSON "link_radii_mm"). Joint speed and acceleration limits at 100 % (deg/s, deg/s^2;
+  // JSON "max_joint_speed_deg_s", "max_joint_acceleration_deg_s2"; zero: unknown).
+  std::vector<double> link_radii_mm;
+  Joints max_speed_deg_s = Joints::Zero();
+  Joints max_acceleration_deg_s2 = Joints::Zero();
 
   // A shipped robot by name (robots/<name>.json) or a JSON file path; throws InputError naming the
   // file and field when the definition is malformed, or listing the shipped names when unknown.
@@ -36,8 +42,7 @@ struct Robot {
 // Parses a robot definition (format of robots/*.json; path is used in messages).
 Robot parse_robot_json(const std::string& text, const std::string& path);
 
-// The folder of shipped robot definitions: $CORTICOMAP_SOURCE_DIR/robots, else the source tree's
-// robots/ folder known at compile time.
+// The folder of shipped robot definitions: robots/ in the data directory (core/data_dir.h).
 std::string robots_directory();
 
 // Names of the shipped robots (file stems in robots_directory()), sorted.

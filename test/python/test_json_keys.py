@@ -189,3 +189,26 @@ def test_plan_fk_ik(tmp_path):
 def test_bench_plan_keys():
     j = json.loads(run("bench", "plan", "--json", "--repeats", 1, "--no-eager"))
     same(j, planning.bench_plan(1, False), skip_values=tuple(j))
+
+
+def test_simulate_compensation_and_contact(tmp_path):
+    j = json.loads(run("simulate", "compensation", "--motion", "step", "--amplitude", 10, "--duration", 1, "--seed", 2))
+    py = planning.simulate_compensation_loop(motion="step", amplitude=10, duration=1, seed=2).to_dict()
+    same(without(j, "motion", "robot"), py)
+    j = json.loads(run("simulate", "compensation", "--duration", 1, "--no-samples"))
+    same(without(j, "motion", "robot"), planning.simulate_compensation_loop(duration=1).to_dict(samples=False))
+    same(json.loads(run("simulate", "contact", "--tilt", 10)), planning.simulate_contact(tilt=10).to_dict())
+
+
+def test_session_import_navigator_summary(tmp_path):
+    """`session import`'s 'navigator' object is NavigatorSession.to_dict() (Brainsight text, 4 samples)."""
+    rows = []
+    for i in range(4):
+        pose = "\t".join(f"{v:g}" for v in [10.0 * i, 0, 80, 1, 0, 0, 0, -1, 0, 0, 0, -1])
+        rows.append(f"Sample {i + 1}\t{i + 1}\t{pose}\t12:00:{i:02d}.000\t{50 + 10 * i}")
+    nav = tmp_path / "samples.txt"
+    nav.write_text("# Version: 13\n# Coordinate system: NIfTI:Aligned\n# Encoding: UTF-8\n"
+                   "# Sample Name\tIndex\tLoc. X\tLoc. Y\tLoc. Z\tm0n0\tm0n1\tm0n2\tm1n0\tm1n1\tm1n2\tm2n0\tm2n1\tm2n2\t"
+                   "Time\tEMG Peak-to-peak 1\n" + "\n".join(rows) + "\n")
+    j = json.loads(run("session", "import", "--navigator", nav, "--out", tmp_path / "stim.csv"))
+    same(j["navigator"], corticomap.navigator.read(str(nav)).to_dict())

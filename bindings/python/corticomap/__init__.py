@@ -11,11 +11,14 @@ import sys
 
 from . import _corticomap
 from ._corticomap import Coil, InputError
+from ._data import data_directory
 
 MODULES = ("core", "io", "coil", "field", "calibration", "robot", "planning", "headsurface", "stats", "mapping",
-           "registration", "headmodel")
+           "registration", "headmodel", "navigator")
 for _name in MODULES:
     globals()[_name] = sys.modules[f"{__name__}.{_name}"] = getattr(_corticomap, _name)
 efield, bfield, afield = field.efield, field.bfield, field.afield  # noqa: F821
 map = mapping.map  # noqa: A001, F821  (the package's main job: corticomap.map)
-__all__ = ["Coil", "InputError", "efield", "bfield", "afield", "map", *MODULES]
+from . import emg  # noqa: E402  (pure Python: EMG -> MEP via MNE)
+
+__all__ = ["Coil", "InputError", "data_directory", "efield", "bfield", "afield", "map", "emg", *MODULES]
