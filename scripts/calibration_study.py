@@ -78,7 +78,8 @@ def contaminated():
             for n in res[m]:
                 r = cal.calibrate(s.A[:n], B[:n], s.C[:n], method=m)
                 use = ("X", "Y", "Z", "Z") if m == "refined" else ("X_raw", "Y_raw", "Z_raw", "Z_raw")
-                e = cal.errors(s.A[250:], s.B[250:], s.C[250:], X=getattr(r, use[0]), Y=getattr(r, use[1]), Z=getattr(r, use[2]))
+                X, Y, Z = (getattr(r, k) for k in use[:3])
+                e = cal.errors(s.A[250:], s.B[250:], s.C[250:], X=X, Y=Y, Z=Z)
                 res[m][n].append(e.e_t)
     for m in res:
         print(f"| {m} | " + " | ".join(f"{np.mean(v):.4f}" for v in res[m].values()) + " |")

@@ -88,7 +88,8 @@ def test_qr36_recovers_noise_free_and_noisy_data():
     r = cal.qr36(s.A, s.B, s.C)
     for k in "XY":
         assert np.linalg.norm(getattr(r, k)[:3, 3] - getattr(s, k)[:3, 3]) < 0.05
-        assert angle_deg(getattr(r, k)[:3, :3], getattr(s, k)[:3, :3]) < (0.01 if k == "X" else 0.03)  # probe: 25 mm, noisier
+        # probe: 25 mm, noisier
+        assert angle_deg(getattr(r, k)[:3, :3], getattr(s, k)[:3, :3]) < (0.01 if k == "X" else 0.03)
 
 
 def test_horn_matches_scipy_align_vectors():

@@ -34,7 +34,8 @@ def test_shipped_coils_load_and_cite_the_thesis(name):
     assert "section 4.4.2" in coil.source
     info = coil.info()
     assert info.segments + info.rings > 0
-    assert info.bbox_max[2] <= 0.0 and info.to_dict()["bbox_mm"]["max"][2] <= 0.0  # windings at z <= 0 (coil frame: +z into the head)
+    # windings at z <= 0 (coil frame: +z into the head)
+    assert info.bbox_max[2] <= 0.0 and info.to_dict()["bbox_mm"]["max"][2] <= 0.0
 
 
 def test_shipped_ring_coils_match_the_thesis_numbers():

@@ -208,7 +208,7 @@ def test_session_import_navigator_summary(tmp_path):
         rows.append(f"Sample {i + 1}\t{i + 1}\t{pose}\t12:00:{i:02d}.000\t{50 + 10 * i}")
     nav = tmp_path / "samples.txt"
     nav.write_text("# Version: 13\n# Coordinate system: NIfTI:Aligned\n# Encoding: UTF-8\n"
-                   "# Sample Name\tIndex\tLoc. X\tLoc. Y\tLoc. Z\tm0n0\tm0n1\tm0n2\tm1n0\tm1n1\tm1n2\tm2n0\tm2n1\tm2n2\t"
-                   "Time\tEMG Peak-to-peak 1\n" + "\n".join(rows) + "\n")
+                   "# Sample Name\tIndex\tLoc. X\tLoc. Y\tLoc. Z\tm0n0\tm0n1\tm0n2\tm1n0\tm1n1\tm1n2\tm2n0\tm2n1"
+                   "\tm2n2\tTime\tEMG Peak-to-peak 1\n" + "\n".join(rows) + "\n")
     j = json.loads(run("session", "import", "--navigator", nav, "--out", tmp_path / "stim.csv"))
     same(j["navigator"], corticomap.navigator.read(str(nav)).to_dict())
