@@ -7,7 +7,8 @@ Verbs (same names, defaults and JSON keys as the Python API):
   emg FILE [options] --out meps.csv           corticomap.emg.process
   session import --navigator FILE [--emg FILE] --out stimuli.csv
   session export --poses FILE --format localite|brainsight --out FILE
-  study init|add-subject|add-session|add-target|targets|list STORE ...   corticomap.study
+  study init|add-subject|add-session|import-session|add-target|targets|list|map|group-map|export STORE ...
+                                              corticomap.study, .study_map, .group_map
 To add a verb: a function verb_<name>(argv) -> int registered in VERBS (and its name in
 apps/cli/python_verbs.cpp).
 """
@@ -371,7 +372,8 @@ def _study_pose(path):
 
 def verb_study(argv):
     from . import study
-    subs = ("init", "add-subject", "add-session", "add-target", "targets", "list")
+    subs = ("init", "add-subject", "add-session", "import-session", "add-target", "targets", "list", "map",
+            "group-map", "export")
     if not argv or argv[0] in ("-h", "--help"):
         print(f"usage: corticomap study {'|'.join(subs)} STORE [options]   (corticomap study <sub> --help)")
         return 0 if argv else 2
@@ -399,15 +401,18 @@ def verb_study(argv):
         p.add_argument("--residual-rms-mm", type=float,
                        help="registration residual RMS (default: the JSON's inlier_rms_mm)")
         p.add_argument("--head-model", help="head model / mesh file (path + sha256 recorded)")
+        p.add_argument("--cortex", help="cortex mesh the session is mapped on (path + sha256 recorded)")
         p.add_argument("--stimuli", action="append", default=[], help="stimulation records file (repeatable)")
         a = p.parse_args(rest)
         T, rms = _registration(a.registration) if a.registration else (None, None)
         if a.residual_rms_mm is not None:
             rms = a.residual_rms_mm
         with study.open_store(a.store) as s:
-            sid = s.add_session(a.subject, a.name, T, rms, a.head_model, a.stimuli, a.date)
+            sid = s.add_session(a.subject, a.name, T, rms, a.head_model, a.stimuli, a.date, cortex=a.cortex)
             print(json.dumps({"session": f"{a.subject}/{a.name}", "id": sid}, indent=2))
         return 0
+    if sub in _STUDY_COMPUTE:
+        return _STUDY_COMPUTE[sub](sub, rest)
     if sub == "add-target":
         p = _study_parser(sub, "stores a target coil pose (kept in the image frame)")
         p.add_argument("--session", required=True, help="SUBJECT/SESSION that defines the target")
@@ -439,6 +444,161 @@ def verb_study(argv):
         print(json.dumps(s.summary(), indent=2))
     return 0
 
+
+def _study_map(sub, rest):
+    from . import study, study_map
+    p = _study_parser(sub, "maps the study's sessions (cortex + stimulation records from the store) and stores "
+                      "the maps; serially, on a local Dask cluster or on a Dask scheduler (docs/scaling.md)")
+    p.add_argument("--coil", required=True, help="coil model file (path + sha256 recorded with each map)")
+    p.add_argument("--session", action="append", default=[], help="SUBJECT/SESSION to map (repeatable; default all)")
+    p.add_argument("--stat", default=",".join(study_map.DEFAULT_STATS),
+                   help="comma list of statistics (as `corticomap map --stat`)")
+    p.add_argument("--muscles", help="comma list of response columns (default: all)")
+    p.add_argument("--quantity", help="field quantity (default: corticomap map's)")
+    p.add_argument("--field", help="grid or exact (default: corticomap map's)")
+    p.add_argument("--device", help="auto, opencl or cpu (default: corticomap map's)")
+    p.add_argument("--scheduler", default="local", help="serial, local (a LocalCluster here) or tcp://HOST:PORT")
+    p.add_argument("--workers", type=int, default=2, help="worker processes of --scheduler local")
+    p.add_argument("--retries", type=int, default=3, help="times a task is rerun after its worker died")
+    p.add_argument("--recompute", action="store_true", help="recompute maps already stored with these parameters")
+    a = p.parse_args(rest)
+    options = {k: getattr(a, k) for k in ("quantity", "field", "device") if getattr(a, k) is not None}
+
+    def progress(done, total):
+        print(f"corticomap study map: {done}/{total} sessions", file=sys.stderr, flush=True)
+
+    with study.open_store(a.store) as s:
+        r = study_map.map_study(s, a.coil, a.session or None, a.stat.split(","),
+                                a.muscles.split(",") if a.muscles else None, a.scheduler, a.workers, a.retries,
+                                a.recompute, progress, **options)
+    print(json.dumps(r, indent=2))
+    return 0
+
+
+def _study_group_map(sub, rest):
+    from . import group_map, io, study
+    p = _study_parser(sub, "per-vertex mean, std and hotspot fraction of one map across subjects (one template "
+                      "surface)")
+    p.add_argument("--map", required=True, help="map name, e.g. APB_kendall")
+    p.add_argument("--session", action="append", default=[], help="SUBJECT/SESSION (repeatable; default all)")
+    p.add_argument("--floor", type=float, default=group_map.DEFAULT_FLOOR, help="hotspot region: within this "
+                   "fraction of each subject's maximum")
+    p.add_argument("--out", required=True, help="output .vtp (template surface with the group arrays)")
+    a = p.parse_args(rest)
+    if not a.out.endswith(".vtp"):
+        raise BadInput(f"--out {a.out}: expected a .vtp file")
+    _no_alias(a.out, [a.store])
+    with study.open_store(a.store) as s:
+        g = group_map.group_map(s, a.map, a.session or None, a.floor)
+    if g["cortex_path"] is None:
+        raise BadInput(f"{a.store}: the maps '{a.map}' have no cortex mesh recorded")
+    _no_alias(a.out, [a.store, g["cortex_path"]])
+    mesh = io.read_mesh(g["cortex_path"])
+    vertices, faces = (mesh.vertices, mesh.faces) if hasattr(mesh, "vertices") else (mesh[0], mesh[1])
+    io.write_vtp(a.out, vertices, faces, {f"{a.map}_{k}": g[k] for k in ("mean", "std", "hotspot_fraction")})
+    hv = g["hotspot_vertex"]
+    print(json.dumps({"map": a.map, "n_subjects": g["n_subjects"], "subjects": g["subjects"], "sessions": g["sessions"],
+                      "floor": g["floor"], "hotspot_vertex": hv, "hotspot_mm": np.asarray(vertices)[hv].tolist(),
+                      "mean_at_hotspot": float(g["mean"][hv]), "cortex": g["cortex_path"], "out": a.out}, indent=2))
+    return 0
+
+
+def _study_export(sub, rest):
+    import shutil
+    import tempfile
+
+    from . import io, study
+    p = _study_parser(sub, "writes the study to a folder: study.json (sessions, registrations, targets, maps with "
+                      "their parameters) and each session's maps (.npy, and .vtp on its cortex mesh)")
+    p.add_argument("--out", required=True, help="output folder (must not exist)")
+    a = p.parse_args(rest)
+    out = os.path.abspath(a.out)
+    if os.path.exists(out):
+        raise BadInput(f"--out {a.out}: exists already; export writes a new folder")
+    parent = os.path.dirname(out)
+    if not os.path.isdir(parent) or not os.access(parent, os.W_OK):
+        raise BadInput(f"--out {a.out}: the folder {parent} does not exist or is not writable")
+    tmp = tempfile.mkdtemp(prefix=".export-", dir=parent)
+    try:
+        with study.open_store(a.store) as s:
+            doc = s.summary()
+            for subj in doc["subjects"]:
+                for sess in subj["sessions"]:
+                    key = f"{subj['name']}/{sess['name']}"
+                    sess["targets"] = {n: P.tolist() for n, P in s.targets(key).items()}
+                    sess["registration"] = s.registration(key)[0].tolist() if sess["registered"] else None
+                    folder = os.path.join(tmp, subj["name"], sess["name"])
+                    maps, arrays = [], {}
+                    for map_id, _, name in (m for m in s.maps() if m[1] == key):
+                        array, meta = s.load_map(map_id)
+                        os.makedirs(folder, exist_ok=True)
+                        np.save(os.path.join(folder, f"{name}-{map_id}.npy"), array, allow_pickle=False)
+                        maps.append({"id": map_id, "file": f"{subj['name']}/{sess['name']}/{name}-{map_id}.npy",
+                                     **{k: meta[k] for k in ("name", "sha256", "parameters", "package_version",
+                                                             "seconds", "created")}})
+                        arrays[name] = array  # the newest map of each name goes into the .vtp
+                    sess["maps"] = maps
+                    cortex = s.cortex(key) if sess["cortex"] else None
+                    if arrays and cortex:
+                        mesh = io.read_mesh(cortex[0])
+                        v, f = (mesh.vertices, mesh.faces) if hasattr(mesh, "vertices") else (mesh[0], mesh[1])
+                        if all(np.asarray(x).shape[0] == len(v) for x in arrays.values()):
+                            io.write_vtp(os.path.join(folder, "maps.vtp"), v, f, arrays)
+                            sess["vtp"] = f"{subj['name']}/{sess['name']}/maps.vtp"
+        with open(os.path.join(tmp, "study.json"), "w", encoding="utf-8") as fh:
+            json.dump(doc, fh, indent=2)
+        os.rename(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    n_maps = sum(len(x["maps"]) for subj in doc["subjects"] for x in subj["sessions"])
+    print(json.dumps({"out": a.out, "subjects": len(doc["subjects"]), "maps": n_maps}, indent=2))
+    return 0
+
+
+def _study_import_session(sub, rest):
+    """`session import` (navigator export [+ EMG] -> stimulation records) into the store's files folder,
+    then `add-session` with those records, in one step."""
+    import contextlib
+    import io as _stringio
+
+    from . import study
+    p = _study_parser(sub, "imports a navigator session (as `corticomap session import`) and adds it to the study")
+    p.add_argument("--subject", required=True)
+    p.add_argument("--name", required=True, help="session name (unique within the subject)")
+    p.add_argument("--date", default="")
+    p.add_argument("--registration", help="T_image_from_head: `corticomap register` JSON or a 4x4 file")
+    p.add_argument("--head-model", help="head model / mesh file")
+    p.add_argument("--cortex", help="cortex mesh the session is mapped on")
+    a, session_args = p.parse_known_args(rest)
+    if "--out" in session_args:
+        raise BadInput("study import-session: no --out (the records go to STORE.files/SUBJECT/SESSION/stimuli.csv)")
+    with study.open_store(a.store) as s:
+        s.subject_id(a.subject)
+        if f"{a.subject}/{a.name}" in s.session_keys():
+            raise BadInput(f"{a.store}: session '{a.subject}/{a.name}' exists already")
+        folder = os.path.join(s.path + ".files", a.subject, a.name)
+        os.makedirs(folder, exist_ok=True)
+        records = os.path.join(folder, "stimuli.csv")
+        if os.path.exists(records):
+            raise BadInput(f"{records}: exists already (left by an earlier import?); remove it first")
+        text = _stringio.StringIO()
+        with contextlib.redirect_stdout(text):
+            _session_import([*session_args, "--out", records])
+        T, rms = _registration(a.registration) if a.registration else (None, None)
+        try:
+            sid = s.add_session(a.subject, a.name, T, rms, a.head_model, [records], a.date, cortex=a.cortex)
+        except BaseException:
+            os.unlink(records)
+            raise
+    summary = json.loads(text.getvalue())
+    print(json.dumps({"session": f"{a.subject}/{a.name}", "id": sid, "stimuli": records,
+                      "n_records": summary.get("n_records"), "not_mapped": summary.get("not_mapped", [])}, indent=2))
+    return 0
+
+
+_STUDY_COMPUTE = {"map": _study_map, "group-map": _study_group_map, "export": _study_export,
+                  "import-session": _study_import_session}
 
 VERBS = {"emg": verb_emg, "session": verb_session, "study": verb_study}
 

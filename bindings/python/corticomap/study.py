@@ -13,7 +13,8 @@ processes may write at once (one waits for the other). Files the store refers to
 stimulation records) are recorded as path + sha256 and checked on use; map arrays are content-addressed
 (<store>.arrays/<sha256>.npy) and checked on load. Opening a store written by a newer schema is refused.
 
-Not done here (left for a later session): Dask scale-out of map computations and group maps.
+Computing maps into the store (serially or as Dask tasks): corticomap.study_map; group maps across
+subjects: corticomap.group_map.
 """
 from __future__ import annotations
 
@@ -75,6 +76,15 @@ MIGRATIONS = [
              package_version TEXT NOT NULL,
              seconds REAL,
              created TEXT NOT NULL)""",
+    ],
+    [  # 1 -> 2: the cortex mesh a session is mapped on (path + sha256), for `study map`
+        """CREATE TABLE cortex_meshes (
+             id INTEGER PRIMARY KEY,
+             subject_id INTEGER NOT NULL REFERENCES subjects(id),
+             path TEXT NOT NULL,
+             sha256 TEXT NOT NULL,
+             UNIQUE (subject_id, path))""",
+        "ALTER TABLE sessions ADD COLUMN cortex_id INTEGER REFERENCES cortex_meshes(id)",
     ],
 ]
 SCHEMA_VERSION = len(MIGRATIONS)
@@ -214,6 +224,24 @@ class Store:
             raise ValueError(f"{self.path}: no session '{key}'")
         return row[0]
 
+    def session_key(self, session_id):
+        """'SUBJECT/SESSION' of a session id."""
+        row = self.conn.execute("SELECT j.name, s.name FROM sessions s JOIN subjects j ON j.id = s.subject_id "
+                                "WHERE s.id = ?", (session_id,)).fetchone()
+        if row is None:
+            raise ValueError(f"{self.path}: no session {session_id}")
+        return f"{row[0]}/{row[1]}"
+
+    def session_keys(self):
+        """'SUBJECT/SESSION' of every session, in the order they were added."""
+        rows = self.conn.execute("SELECT j.name, s.name FROM sessions s JOIN subjects j ON j.id = s.subject_id "
+                                 "ORDER BY s.id").fetchall()
+        return [f"{a}/{b}" for a, b in rows]
+
+    def subject_of(self, session):
+        """Name of the subject a session belongs to."""
+        return self.session_key(self.session_id(session)).rpartition("/")[0]
+
     def registration(self, session):
         """(T_image_from_head 4x4, residual RMS mm) of a session."""
         sid = self.session_id(session)
@@ -231,6 +259,34 @@ class Store:
         if row is None:
             raise ValueError(f"{self.path}: session '{session}' has no head model")
         return _checked_file(row[0], row[1], "head model")
+
+    def cortex(self, session):
+        """(path, sha256) of the session's cortex mesh, the file checked against its hash; None if it has none."""
+        sid = self.session_id(session)
+        row = self.conn.execute("SELECT c.path, c.sha256 FROM sessions s JOIN cortex_meshes c ON c.id = s.cortex_id "
+                                "WHERE s.id = ?", (sid,)).fetchone()
+        return None if row is None else (_checked_file(row[0], row[1], "cortex mesh"), row[1])
+
+    def stimulation_files(self, session):
+        """[(path, sha256)] of the session's stimulation records, each checked against its hash."""
+        sid = self.session_id(session)
+        rows = self.conn.execute("SELECT path, sha256 FROM stimulations WHERE session_id = ? ORDER BY id", (sid,))
+        return [(_checked_file(p, h, "stimulation records"), h) for p, h in rows.fetchall()]
+
+    def maps_with_parameters(self, session, parameters):
+        """{name: map id} of the session's maps computed with exactly these parameters (newest per name)."""
+        sid = self.session_id(session)
+        rows = self.conn.execute("SELECT name, MAX(id) FROM maps WHERE session_id = ? AND parameters = ? GROUP BY name",
+                                 (sid, json.dumps(parameters, sort_keys=True))).fetchall()
+        return dict(rows)
+
+    def maps(self, name=None):
+        """[(map id, 'SUBJECT/SESSION', name)] of the stored maps (of one name), in the order they were added."""
+        q = ("SELECT m.id, j.name || '/' || s.name, m.name FROM maps m JOIN sessions s ON s.id = m.session_id "
+             "JOIN subjects j ON j.id = s.subject_id")
+        rows = self.conn.execute(q + (" WHERE m.name = ? ORDER BY m.id" if name else " ORDER BY m.id"),
+                                 (name,) if name else ()).fetchall()
+        return [(i, k, n) for i, k, n in rows]
 
     def stimulation_paths(self, session):
         """Paths of the session's stimulation records, each checked against its recorded sha256."""
@@ -264,13 +320,14 @@ class Store:
                     "SELECT s.id, s.name, s.date, r.residual_rms_mm, r.session_id IS NOT NULL, "
                     "(SELECT COUNT(*) FROM targets t WHERE t.session_id = s.id), "
                     "(SELECT COUNT(*) FROM stimulations t WHERE t.session_id = s.id), "
-                    "(SELECT COUNT(*) FROM maps t WHERE t.session_id = s.id), h.path "
+                    "(SELECT COUNT(*) FROM maps t WHERE t.session_id = s.id), h.path, c.path "
                     "FROM sessions s LEFT JOIN registrations r ON r.session_id = s.id "
-                    "LEFT JOIN head_models h ON h.id = s.head_model_id WHERE s.subject_id = ? ORDER BY s.id",
+                    "LEFT JOIN head_models h ON h.id = s.head_model_id "
+                    "LEFT JOIN cortex_meshes c ON c.id = s.cortex_id WHERE s.subject_id = ? ORDER BY s.id",
                     (sid,)).fetchall():
                 sessions.append({"id": row[0], "name": row[1], "date": row[2], "registered": bool(row[4]),
                                  "residual_rms_mm": row[3], "targets": row[5], "stimulations": row[6],
-                                 "maps": row[7], "head_model": row[8]})
+                                 "maps": row[7], "head_model": row[8], "cortex": row[9]})
             out["subjects"].append({"name": name, "sessions": sessions})
         return out
 
@@ -284,16 +341,16 @@ class Store:
             return c.execute("INSERT INTO subjects (name, created) VALUES (?, ?)", (name, _now())).lastrowid
 
     def add_session(self, subject, name, T_image_from_head=None, residual_rms_mm=None, head_model=None,
-                    stimulations=(), date=""):
-        """Adds a session with its registration, head model reference and stimulation records (path +
-        sha256, hashed before the transaction) in one transaction; returns the session id."""
+                    stimulations=(), date="", cortex=None):
+        """Adds a session with its registration, head model and cortex mesh references and stimulation
+        records (path + sha256, hashed before the transaction) in one transaction; returns the session id."""
         if not name or "/" in name:
             raise ValueError(f"session name '{name}': expected a non-empty name without '/'")
         T = None if T_image_from_head is None else _matrix4(T_image_from_head, f"session '{name}' T_image_from_head")
         if residual_rms_mm is not None and not (np.isfinite(residual_rms_mm) and residual_rms_mm >= 0):
             raise ValueError(f"session '{name}': residual RMS must be a finite number >= 0, got {residual_rms_mm}")
         files = []
-        for p in ([head_model] if head_model else []) + list(stimulations):
+        for p in ([head_model] if head_model else []) + ([cortex] if cortex else []) + list(stimulations):
             if not os.path.isfile(p):
                 raise ValueError(f"{p}: no such file")
             files.append((os.path.abspath(p), sha256_file(p)))
@@ -301,24 +358,30 @@ class Store:
             subject_id = self.subject_id(subject)
             if c.execute("SELECT 1 FROM sessions WHERE subject_id = ? AND name = ?", (subject_id, name)).fetchone():
                 raise ValueError(f"{self.path}: session '{subject}/{name}' exists already")
-            head_id = None
-            if head_model:
-                path, digest = files.pop(0)
-                row = c.execute("SELECT id, sha256 FROM head_models WHERE subject_id = ? AND path = ?",
-                                (subject_id, path)).fetchone()
-                if row and row[1] != digest:
-                    raise ValueError(f"{path}: head model changed since it was added to subject '{subject}' "
-                                     f"(sha256 {digest[:12]}..., recorded {row[1][:12]}...)")
-                head_id = row[0] if row else c.execute(
-                    "INSERT INTO head_models (subject_id, path, sha256) VALUES (?, ?, ?)",
-                    (subject_id, path, digest)).lastrowid
-            sid = c.execute("INSERT INTO sessions (subject_id, name, date, head_model_id, created) "
-                            "VALUES (?, ?, ?, ?, ?)", (subject_id, name, date, head_id, _now())).lastrowid
+            head_id = self._file_row(c, "head_models", "head model", subject, subject_id, files.pop(0)) \
+                if head_model else None
+            cortex_id = self._file_row(c, "cortex_meshes", "cortex mesh", subject, subject_id, files.pop(0)) \
+                if cortex else None
+            sid = c.execute("INSERT INTO sessions (subject_id, name, date, head_model_id, cortex_id, created) "
+                            "VALUES (?, ?, ?, ?, ?, ?)", (subject_id, name, date, head_id, cortex_id, _now())).lastrowid
             if T is not None:
                 c.execute("INSERT INTO registrations VALUES (?, ?, ?)", (sid, _json_matrix(T), residual_rms_mm))
             for path, digest in files:
                 c.execute("INSERT INTO stimulations (session_id, path, sha256) VALUES (?, ?, ?)", (sid, path, digest))
             return sid
+
+    @staticmethod
+    def _file_row(c, table, what, subject, subject_id, file):
+        """Id of the subject's (path, sha256) row in `table` (head_models, cortex_meshes), added if new; a
+        known path whose content changed is refused."""
+        path, digest = file
+        row = c.execute(f"SELECT id, sha256 FROM {table} WHERE subject_id = ? AND path = ?",
+                        (subject_id, path)).fetchone()
+        if row and row[1] != digest:
+            raise ValueError(f"{path}: {what} changed since it was added to subject '{subject}' "
+                             f"(sha256 {digest[:12]}..., recorded {row[1][:12]}...)")
+        return row[0] if row else c.execute(f"INSERT INTO {table} (subject_id, path, sha256) VALUES (?, ?, ?)",
+                                            (subject_id, path, digest)).lastrowid
 
     def add_target(self, session, name, pose, frame="image"):
         """Stores a target pose (4x4 coil pose) defined in `session`: given in the image frame
