@@ -198,3 +198,34 @@ def test_cli_map_group_map_export(tmp_path, session_files):
     assert "no Dask scheduler reachable" in run("map", store, "--coil", COIL, "--scheduler", "tcp://127.0.0.1:9",
                                                 "--recompute", code=2)
     assert not (tmp_path / "g.txt").exists()
+
+
+def test_cli_import_session_equals_session_import(tmp_path):
+    import test_navigator as N
+
+    xml, fif, _, _ = N.session_files(tmp_path)
+    cli = corticomap_cli("study")
+    store = str(tmp_path / "imp.db")
+    for args in (["init", store], ["add-subject", store, "s1"]):
+        assert subprocess.run([cli, "study", *args], capture_output=True).returncode == 0
+    r = subprocess.run([cli, "study", "import-session", store, "--subject", "s1", "--name", "day1", "--navigator",
+                        str(xml), "--emg", str(fif), "--notch-hz", "50", "--cortex", CORTEX],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    got = json.loads(r.stdout)
+    ref = tmp_path / "ref.csv"  # the same import through `session import`
+    p = subprocess.run([cli, "session", "import", "--navigator", str(xml), "--emg", str(fif), "--notch-hz", "50",
+                        "--out", str(ref)], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert got["n_records"] == 20 and open(got["stimuli"]).read() == ref.read_text()
+    with study.open_store(store) as s:
+        assert s.stimulation_files("s1/day1")[0][0] == got["stimuli"] and s.cortex("s1/day1")[0] == CORTEX
+    # Bad input (counts disagree): exit 2, no session, no records file left.
+    (tmp_path / "x").mkdir()
+    xml2, fif2, _, _ = N.session_files(tmp_path / "x", n_markers=23)
+    r = subprocess.run([cli, "study", "import-session", store, "--subject", "s1", "--name", "day2", "--navigator",
+                        str(xml2), "--emg", str(fif2)], capture_output=True, text=True)
+    assert r.returncode == 2 and "has 23 pulses" in r.stderr
+    with study.open_store(store) as s:
+        assert s.session_keys() == ["s1/day1"]
+    assert not os.path.exists(store + ".files/s1/day2")

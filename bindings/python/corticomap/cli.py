@@ -578,18 +578,21 @@ def _study_import_session(sub, rest):
         if f"{a.subject}/{a.name}" in s.session_keys():
             raise BadInput(f"{a.store}: session '{a.subject}/{a.name}' exists already")
         folder = os.path.join(s.path + ".files", a.subject, a.name)
-        os.makedirs(folder, exist_ok=True)
         records = os.path.join(folder, "stimuli.csv")
         if os.path.exists(records):
             raise BadInput(f"{records}: exists already (left by an earlier import?); remove it first")
-        text = _stringio.StringIO()
-        with contextlib.redirect_stdout(text):
-            _session_import([*session_args, "--out", records])
         T, rms = _registration(a.registration) if a.registration else (None, None)
+        os.makedirs(folder, exist_ok=True)
+        text = _stringio.StringIO()
         try:
+            with contextlib.redirect_stdout(text):
+                _session_import([*session_args, "--out", records])
             sid = s.add_session(a.subject, a.name, T, rms, a.head_model, [records], a.date, cortex=a.cortex)
         except BaseException:
-            os.unlink(records)
+            with contextlib.suppress(OSError):
+                os.unlink(records)
+            with contextlib.suppress(OSError):
+                os.removedirs(folder)  # the folders this call made, as far as they are empty
             raise
     summary = json.loads(text.getvalue())
     print(json.dumps({"session": f"{a.subject}/{a.name}", "id": sid, "stimuli": records,
