@@ -13,7 +13,8 @@ const std::vector<PythonVerb>& python_verbs() {
   static const std::vector<PythonVerb> table = {
       {"emg", "EMG -> MEP amplitudes, latencies and QC (MNE): 'emg --help'"},
       {"session", "real sessions: 'session import --navigator FILE [--emg FILE] --out stimuli.csv', 'session export'"},
-      {"study", "study store: 'study init|add-subject|add-session|add-target|targets|list STORE' (docs/study.md)"},
+      {"study", "study store and study maps: 'study init|add-subject|add-session|import-session|add-target|"
+                "targets|list|map|group-map|export STORE' (docs/study.md)"},
   };
   return table;
 }
