@@ -218,3 +218,46 @@ def test_cli_round_trip(tmp_path):
     assert "no study store" in run("list", str(tmp_path / "none.db"), code=2)
     assert not os.path.exists(tmp_path / "none.db")
     assert run("list", store) == listing
+
+
+def test_calibration_stored_with_the_session(tmp_path):
+    cli = corticomap_cli("simulate")
+    data, cal = tmp_path / "cal.csv", tmp_path / "cal.json"
+    for args in (["simulate", "calibration", "--n", "40", "--seed", "3", "--out", data],
+                 ["calibrate", "--data", data, "--out", cal]):
+        r = subprocess.run([cli, *map(str, args)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+    doc = json.load(open(cal))
+    with _new_store(tmp_path) as s:
+        s.add_session("s01", "a", np.eye(4), calibration=str(cal))
+        got = s.calibration("s01/a")
+        for k in "XYZ":
+            np.testing.assert_array_equal(got[k], np.array(doc[k]))
+        assert got["method"] == doc["method"] and got["sha256"] == study.sha256_file(str(cal))
+        assert s.summary()["subjects"][0]["sessions"][0]["calibrated"] is True
+        assert s.calibration("s01/a") is not None and s.add_session("s01", "b") and s.calibration("s01/b") is None
+        bad = tmp_path / "bad.json"
+        bad.write_text(json.dumps({**doc, "Y": [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}))
+        with pytest.raises(ValueError, match=r"bad\.json: Y: expected a rigid transform"):
+            s.add_session("s01", "c", calibration=str(bad))
+        assert [x["name"] for x in s.summary()["subjects"][0]["sessions"]] == ["a", "b"]  # nothing written
+
+
+def test_version_1_store_is_migrated_keeping_its_rows(tmp_path):
+    path = str(tmp_path / "v1.db")
+    c = sqlite3.connect(path)
+    for sql in study.MIGRATIONS[0]:
+        c.execute(sql)
+    c.execute("CREATE TABLE schema_version (version INTEGER NOT NULL)")
+    c.execute("INSERT INTO schema_version VALUES (1)")
+    c.execute("INSERT INTO subjects (name, created) VALUES ('old', 'then')")
+    c.execute("INSERT INTO sessions (subject_id, name, created) VALUES (1, 'one', 'then')")
+    c.commit()
+    c.close()
+    with study.open_store(path) as s:
+        assert s.schema_version() == study.SCHEMA_VERSION == 3
+        assert s.session_keys() == ["old/one"] and s.cortex("old/one") is None and s.calibration("old/one") is None
+        mesh = tmp_path / "cortex.vtp"
+        mesh.write_text("a mesh")
+        s.add_session("old", "two", cortex=str(mesh))  # the new columns work
+        assert s.cortex("old/two") == (str(mesh), study.sha256_file(str(mesh)))

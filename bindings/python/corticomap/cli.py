@@ -402,13 +402,15 @@ def verb_study(argv):
                        help="registration residual RMS (default: the JSON's inlier_rms_mm)")
         p.add_argument("--head-model", help="head model / mesh file (path + sha256 recorded)")
         p.add_argument("--cortex", help="cortex mesh the session is mapped on (path + sha256 recorded)")
+        p.add_argument("--calibration", help="`corticomap calibrate` JSON the session ran with (X, Y, Z stored)")
         p.add_argument("--stimuli", action="append", default=[], help="stimulation records file (repeatable)")
         a = p.parse_args(rest)
         T, rms = _registration(a.registration) if a.registration else (None, None)
         if a.residual_rms_mm is not None:
             rms = a.residual_rms_mm
         with study.open_store(a.store) as s:
-            sid = s.add_session(a.subject, a.name, T, rms, a.head_model, a.stimuli, a.date, cortex=a.cortex)
+            sid = s.add_session(a.subject, a.name, T, rms, a.head_model, a.stimuli, a.date, cortex=a.cortex,
+                                calibration=a.calibration)
             print(json.dumps({"session": f"{a.subject}/{a.name}", "id": sid}, indent=2))
         return 0
     if sub in _STUDY_COMPUTE:
@@ -527,6 +529,9 @@ def _study_export(sub, rest):
                     key = f"{subj['name']}/{sess['name']}"
                     sess["targets"] = {n: P.tolist() for n, P in s.targets(key).items()}
                     sess["registration"] = s.registration(key)[0].tolist() if sess["registered"] else None
+                    cal = s.calibration(key)
+                    sess["calibration"] = None if cal is None else {
+                        k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in cal.items()}
                     folder = os.path.join(tmp, subj["name"], sess["name"])
                     maps, arrays = [], {}
                     for map_id, _, name in (m for m in s.maps() if m[1] == key):
@@ -570,6 +575,7 @@ def _study_import_session(sub, rest):
     p.add_argument("--registration", help="T_image_from_head: `corticomap register` JSON or a 4x4 file")
     p.add_argument("--head-model", help="head model / mesh file")
     p.add_argument("--cortex", help="cortex mesh the session is mapped on")
+    p.add_argument("--calibration", help="`corticomap calibrate` JSON the session ran with")
     a, session_args = p.parse_known_args(rest)
     if "--out" in session_args:
         raise BadInput("study import-session: no --out (the records go to STORE.files/SUBJECT/SESSION/stimuli.csv)")
@@ -587,7 +593,8 @@ def _study_import_session(sub, rest):
         try:
             with contextlib.redirect_stdout(text):
                 _session_import([*session_args, "--out", records])
-            sid = s.add_session(a.subject, a.name, T, rms, a.head_model, [records], a.date, cortex=a.cortex)
+            sid = s.add_session(a.subject, a.name, T, rms, a.head_model, [records], a.date, cortex=a.cortex,
+                                calibration=a.calibration)
         except BaseException:
             with contextlib.suppress(OSError):
                 os.unlink(records)

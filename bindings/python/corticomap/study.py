@@ -86,6 +86,16 @@ MIGRATIONS = [
              UNIQUE (subject_id, path))""",
         "ALTER TABLE sessions ADD COLUMN cortex_id INTEGER REFERENCES cortex_meshes(id)",
     ],
+    [  # 2 -> 3: the robot/tracker calibration a session ran with (`corticomap calibrate` output)
+        """CREATE TABLE calibrations (
+             session_id INTEGER PRIMARY KEY REFERENCES sessions(id),
+             X TEXT NOT NULL,
+             Y TEXT NOT NULL,
+             Z TEXT NOT NULL,
+             method TEXT NOT NULL,
+             path TEXT NOT NULL,
+             sha256 TEXT NOT NULL)""",
+    ],
 ]
 SCHEMA_VERSION = len(MIGRATIONS)
 
@@ -130,6 +140,22 @@ def _matrix4(m, what):
             or np.linalg.det(R) < 0:
         raise ValueError(f"{what}: expected a rigid transform (orthonormal rotation, last row 0 0 0 1)")
     return a
+
+
+def _read_calibration(path):
+    """X, Y, Z (rigid 4x4) and method of a `corticomap calibrate` JSON file, with its path and sha256."""
+    if not os.path.isfile(path):
+        raise ValueError(f"{path}: no such file")
+    try:
+        with open(path, encoding="utf-8") as f:
+            doc = json.load(f)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise ValueError(f"{path}: not a calibration JSON ({e})") from None
+    if not isinstance(doc, dict) or not all(k in doc for k in ("X", "Y", "Z")):
+        raise ValueError(f"{path}: expected the keys X, Y, Z (4x4 each; `corticomap calibrate` output)")
+    cal = {k: _matrix4(doc[k], f"{path}: {k}") for k in "XYZ"}
+    cal.update({"method": str(doc.get("method", "")), "path": os.path.abspath(path), "sha256": sha256_file(path)})
+    return cal
 
 
 def _json_matrix(a):
@@ -288,6 +314,17 @@ class Store:
                                  (name,) if name else ()).fetchall()
         return [(i, k, n) for i, k, n in rows]
 
+    def calibration(self, session):
+        """{"X": ^E T_M, "Y": ^E T_P, "Z": ^R T_T (4x4, mm), "method", "path", "sha256"} of the session's
+        calibration ([Wang2018]; `corticomap calibrate` output), or None if it has none."""
+        sid = self.session_id(session)
+        row = self.conn.execute("SELECT X, Y, Z, method, path, sha256 FROM calibrations WHERE session_id = ?",
+                                (sid,)).fetchone()
+        if row is None:
+            return None
+        return {"X": np.array(json.loads(row[0])), "Y": np.array(json.loads(row[1])),
+                "Z": np.array(json.loads(row[2])), "method": row[3], "path": row[4], "sha256": row[5]}
+
     def stimulation_paths(self, session):
         """Paths of the session's stimulation records, each checked against its recorded sha256."""
         sid = self.session_id(session)
@@ -320,14 +357,16 @@ class Store:
                     "SELECT s.id, s.name, s.date, r.residual_rms_mm, r.session_id IS NOT NULL, "
                     "(SELECT COUNT(*) FROM targets t WHERE t.session_id = s.id), "
                     "(SELECT COUNT(*) FROM stimulations t WHERE t.session_id = s.id), "
-                    "(SELECT COUNT(*) FROM maps t WHERE t.session_id = s.id), h.path, c.path "
+                    "(SELECT COUNT(*) FROM maps t WHERE t.session_id = s.id), h.path, c.path, "
+                    "(SELECT COUNT(*) FROM calibrations t WHERE t.session_id = s.id) "
                     "FROM sessions s LEFT JOIN registrations r ON r.session_id = s.id "
                     "LEFT JOIN head_models h ON h.id = s.head_model_id "
                     "LEFT JOIN cortex_meshes c ON c.id = s.cortex_id WHERE s.subject_id = ? ORDER BY s.id",
                     (sid,)).fetchall():
                 sessions.append({"id": row[0], "name": row[1], "date": row[2], "registered": bool(row[4]),
                                  "residual_rms_mm": row[3], "targets": row[5], "stimulations": row[6],
-                                 "maps": row[7], "head_model": row[8], "cortex": row[9]})
+                                 "maps": row[7], "head_model": row[8], "cortex": row[9],
+                                 "calibrated": bool(row[10])})
             out["subjects"].append({"name": name, "sessions": sessions})
         return out
 
@@ -341,14 +380,16 @@ class Store:
             return c.execute("INSERT INTO subjects (name, created) VALUES (?, ?)", (name, _now())).lastrowid
 
     def add_session(self, subject, name, T_image_from_head=None, residual_rms_mm=None, head_model=None,
-                    stimulations=(), date="", cortex=None):
+                    stimulations=(), date="", cortex=None, calibration=None):
         """Adds a session with its registration, head model and cortex mesh references and stimulation
-        records (path + sha256, hashed before the transaction) in one transaction; returns the session id."""
+        records (path + sha256, hashed before the transaction) in one transaction; returns the session id.
+        `calibration`: a `corticomap calibrate` JSON file (X, Y, Z and method are stored, with its hash)."""
         if not name or "/" in name:
             raise ValueError(f"session name '{name}': expected a non-empty name without '/'")
         T = None if T_image_from_head is None else _matrix4(T_image_from_head, f"session '{name}' T_image_from_head")
         if residual_rms_mm is not None and not (np.isfinite(residual_rms_mm) and residual_rms_mm >= 0):
             raise ValueError(f"session '{name}': residual RMS must be a finite number >= 0, got {residual_rms_mm}")
+        cal = _read_calibration(calibration) if calibration else None
         files = []
         for p in ([head_model] if head_model else []) + ([cortex] if cortex else []) + list(stimulations):
             if not os.path.isfile(p):
@@ -366,6 +407,9 @@ class Store:
                             "VALUES (?, ?, ?, ?, ?, ?)", (subject_id, name, date, head_id, cortex_id, _now())).lastrowid
             if T is not None:
                 c.execute("INSERT INTO registrations VALUES (?, ?, ?)", (sid, _json_matrix(T), residual_rms_mm))
+            if cal is not None:
+                c.execute("INSERT INTO calibrations VALUES (?, ?, ?, ?, ?, ?, ?)",
+                          (sid, *(_json_matrix(cal[k]) for k in "XYZ"), cal["method"], cal["path"], cal["sha256"]))
             for path, digest in files:
                 c.execute("INSERT INTO stimulations (session_id, path, sha256) VALUES (?, ?, ?)", (sid, path, digest))
             return sid
