@@ -47,8 +47,11 @@ test-python:
 demo: build
 	bash scripts/demo.sh $(BUILD)
 
+# The whole benchmark (field, map, plan), 5 interleaved repeats with the baselines: medians and spreads,
+# machine and load; writes out/bench/bench.json and the generated section of docs/benchmarks.md.
 bench: build
-	$(PYTHON) -m corticomap.bench field
+	@mkdir -p out/bench
+	$(PYTHON) -m corticomap.bench all --repeats 5 --out out/bench/bench.json --doc docs/benchmarks.md
 
 # Static checks: formatting (clang-format), clang-tidy over lib/ (.clang-tidy; needs the build's
 # compile_commands.json; files unchanged since their last clean check are skipped), ruff over the

@@ -5,6 +5,8 @@
   plan            trajectory optimisation (corticomap.bench_plan)
   map             mapping throughput and its NumPy baseline (corticomap.bench_map)
   map-baseline    the NumPy tau-b baseline alone (used by `corticomap bench map`)
+  all             field, map and plan, repeated (--repeats 5) with the baselines interleaved: medians,
+                  spreads, machine and load (corticomap.bench_suite; `make bench`, docs/benchmarks.md)
 """
 import argparse
 import json
@@ -82,7 +84,12 @@ def _print(result, as_json):
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m corticomap.bench", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("what", choices=["field", "field-baseline", "plan", "map", "map-baseline"])
+    if argv is None:
+        argv = sys.argv[1:]
+    if argv and argv[0] == "all":
+        from . import bench_suite
+        return bench_suite.main(list(argv[1:]))
+    parser.add_argument("what", choices=["field", "field-baseline", "plan", "map", "map-baseline", "all"])
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--points", type=int, default=100000, help="field points per call (field)")
     parser.add_argument("--seconds", type=float, default=0.5, help="minimum time per figure")

@@ -30,7 +30,9 @@ def numpy_tau_b(X, y, chunk=32768):
     return out
 
 
-def baseline(cortex, head, coil_path):
+def baseline_inputs(cortex, head, coil_path):
+    """(X, y) of the baseline: the grid field matrix (327,684 x 34) of the benchmark's simulated session
+    and its responses; computed once, outside any timing."""
     import corticomap
     v, f, nrm = corticomap.io.read_mesh(cortex)
     hv, hf, _ = corticomap.io.read_mesh(head)
@@ -38,9 +40,18 @@ def baseline(cortex, head, coil_path):
     h = int(np.argmin(((v - np.array([-38.0, -22.0, 58.0])) ** 2).sum(1)))
     s = corticomap.mapping.simulate(v, f, hv, hf, coil, h, n=34)
     X = corticomap.mapping.field_matrix(v, nrm, s["poses"], coil, field="grid")
+    return X, np.asarray(s["responses"]).ravel()
+
+
+def time_baseline(X, y):
+    """{"tau_full_cortex_s_numpy_baseline": seconds of numpy_tau_b(X, y)}."""
     t = time.perf_counter()
-    numpy_tau_b(X, s["responses"])
+    numpy_tau_b(X, y)
     return {"tau_full_cortex_s_numpy_baseline": time.perf_counter() - t}
+
+
+def baseline(cortex, head, coil_path):
+    return time_baseline(*baseline_inputs(cortex, head, coil_path))
 
 
 def run(as_json, argv=()):

@@ -1,0 +1,52 @@
+"""corticomap.bench_suite (make bench): the summary statistics against NumPy, the key classification,
+the generated-section rewrite, and one short interleaved run of the planning part."""
+import numpy as np
+import pytest
+
+from corticomap import bench_suite
+
+
+def test_summary_matches_numpy():
+    rng = np.random.default_rng(4)
+    for n in (1, 2, 5, 8):
+        x = rng.lognormal(size=n)
+        s = bench_suite.summarise(x)
+        assert s["median"] == pytest.approx(np.median(x), rel=1e-12)
+        assert (s["min"], s["max"]) == (x.min(), x.max())
+        q1, q3 = np.percentile(x, [25, 75])  # linear interpolation = the 'inclusive' quantile method
+        assert s["q1"] == pytest.approx(q1, rel=1e-12) and s["q3"] == pytest.approx(q3, rel=1e-12)
+        assert s["rel_spread"] == pytest.approx((x.max() - x.min()) / np.median(x), rel=1e-12)
+        assert s["runs"] == list(x)
+
+
+def test_timing_keys_and_case_keys():
+    for k in ("tau_full_cortex_s_opencl_grid", "segment_points_per_s_numpy", "coc_optimal_path_ms", "peak_rss_mb",
+              "grid_tabulation_s", "ik_solves_per_s"):
+        assert bench_suite.is_timing(k), k
+    for k in ("n_segments", "n_vertices", "A", "M", "edges", "coc_value_deg", "mean_layer_size"):
+        assert not bench_suite.is_timing(k), k
+
+
+def test_section_rewrite_needs_its_markers(tmp_path):
+    doc = tmp_path / "b.md"
+    doc.write_text(f"head\n{bench_suite.BEGIN}\nold\n{bench_suite.END}\ntail\n")
+    bench_suite.replace_section(str(doc), "new table")
+    assert doc.read_text() == f"head\n{bench_suite.BEGIN}\nnew table\n{bench_suite.END}\ntail\n"
+    doc.write_text("no markers\n")
+    with pytest.raises(ValueError, match="expected the markers"):
+        bench_suite.replace_section(str(doc), "x")
+    assert doc.read_text() == "no markers\n"
+
+
+def test_short_run_of_the_planning_part():
+    r = bench_suite.run_suite(repeats=2, parts=["plan"])
+    assert r["repeats"] == 2 and r["machine"]["cores"] >= 1 and len(r["load_average_before"]) == 3
+    f = r["figures"]["rjm_optimal_path_ms"]
+    assert len(f["runs"]) == 2 and f["min"] <= f["median"] <= f["max"] and f["min"] > 0
+    assert r["case"]["n"] == 25  # the thesis case: 25 poses
+    text = bench_suite.markdown(r, "python -m corticomap.bench all --parts plan --repeats 2")
+    assert "`rjm_optimal_path_ms`" in text and r["machine"]["cpu"] in text
+    with pytest.raises(ValueError, match="repeats 0"):
+        bench_suite.run_suite(repeats=0)
+    with pytest.raises(ValueError, match="unknown benchmark part"):
+        bench_suite.run_suite(parts=["feild"])
