@@ -90,9 +90,10 @@ int main(int argc, char** argv) {
       if (o.print_hotspot_pixel) {
         int x = 0, y = 0;
         bool visible = false;
-        hotspot_pixel(scene, &x, &y, &visible);
+        double mm_per_pixel = 0;
+        hotspot_pixel(scene, &x, &y, &visible, &mm_per_pixel);
         std::cout << "hotspot_pixel " << x << " " << y << " vertex " << current_hotspot(scene) << " visible "
-                  << visible << std::endl;
+                  << visible << " mm_per_pixel " << mm_per_pixel << std::endl;
       }
       write_png(scene.window, o.screenshot);
       const std::string& name = data.names[scene.state.array];

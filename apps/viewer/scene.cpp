@@ -361,18 +361,30 @@ void set_camera(Scene& s, const std::string& name) {
 
 int current_hotspot(const Scene& s) { return hotspot_vertex(*s.data, s.state.array); }
 
-void hotspot_pixel(Scene& s, int* x, int* y, bool* visible) {
+void hotspot_pixel(Scene& s, int* x, int* y, bool* visible, double* mm_per_pixel) {
   s.window->Render();
   const int v = current_hotspot(s);
-  s.renderer->SetWorldPoint(s.data->cortex.vertices(v, 0), s.data->cortex.vertices(v, 1),
-                            s.data->cortex.vertices(v, 2), 1.0);
-  s.renderer->WorldToDisplay();
+  const Eigen::Vector3d p = s.data->cortex.vertices.row(v).transpose();
+  auto to_display = [&](const Eigen::Vector3d& q, double* out) {
+    s.renderer->SetWorldPoint(q.x(), q.y(), q.z(), 1.0);
+    s.renderer->WorldToDisplay();
+    s.renderer->GetDisplayPoint(out);
+  };
+  // Image scale at the hotspot's depth: a 1 mm step along the camera's view-up lands this many pixels away.
+  double up[3], d_up[3];
+  s.renderer->GetActiveCamera()->GetViewUp(up);
+  to_display(p + Eigen::Vector3d(up[0], up[1], up[2]).normalized(), d_up);
   double d[3];
-  s.renderer->GetDisplayPoint(d);
-  *x = static_cast<int>(std::lround(d[0]));
-  *y = s.window->GetSize()[1] - 1 - static_cast<int>(std::lround(d[1]));
+  to_display(p, d);
+  *mm_per_pixel = 1.0 / std::hypot(d_up[0] - d[0], d_up[1] - d[1]);
+  // Display pixel i covers display coordinates [i, i + 1) (the focal point of a 900-pixel-wide view
+  // projects to 450.0, the corner between pixels 449 and 450): the pixel is the floor, not the
+  // nearest integer.
+  const int px = static_cast<int>(std::floor(d[0])), py = static_cast<int>(std::floor(d[1]));
+  *x = px;
+  *y = s.window->GetSize()[1] - 1 - py;
   // Visible when the surface seen at that pixel (depth buffer, back to world) is within 1.5 mm.
-  const double z_buffer = s.renderer->GetZ(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])));
+  const double z_buffer = s.renderer->GetZ(px, py);
   s.renderer->SetDisplayPoint(d[0], d[1], z_buffer);
   s.renderer->DisplayToWorld();
   double w[4];

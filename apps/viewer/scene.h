@@ -62,9 +62,10 @@ void set_site(Scene& scene, int site);
 void set_camera(Scene& scene, const std::string& name);
 
 // The hotspot vertex of the current array and its image pixel (origin top left), rendering
-// first; visible: the depth buffer there is not (by more than ~1 mm) in front of the vertex.
+// first; visible: the depth buffer there is not (by more than ~1 mm) in front of the vertex;
+// mm_per_pixel: the image scale at the vertex's depth (mm of surface per pixel across the view).
 int current_hotspot(const Scene& scene);
-void hotspot_pixel(Scene& scene, int* x, int* y, bool* visible);
+void hotspot_pixel(Scene& scene, int* x, int* y, bool* visible, double* mm_per_pixel);
 
 // One-line description of the current view, for the title.
 std::string title_text(const Scene& scene);

@@ -31,7 +31,8 @@ po::options_description described() {
       ("pick", po::value<int>(), "show the field-versus-response chart of this vertex at start")
       ("pick-csv", po::value<std::string>(), "write the --pick chart's pairs (field, response) to this CSV")
       ("quantity", po::value<std::string>(), "field quantity of the chart: magnitude|normal|tangential (default: the summary's)")
-      ("print-hotspot-pixel", po::bool_switch(), "print 'hotspot_pixel X Y' (image pixel, origin top left) after rendering")
+      ("print-hotspot-pixel", po::bool_switch(), "print 'hotspot_pixel X Y vertex V visible 0|1 mm_per_pixel S' (image pixel, origin top left) after "
+       "rendering")
       ("script", po::value<std::string>(), "interactive: replay these key presses after the window opens (docs/viewer.md)");
   return o;
 }

@@ -112,7 +112,7 @@ def shot(demo, name, *args, hotspot_visible=True, size=f"{W}x{H}"):
     line = [l for l in r.stdout.splitlines() if l.startswith("hotspot_pixel")][0].split()
     pixel = (int(line[1]), int(line[2]))
     if hotspot_visible:
-        assert line[5:] == ["visible", "1"], line
+        assert line[5:7] == ["visible", "1"], line
     return load(out), pixel, r
 
 
@@ -162,30 +162,22 @@ def test_screenshot_has_the_requested_size_and_cortex_share(demo):
     assert img2.shape == (400, 640, 3)
 
 
-# APB_nmi, APB_ratio (the sharp-peaked statistics): known failures since the 2026-12-16 merges (hue off by 0.0209 against the 0.02 bound at the
-# hotspot pixel; the demo session changed with simulate mapping's new yaw convention). Marked, not
-# loosened, until it is investigated (closing note of that session).
-@pytest.mark.parametrize(
-    "array",
-    [
-        "APB_kendall",
-        "APB_pearson",
-        pytest.param("APB_nmi", marks=pytest.mark.xfail(reason="see comment above", strict=False)),
-        pytest.param("APB_ratio", marks=pytest.mark.xfail(reason="see comment above", strict=False)),
-        "APB_cog",
-        "ADM_kendall",
-    ],
-)
+@pytest.mark.parametrize("array", ["APB_kendall", "APB_pearson", "APB_nmi", "APB_ratio", "APB_cog", "ADM_kendall"])
 def test_hotspot_carries_the_top_colour_in_the_close_up(demo, array):
-    # --camera hotspot looks at the hotspot from outside: the pixel there is (within 0.02 in hue)
-    # the top colour, and every top-coloured pixel lies within 20 px (about 2 mm) of it.
-    img, (x, y), _ = shot(demo, f"close_{array}", "--array", array, "--camera", "hotspot")
-    assert abs(x - W / 2) <= 1 and abs(y - H / 2) <= 1
-    # The pixel centres miss the vertex by up to half a pixel; sharp peaks (nmi, ratio) fall off
-    # within that, so the best of the 3 x 3 pixels around it is taken.
-    near = [colorsys.rgb_to_hsv(*img[j, i]) for j in (y - 1, y, y + 1) for i in (x - 1, x, x + 1)]
-    h, s, v = max(near, key=lambda c: c[0] if c[1] > 0.8 else -1)
-    assert s > 0.8 and abs(h - TOP_HUE) < 0.02, (h, s, v)
+    # --camera hotspot looks at the hotspot from outside, its focal point at the view centre. With an
+    # odd image size that centre is a pixel centre (display pixel i covers [i, i + 1)), so the pixel
+    # there samples the surface at the vertex itself and must carry the top colour (within 0.02 in
+    # hue): no half-pixel offset, which for the sharp peaks (nmi, ratio: neighbours 1-2 colour ranges
+    # lower 2 mm away) costs up to 0.025 in hue at 0.21 mm per pixel. Every top-coloured pixel lies
+    # within 20 px (about 4 mm at the printed mm_per_pixel) of it.
+    w, h = W + 1, H + 1
+    img, (x, y), r = shot(demo, f"close_{array}", "--array", array, "--camera", "hotspot", size=f"{w}x{h}")
+    assert (x, y) == ((w - 1) // 2, (h - 1) // 2)
+    line = [l for l in r.stdout.splitlines() if l.startswith("hotspot_pixel")][0].split()
+    mm_per_pixel = float(line[line.index("mm_per_pixel") + 1])
+    assert 0.05 < mm_per_pixel < 0.5  # the 60 mm close-up box over about 560 pixels
+    hue, sat, _ = colorsys.rgb_to_hsv(*img[y, x])
+    assert sat > 0.8 and abs(hue - TOP_HUE) < 0.02, (hue, sat)
     yy, xx = np.nonzero(top_coloured(img))
     assert len(xx) > 0 and np.hypot(xx - x, yy - y).max() < 20
 
