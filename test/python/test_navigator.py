@@ -4,6 +4,7 @@ written with MNE, a Brainsight export, exports read back exactly, and bad input 
 element/line named, nothing written)."""
 
 import json
+import os
 import subprocess
 
 import numpy as np
@@ -273,3 +274,27 @@ def test_session_import_brainsight_responses_and_export_round_trip(tmp_path):
         text=True,
     )
     assert p.returncode == 2 and "localite or brainsight" in p.stderr
+
+
+def test_session_import_writes_both_outputs_or_neither(tmp_path, monkeypatch):
+    # The last rename (of the records) fails after the QC file was renamed: neither output may stay,
+    # and no temporary file either (issue 10, class 3, for the Python verbs).
+    from corticomap import cli as pycli
+
+    xml, fif, _, _ = session_files(tmp_path)
+    out, qc = tmp_path / "stimuli.csv", tmp_path / "qc.csv"
+    real = os.replace
+    calls = []
+
+    def failing_replace(src, dst):
+        calls.append(dst)
+        if str(dst) == str(out):
+            raise OSError(28, "No space left on device", str(dst))
+        return real(src, dst)
+
+    monkeypatch.setattr(pycli.os, "replace", failing_replace)
+    code = pycli.main(["session", "import", "--navigator", str(xml), "--emg", str(fif), "--notch-hz", "50",
+                       "--out", str(out), "--qc", str(qc)])
+    assert code == 2 and str(out) in calls
+    leftovers = sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(("stimuli", "qc")))
+    assert leftovers == [], leftovers

@@ -221,6 +221,7 @@ def _session_import(argv):
             + "; ".join(f"pulse {i + 1}: {r}" for i, r in sorted(reasons.items()))
         )
     mapping.check_stimuli(out_poses, out_y, names, list(out_didt))  # before anything is written
+    qc_text = None
     if a.qc:
         qc_rows = [
             {
@@ -230,8 +231,27 @@ def _session_import(argv):
             }
             for i in range(n)
         ]
-        _write_qc(a.qc, nav, meps, qc_rows)
-    mapping.write_stimuli(a.out, out_poses, out_y, names, list(out_didt))
+        qc_text = _qc_text(nav, meps, qc_rows)
+    # Both outputs or neither: each is written under a temporary name next to it, and both are
+    # renamed into place only after both were written (as the C++ verbs' OutputFiles commit).
+    stem, ext = os.path.splitext(a.out)
+    tmp_out, tmp_qc = f"{stem}.tmp-{os.getpid()}{ext}", f"{a.qc}.tmp-{os.getpid()}" if a.qc else None
+    renamed = []
+    try:
+        mapping.write_stimuli(tmp_out, out_poses, out_y, names, list(out_didt))
+        if a.qc:
+            with open(tmp_qc, "w", encoding="utf-8") as f:
+                f.write(qc_text)
+            os.replace(tmp_qc, a.qc)
+            renamed.append(a.qc)
+        os.replace(tmp_out, a.out)
+    except BaseException as e:
+        for t in (tmp_out, tmp_qc, *renamed):  # a QC file already in place goes too: both or neither
+            if t and os.path.exists(t):
+                os.remove(t)
+        if isinstance(e, OSError):
+            raise BadInput(f"{e.filename or a.out}: cannot write ({e.strerror})") from None
+        raise
     summary.update(
         {
             "n_records": int(len(out_poses)),
@@ -249,7 +269,9 @@ def _session_import(argv):
     return 0
 
 
-def _write_qc(path, nav, meps, rows):
+def _qc_text(nav, meps, rows):
+    """The per-pulse QC CSV (pulse, line, tracked, kept, reason, time_ms, then per EMG channel its
+    amplitude, latency and background)."""
     cols = ["pulse", "line", "tracked", "kept", "reason", "time_ms"]
     if meps is not None:
         for c in meps.channels:
@@ -272,7 +294,7 @@ def _write_qc(path, nav, meps, rows):
                     _emg._num(meps.background_uV[i, k]),
                 ]
         lines.append(",".join(vals))
-    _emg.write_text_atomically(path, "\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
 
 
 def _text_or_json(path):
