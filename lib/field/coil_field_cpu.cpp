@@ -1,4 +1,5 @@
 #include "coil_field_sum.h"
+#include "sphere_field.h"
 #include "field/coil_field.h"
 #include "field/internal/packed_coil.h"
 #include "core/validate.h"
@@ -11,13 +12,17 @@ PointMatrix coil_field_cpu(const coil::Coil& coil, const PointsRef& points,
   const std::vector<double> pose = pack_pose<double>(coil_to_world);
   const int quantity = request.quantity == Quantity::B ? CM_QUANTITY_B : CM_QUANTITY_A;
   const double scale = quantity_scale(request);
+  const bool sphere = request.head_model.kind == HeadModelKind::Sphere;
+  const std::vector<double> c = sphere ? sphere_centres_in_coil(request.head_model, {coil_to_world}) : std::vector<double>(3);
   const long n = static_cast<long>(points.rows());
   PointMatrix out(n, 3);
 #pragma omp parallel for schedule(dynamic, 256)
   for (long i = 0; i < n; ++i) {
     cm_vec3 pc_point = cm_world_to_coil(pose.data(), cm_v(points(i, 0), points(i, 1), points(i, 2)));
-    cm_vec3 f = cm_coil_field_at(pc_point, pc.segments.data(), pc.n_segments, pc.rings.data(), pc.n_rings,
-                                 pc.dipoles.data(), pc.n_dipoles, quantity);
+    cm_vec3 f = sphere ? cm_coil_sphere_A_at(pc_point, c[0], c[1], c[2], pc.segments.data(), pc.n_segments,
+                                             pc.rings.data(), pc.n_rings, pc.dipoles.data(), pc.n_dipoles)
+                       : cm_coil_field_at(pc_point, pc.segments.data(), pc.n_segments, pc.rings.data(), pc.n_rings,
+                                          pc.dipoles.data(), pc.n_dipoles, quantity);
     cm_vec3 w = cm_scale(cm_coil_to_world_vector(pose.data(), f), scale);
     out(i, 0) = w.x;
     out(i, 1) = w.y;
@@ -32,6 +37,7 @@ void check_field_inputs(const coil::Coil& coil, const PointsRef& points, const E
   require_finite(points.data(), size_t(points.rows()), 3, "points");
   require_rigid(coil_to_world, "pose");
   validate_request(request);
+  check_sphere_geometry(request.head_model, coil, points, {coil_to_world});
 }
 
 PointMatrix coil_field(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,

@@ -44,6 +44,10 @@ Device resolve_device(Device requested) {
 void validate_request(const FieldRequest& r) {
   require_magnitude(r.didt, limits::kMaxDidt, "didt", "A/s");
   require_magnitude(r.current, limits::kMaxCurrent, "current", "A");
+  if (r.head_model.kind == HeadModelKind::Sphere && r.quantity != Quantity::E)
+    throw InputError(std::string("head model sphere: it changes E only (the coil's B and A are those in air); "
+                                 "got quantity ") + quantity_name(r.quantity));
+  validate_head_model(r.head_model);
 }
 
 double quantity_scale(const FieldRequest& r) {

@@ -2,6 +2,8 @@
 // What a field evaluation returns and where it runs.
 #include <string>
 
+#include "field/head_model.h"
+
 namespace cm::field {
 
 // E = -dI/dt * A (V/m), B (T), A (T*m); B and A per ampere of coil current times `current`.
@@ -14,6 +16,7 @@ struct FieldRequest {
   double didt = 1e6;    // A/s, scales E (default 1 A/us, as SimNIBS)
   double current = 1.0; // A, scales B and A
   Device device = Device::Auto;
+  HeadModel head_model;  // air, or the sphere E is computed in (E only; field/head_model.h)
 };
 
 Quantity parse_quantity(const std::string& s);  // "E" | "B" | "A"; throws InputError
@@ -25,7 +28,8 @@ const char* device_name(Device d);              // "auto", "cpu", "opencl"
 // OpenCL when no platform exists throws InputError.
 Device resolve_device(Device requested);
 
-// Throws InputError when didt or current is not finite or beyond limits::kMaxDidt / kMaxCurrent.
+// Throws InputError when didt or current is not finite or beyond limits::kMaxDidt / kMaxCurrent,
+// or the head model is a sphere for B or A (it changes E only) or fails validate_head_model.
 void validate_request(const FieldRequest& request);
 
 // The factor that turns the kernels' per-ampere A or B into the requested quantity.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/input_error.h"
 #include "coil_field_sum.h"
 #include "field/coil_field.h"
 #include "field/internal/device_field.h"
@@ -112,6 +113,9 @@ PointMatrix grid_field(const SampledGrid& grid, const coil::Coil& coil, const Po
                        const Eigen::Matrix4d& coil_to_world, const FieldRequest& request) {
   if (tabulated_quantity(request.quantity) != grid.tabulated)
     throw std::invalid_argument("grid tabulates a different quantity than requested");
+  if (request.head_model.kind == HeadModelKind::Sphere)
+    throw InputError("head model sphere needs the exact field (--field exact): the grid tabulates the coil's "
+                     "field in the coil frame, which does not hold the sphere's surface charges");
   check_field_inputs(coil, points, coil_to_world, request);
   return resolve_device(request.device) == Device::OpenCL
              ? grid_field_opencl(grid, coil, points, coil_to_world, request)

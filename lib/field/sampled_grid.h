@@ -34,6 +34,7 @@ SampledGrid sample_coil_grid(const coil::Coil& coil, const GridSpec& spec, Quant
 
 // The requested quantity at world points for pose ^W T_C, from the grid inside its box and
 // from the exact elements outside. request.quantity must match the grid (E and A use an A grid).
+// A sphere head model is refused (InputError): the grid holds the coil-frame field in air.
 PointMatrix grid_field(const SampledGrid& grid, const coil::Coil& coil, const PointsRef& points,
                        const Eigen::Matrix4d& coil_to_world, const FieldRequest& request);
 
