@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <functional>
 #include <numeric>
 #include <random>
@@ -58,6 +59,31 @@ PointMatrix benchmark_points(int n) {
   return p;
 }
 
+// The benchmark sphere (coil frame): centre 200 mm deep, radius 195 mm, so the dipoles (z <= -4)
+// lie outside it; the benchmark points pulled radially inside it (at least 5 mm deep).
+HeadModel benchmark_sphere() {
+  HeadModel m;
+  m.kind = HeadModelKind::Sphere;
+  m.sphere.centre = Eigen::Vector3d(0, 0, 200);
+  m.sphere.radius = 195;
+  return m;
+}
+
+PointMatrix inside_benchmark_sphere(const PointMatrix& p) {
+  const Sphere s = benchmark_sphere().sphere;
+  PointMatrix q = p;
+  for (Eigen::Index i = 0; i < q.rows(); ++i) {
+    const Eigen::RowVector3d d = q.row(i) - s.centre.transpose();
+    q.row(i) = s.centre.transpose() + d * std::min(1.0, (s.radius - 5) / d.norm());
+  }
+  return q;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 // Calls per second of `call`, repeated for at least min_seconds after one warm-up call.
 double calls_per_second(const std::function<void()>& call, double min_seconds) {
   call();
@@ -98,6 +124,18 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
     r["segment_points_per_s_" + name] = n * seg.segments.size() * calls_per_second(run(seg), o.min_seconds);
     r["ring_points_per_s_" + name] = n * ring.rings.size() * calls_per_second(run(ring), o.min_seconds);
     r["dipole_points_per_s_" + name] = n * dip.dipoles.size() * calls_per_second(run(dip), o.min_seconds);
+    {  // air and sphere on the same points, interleaved
+      const PointMatrix sp = inside_benchmark_sphere(p);
+      FieldRequest sreq = req;
+      sreq.head_model = benchmark_sphere();
+      std::vector<double> air, sphere;
+      for (int rep = 0; rep < 5; ++rep) {
+        air.push_back(calls_per_second([&] { coil_field(dip, sp, I, req); }, o.min_seconds / 5));
+        sphere.push_back(calls_per_second([&] { coil_field(dip, sp, I, sreq); }, o.min_seconds / 5));
+      }
+      r["dipole_points_per_s_" + name + "_sphere"] = n * dip.dipoles.size() * median(sphere);
+      r["dipole_sphere_cost_" + name] = median(air) / median(sphere);
+    }
     // Grid sampling: the table is built once (by OpenCL when available), then sampled.
     SampledGrid grid = sample_coil_grid(ring, spec, Quantity::E, opencl::available() ? Device::OpenCL : Device::Cpu);
     // Real query sets (cortex vertices) are spatially coherent; random order would measure cache

@@ -17,7 +17,10 @@ struct FieldBenchmarkOptions {
 
 // Keys: segment_points_per_s_{opencl,cpu}, ring_points_per_s_{opencl,cpu},
 // dipole_points_per_s_{opencl,cpu}, grid_points_per_s_{opencl,cpu}, plus n_segments, n_rings,
-// n_dipoles, n_points. Back ends that are not measured are absent.
+// n_dipoles, n_points. Back ends that are not measured are absent. The spherical head model:
+// dipole_points_per_s_{opencl,cpu}_sphere and, on the same points (inside the benchmark sphere),
+// dipole_sphere_cost_{opencl,cpu} = air throughput / sphere throughput, the medians of 5
+// interleaved air/sphere repeats.
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& options);
 
 }  // namespace cm::bench

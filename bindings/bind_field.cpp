@@ -12,13 +12,14 @@ using PointsMap = Eigen::Map<const cm::PointMatrix>;
 
 cm::PointMatrix evaluate(const coil::Coil& coil, const Points& points, const std::optional<Eigen::Matrix4d>& pose,
                          field::Quantity q, double didt, double current, const std::string& device,
-                         const std::string& mode) {
+                         const std::string& mode, const field::HeadModel& head_model = {}) {
   size_t n = check_points(points, "points");
   field::FieldRequest r;
   r.quantity = q;
   r.didt = didt;
   r.current = current;
   r.device = field::parse_device(device);
+  r.head_model = head_model;
   if (mode != "exact" && mode != "grid") throw py::value_error("field must be 'exact' or 'grid'");
   PointsMap p(points.data(), static_cast<Eigen::Index>(n), 3);
   Eigen::Matrix4d T = pose.value_or(Eigen::Matrix4d::Identity());
@@ -37,12 +38,20 @@ void bind_field(py::module_& m) {
   f.def(
       "efield",
       [](const coil::Coil& c, const Points& p, std::optional<Eigen::Matrix4d> pose, double didt,
-         const std::string& device, const std::string& field) {
-        return evaluate(c, p, pose, field::Quantity::E, didt, 1.0, device, field);
+         const std::string& device, const std::string& field, const std::string& head_model,
+         std::optional<Eigen::Vector3d> sphere_centre, std::optional<double> sphere_radius,
+         std::optional<cm::PointMatrix> scalp) {
+        const field::HeadModel hm = field::make_head_model(field::parse_head_model(head_model), sphere_centre,
+                                                           sphere_radius, scalp ? &*scalp : nullptr);
+        return evaluate(c, p, pose, field::Quantity::E, didt, 1.0, device, field, hm);
       },
       py::arg("coil"), py::arg("points"), py::arg("pose") = py::none(), py::arg("didt") = 1e6,
       py::arg("device") = "auto", py::arg("field") = "exact",
-      "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame).");
+      py::arg("head_model") = field::head_model_name(field::HeadModel{}.kind), py::arg("sphere_centre") = py::none(),
+      py::arg("sphere_radius") = py::none(), py::arg("scalp") = py::none(),
+      "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame). "
+      "head_model 'sphere': the total E in a homogeneous sphere (sphere_centre (3,) and sphere_radius mm, or "
+      "scalp vertices (N, 3) for a local fit under the coil; exact field only; field/head_model.h).");
   f.def(
       "bfield",
       [](const coil::Coil& c, const Points& p, std::optional<Eigen::Matrix4d> pose, double current,

@@ -29,24 +29,25 @@
 #define CM_RECIP(x) (1.0 / (x))
 #endif
 
-/* r: field point minus centre (per lane); p: dipole position minus centre, |p| and 1/|p| (uniform);
-   m: moment (A*m^2 per ampere). */
-static inline cm_vec3 cm_dipole_sphere_A(cm_vec3 r, cm_vec3 p, CM_REAL rp, CM_REAL inv_rp, cm_vec3 m) {
+/* r: field point minus centre (per lane); p: dipole position minus centre, |p|^2, |p|, 1/|p| and m.p
+   (uniform); m: moment (A*m^2 per ampere). F r x m - (m.grad F) r x p is evaluated as one cross
+   product r x (m - (m.grad F / F) p). */
+static inline cm_vec3 cm_dipole_sphere_A(cm_vec3 r, cm_vec3 p, CM_REAL rp2, CM_REAL rp, CM_REAL inv_rp, CM_REAL mp,
+                                         cm_vec3 m) {
   cm_vec3 av = cm_sub(p, r);
   CM_REAL a2 = cm_dot(av, av);
   CM_MASK at_dipole = a2 < CM_WIRE_EPS_MM * CM_WIRE_EPS_MM;
   CM_REAL a2s = at_dipole ? CM_C(1) : a2;
   CM_REAL inv_a = CM_RSQRT(a2s);
   CM_REAL a = a2s * inv_a;
-  CM_REAL pa = cm_dot(p, av);
+  CM_REAL pa = rp2 - cm_dot(p, r); /* p . a */
   CM_REAL F = a * (rp * a + pa);
   CM_REAL inv_F = at_dipole ? CM_C(0) : CM_RECIP(F);
   CM_REAL t = pa * inv_a;
-  CM_REAL cp = a2s * inv_rp + CM_C(2) * a + CM_C(2) * rp + t;
   CM_REAL cr = a + CM_C(2) * rp + t;
-  CM_REAL m_grad_F = cp * cm_dot(m, p) - cr * cm_dot(m, r);
-  cm_vec3 s = cm_sub(cm_cross(r, m), cm_scale(cm_cross(r, p), m_grad_F * inv_F));
-  return cm_scale(s, CM_C(1e-1) * inv_F); /* mu0/(4 pi) = 1e-7, and 1/mm^2 = 1e6/m^2 */
+  CM_REAL cp = cr + a2s * inv_rp + a;
+  CM_REAL k = (cp * mp - cr * cm_dot(m, r)) * inv_F; /* (m . grad F) / F */
+  return cm_scale(cm_cross(r, cm_sub(m, cm_scale(p, k))), CM_C(1e-1) * inv_F); /* mu0/(4 pi) = 1e-7; 1/mm^2 = 1e6/m^2 */
 }
 
 /* The Poincare-gauge integral for the given elements (any of them; the coil sum passes segments
@@ -87,10 +88,12 @@ static inline cm_vec3 cm_coil_sphere_A_at(cm_vec3 r, CM_SCALAR cx, CM_SCALAR cy,
   for (int i = 0; i < n_dipoles; ++i) {
     CM_GLOBAL const CM_SCALAR* e = dipoles + i * CM_ELEMENT_STRIDE;
     CM_SCALAR px = e[CM_DIP_PX] - cx, py = e[CM_DIP_PY] - cy, pz = e[CM_DIP_PZ] - cz;
-    CM_SCALAR rp = sqrt(px * px + py * py + pz * pz); /* uniform: once per element, not per lane */
-    CM_SCALAR inv_rp = (CM_SCALAR)1 / rp;
-    sum = cm_add(sum, cm_dipole_sphere_A(rc, cm_v((CM_REAL)px, (CM_REAL)py, (CM_REAL)pz), (CM_REAL)rp,
-                                         (CM_REAL)inv_rp, cm_element_vec(e, CM_DIP_MX)));
+    CM_SCALAR mx = e[CM_DIP_MX], my = e[CM_DIP_MY], mz = e[CM_DIP_MZ];
+    /* uniform: once per element, not per lane */
+    CM_SCALAR rp2 = px * px + py * py + pz * pz, rp = sqrt(rp2), inv_rp = (CM_SCALAR)1 / rp;
+    CM_SCALAR mp = mx * px + my * py + mz * pz;
+    sum = cm_add(sum, cm_dipole_sphere_A(rc, cm_v((CM_REAL)px, (CM_REAL)py, (CM_REAL)pz), (CM_REAL)rp2, (CM_REAL)rp,
+                                         (CM_REAL)inv_rp, (CM_REAL)mp, cm_v((CM_REAL)mx, (CM_REAL)my, (CM_REAL)mz)));
   }
   return sum;
 }

@@ -8,6 +8,7 @@
 #include "field/coil_field.h"
 #include "field/read_points.h"
 #include "field/sampled_grid.h"
+#include "head_model_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -25,16 +26,19 @@ int run_field(const std::vector<std::string>& args) {
       ("field", po::value<std::string>()->default_value("exact"), "exact elements, or grid (trilinear in a 1.5 mm coil-frame grid, exact outside it)")
       ("device", po::value<std::string>()->default_value("auto"), "auto, cpu (double) or opencl (float)")
       ("out", po::value<std::string>()->required(), "output CSV: x,y,z,<Q>x,<Q>y,<Q>z ('-': stdout)");
+  add_head_model_options(opts);
   po::variables_map vm;
   if (parse_options(args, "corticomap field --coil FILE --points P.csv [--pose POSE.csv] [--didt 1e6] "
-                          "[--quantity E|B|A] [--device auto|cpu|opencl] --out OUT.csv", opts, vm))
+                          "[--quantity E|B|A] [--device auto|cpu|opencl] [--head-model air|sphere "
+                          "(--sphere-centre x,y,z --sphere-radius R | --scalp MESH)] --out OUT.csv", opts, vm))
     return 0;
-  OutputFiles outputs(option_paths(vm, {"coil", "points", "pose"}), option_paths(vm, {"out"}, true));
+  OutputFiles outputs(option_paths(vm, {"coil", "points", "pose", "scalp"}), option_paths(vm, {"out"}, true));
   field::FieldRequest request;
   request.quantity = field::parse_quantity(vm["quantity"].as<std::string>());
   request.device = field::parse_device(vm["device"].as<std::string>());
   request.didt = vm["didt"].as<double>();
   request.current = vm["current"].as<double>();
+  request.head_model = head_model_from_options(vm);
   const std::string mode = vm["field"].as<std::string>();
   if (mode != "exact" && mode != "grid") throw InputError("--field: expected exact or grid, got '" + mode + "'");
   coil::Coil coil = coil::load_coil(vm["coil"].as<std::string>());

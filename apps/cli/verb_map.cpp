@@ -1,6 +1,7 @@
 // corticomap map: motor-cortex maps from coil poses and muscle responses (thesis ch. 4).
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "coil/load_coil.h"
@@ -12,6 +13,7 @@
 #include "mapping/map_outputs.h"
 #include "mapping/motor_map.h"
 #include "mapping/regular_grid_cortex.h"
+#include "head_model_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -52,13 +54,15 @@ int run_map(const std::vector<std::string>& args) {
       ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
       ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
       ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
+  add_head_model_options(opts);
   po::variables_map vm;
   if (parse_options(args, "corticomap map (--cortex MESH | --grid SPEC) --stimuli STIM.csv --coil COIL [--stat kendall] "
                           "[--quantity magnitude] [--field grid] [--response-kind amplitude] [--device auto] "
+                          "[--head-model sphere --field exact (--scalp MESH | --sphere-centre x,y,z --sphere-radius R)] "
                           "--out MAP.vtp [--summary S.json]", opts, vm))
     return 0;
   if (vm.count("cortex") == vm.count("grid")) throw InputError("give exactly one of --cortex and --grid");
-  OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil"}), option_paths(vm, {"out", "summary"}));
+  OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil", "scalp"}), option_paths(vm, {"out", "summary"}));
   mapping::MapOptions o;
   o.statistics = parse_statistics(vm["stat"].as<std::string>());
   o.quantity = mapping::parse_field_quantity(vm["quantity"].as<std::string>());
@@ -72,6 +76,7 @@ int run_map(const std::vector<std::string>& args) {
   if (!std::isfinite(o.no_response_value)) throw InputError("--no-response-value must be a finite number");
   o.artificial_zeros = vm["artificial-zeros"].as<int>();
   o.artificial_radius = vm["artificial-radius"].as<double>();
+  o.head_model = head_model_from_options(vm);
   const std::string out_path = vm["out"].as<std::string>();
 
   TriangleMesh cortex;
@@ -106,7 +111,8 @@ int run_map(const std::vector<std::string>& args) {
       {"field", "\"" + mapping::field_mode_name(o.field) + "\""},
       {"quantity", "\"" + mapping::field_quantity_name(o.quantity) + "\""},
       {"response_kind", "\"" + stats::response_kind_name(o.kind) + "\""},
-      {"no_response_value", std::to_string(o.no_response_value)}};
+      {"no_response_value", std::to_string(o.no_response_value)},
+      {"head_model", nlohmann::json(o.head_model).dump()}};
   std::string summary = mapping::map_summary_json(map, hotspots, cortex.vertices.rows(),
                                                   records.poses.size() + map.artificial.poses.size(), extra);
   if (vm.count("summary")) write_output_text(vm["summary"].as<std::string>(), summary);

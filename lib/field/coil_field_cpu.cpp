@@ -13,7 +13,9 @@ PointMatrix coil_field_cpu(const coil::Coil& coil, const PointsRef& points,
   const int quantity = request.quantity == Quantity::B ? CM_QUANTITY_B : CM_QUANTITY_A;
   const double scale = quantity_scale(request);
   const bool sphere = request.head_model.kind == HeadModelKind::Sphere;
-  const std::vector<double> c = sphere ? sphere_centres_in_coil(request.head_model, {coil_to_world}) : std::vector<double>(3);
+  const std::vector<double> c =
+      sphere ? sphere_centres_in_coil(pose_spheres(request.head_model, {coil_to_world}), {coil_to_world})
+             : std::vector<double>(3);
   const long n = static_cast<long>(points.rows());
   PointMatrix out(n, 3);
 #pragma omp parallel for schedule(dynamic, 256)
@@ -37,7 +39,8 @@ void check_field_inputs(const coil::Coil& coil, const PointsRef& points, const E
   require_finite(points.data(), size_t(points.rows()), 3, "points");
   require_rigid(coil_to_world, "pose");
   validate_request(request);
-  check_sphere_geometry(request.head_model, coil, points, {coil_to_world});
+  check_sphere_geometry(request.head_model, pose_spheres(request.head_model, {coil_to_world}), coil, points,
+                        {coil_to_world});
 }
 
 PointMatrix coil_field(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,

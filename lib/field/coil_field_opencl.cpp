@@ -14,7 +14,8 @@ PointMatrix coil_field_opencl(const coil::Coil& coil, const PointsRef& points,
   } args{upload_coil(coil), point_field_args(points, coil_to_world, quantity_scale(request))};
   const size_t lanes = 16;  // CM_LANES in kernels/coil_field.cl: points per work-item
   if (request.head_model.kind == HeadModelKind::Sphere) {
-    const std::vector<double> c = sphere_centres_in_coil(request.head_model, {coil_to_world});
+    const std::vector<double> c =
+        sphere_centres_in_coil(pose_spheres(request.head_model, {coil_to_world}), {coil_to_world});
     struct SphereFieldArgs {
       DeviceCoil coil;
       cl_float4 centre;

@@ -7,6 +7,7 @@
 #include "field/internal/packed_coil.h"
 #include "field_matrix_entry.h"
 #include "grid_sample.h"
+#include "sphere_field.h"
 
 namespace cm::mapping {
 
@@ -66,6 +67,8 @@ void field_matrix_cpu(const FieldMatrixInput& in, const PointsRef& vertices, con
   const std::vector<double> poses = field::pack_poses<double>(in.poses);
   const cm_grid g = in.grid ? field::kernel_grid(*in.grid) : cm_grid{};
   const int kind = static_cast<int>(in.quantity);
+  const bool sphere = !in.spheres.empty();
+  const std::vector<double> centres = sphere ? field::sphere_centres_in_coil(in.spheres, in.poses) : std::vector<double>();
 #pragma omp parallel for schedule(static)
   for (long v = 0; v < V; ++v) {
     cm_vec3 p = cm_v(vertices(v, 0), vertices(v, 1), vertices(v, 2));
@@ -74,7 +77,11 @@ void field_matrix_cpu(const FieldMatrixInput& in, const PointsRef& vertices, con
       const double* pose = poses.data() + CM_POSE_STRIDE * i;
       cm_vec3 q = cm_world_to_coil(pose, p);
       cm_vec3 a;
-      if (!in.grid || !cm_grid_sample(g, in.grid->values.data(), q, &a))
+      if (sphere) {
+        const double* c = centres.data() + 3 * i;
+        a = cm_coil_sphere_A_at(q, c[0], c[1], c[2], pc.segments.data(), pc.n_segments, pc.rings.data(), pc.n_rings,
+                                pc.dipoles.data(), pc.n_dipoles);
+      } else if (!in.grid || !cm_grid_sample(g, in.grid->values.data(), q, &a))
         a = cm_coil_field_at(q, pc.segments.data(), pc.n_segments, pc.rings.data(), pc.n_rings, pc.dipoles.data(),
                              pc.n_dipoles, CM_QUANTITY_A);
       X[static_cast<long>(i) * V + v] = cm_field_quantity(cm_scale(a, -in.didt[i]), cm_rotate_to_coil(pose, nrm), kind);

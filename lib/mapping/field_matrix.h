@@ -9,6 +9,7 @@
 #include "coil/coil.h"
 #include "core/point_matrix.h"
 #include "field/field_request.h"
+#include "field/head_model.h"
 #include "field/sampled_grid.h"
 
 namespace cm::mapping {
@@ -34,6 +35,7 @@ struct FieldMatrixInput {
   std::vector<Eigen::Matrix4d> poses;        // ^M T_C per pulse
   std::vector<double> didt;                  // A/s per pulse
   FieldQuantity quantity = FieldQuantity::Magnitude;
+  std::vector<field::Sphere> spheres;        // per pulse for the sphere model (exact only); empty: air
 };
 
 // Fills X (n_pulses * n_vertices doubles, pulse-major) for the given vertices and unit normals.

@@ -55,6 +55,12 @@ struct CoilMatrixArgs {
   PulseArgs pulses;
   auto fields() const { return std::tie(coil, pulses); }
 };
+struct SphereMatrixArgs {
+  field::DeviceCoil coil;
+  cl::Buffer centres;  // the sphere centre in each pulse's coil frame
+  PulseArgs pulses;
+  auto fields() const { return std::tie(coil, centres, pulses); }
+};
 
 class OpenCLSource : public FieldMatrixSource {
  public:
@@ -62,6 +68,11 @@ class OpenCLSource : public FieldMatrixSource {
                size_t chunk)
       : grid_(in.grid), o_(o), n_(in.poses.size()) {
     coil_ = field::upload_coil(*in.coil);
+    sphere_ = !in.spheres.empty();
+    if (sphere_) {
+      const std::vector<double> c = field::sphere_centres_in_coil(in.spheres, in.poses);
+      centres_ = opencl::upload(std::vector<float>(c.begin(), c.end()));
+    }
     poses_ = opencl::upload(field::pack_poses<float>(in.poses));
     didt_ = opencl::upload(std::vector<float>(in.didt.begin(), in.didt.end()));
     kind_ = static_cast<cl_int>(in.quantity);
@@ -80,7 +91,12 @@ class OpenCLSource : public FieldMatrixSource {
       opencl::run("field_matrix.cl", "field_matrix_fixup", CoilMatrixArgs{coil_, pulses}, cv_);
     } else {
       const size_t lanes = 16;  // CM_LANES of kernels/field_matrix_exact.cl: vertices per work-item
-      opencl::run("field_matrix_exact.cl", "field_matrix_exact", CoilMatrixArgs{coil_, pulses}, (cv_ + lanes - 1) / lanes);
+      if (sphere_)
+        opencl::run("field_matrix_exact.cl", "field_matrix_exact_sphere", SphereMatrixArgs{coil_, centres_, pulses},
+                    (cv_ + lanes - 1) / lanes);
+      else
+        opencl::run("field_matrix_exact.cl", "field_matrix_exact", CoilMatrixArgs{coil_, pulses},
+                    (cv_ + lanes - 1) / lanes);
     }
   }
   void statistic_map(stats::Statistic s, size_t muscle, double* values) override {
@@ -98,7 +114,8 @@ class OpenCLSource : public FieldMatrixSource {
   stats::StatOptions o_;
   size_t n_;
   field::DeviceCoil coil_;
-  cl::Buffer poses_, didt_, X_, map_;
+  cl::Buffer poses_, didt_, X_, map_, centres_;
+  bool sphere_ = false;
   cl_int kind_ = 0;
   std::vector<stats::DeviceResponses> y_;
   std::vector<double> host_;

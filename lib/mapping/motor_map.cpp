@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "core/input_error.h"
 #include "core/progress.h"
 #include "field/sampled_grid.h"
 #include "mapping/internal/field_matrix_source.h"
@@ -52,6 +53,18 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   zo.no_response_value = o.no_response_value;
   out.artificial = artificial_zeros(session, zo);
   const StimulationRecords records = with_artificial_zeros(session, out.artificial);
+  if (o.head_model.kind == field::HeadModelKind::Sphere) {
+    if (o.field == FieldMode::Grid)
+      throw InputError("head model sphere needs --field exact: the grid tabulates the coil's field in its own frame, "
+                       "which cannot hold the sphere's surface charges (they depend on the pose)");
+  }
+  const std::vector<field::Sphere> spheres = field::pose_spheres(o.head_model, records.poses);
+  const size_t uncovered = field::check_sphere_geometry(o.head_model, spheres, coil, cortex.vertices, records.poses, false);
+  if (uncovered > 0)
+    out.warnings.push_back(std::to_string(uncovered) + " of " + std::to_string(cortex.vertices.rows()) +
+                           " vertices lie outside the sphere model's domain for at least one pulse (explicit sphere: "
+                           "outside it; fitted: not closer to the centre than the coil); they got the formula's "
+                           "continuation (docs/field-accuracy.md)");
   const size_t V = static_cast<size_t>(cortex.vertices.rows());
   const int n = static_cast<int>(records.poses.size());
   const int n_muscles = static_cast<int>(records.muscles.size());
@@ -100,6 +113,7 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   in.poses = records.poses;
   in.didt = records.didt;
   in.quantity = o.quantity;
+  in.spheres = spheres;
   std::unique_ptr<field::SampledGrid> grid;
   if (o.field == FieldMode::Grid) {
     auto t = Clock::now();

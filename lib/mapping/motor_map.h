@@ -10,6 +10,7 @@
 
 #include "coil/coil.h"
 #include "field/field_request.h"
+#include "field/head_model.h"
 #include "core/triangle_mesh.h"
 #include "mapping/artificial_zeros.h"
 #include "mapping/field_matrix.h"
@@ -32,6 +33,10 @@ struct MapOptions {
   int artificial_zeros = 0;          // sites added far from the stimulated region (artificial_zeros.h)
   double artificial_radius = 60.0;   // mm, geodesic distance of their ring
   size_t max_chunk_entries = 1 << 24;  // vertices x pulses per chunk (64 MB of floats)
+  // air, or the sphere E is computed in (mesh frame): needs field Exact (InputError with Grid); the
+  // coil must lie outside an explicit sphere at every pulse; vertices outside the model's domain
+  // (field::check_sphere_geometry) are counted in a warning.
+  field::HeadModel head_model;
 };
 
 struct MapLayer {

@@ -27,8 +27,8 @@ using namespace cm::field;
 HeadModel test_sphere(double radius = 78) {
   HeadModel m;
   m.kind = HeadModelKind::Sphere;
-  m.centre = Eigen::Vector3d(3, -2, 80);
-  m.radius = radius;
+  m.sphere.centre = Eigen::Vector3d(3, -2, 80);
+  m.sphere.radius = radius;
   return m;
 }
 
@@ -49,7 +49,7 @@ PointMatrix inside_points(int n, unsigned seed, double depth = 5, bool random_de
   for (int i = 0; i < n;) {
     const Eigen::Vector3d u(U(rng), U(rng), U(rng));
     if (u.norm() > 1 || u.norm() < 0.1 || -u.z() / u.norm() < std::cos(M_PI / 6)) continue;
-    p.row(i++) = (m.centre + (m.radius - (random_depth ? D(rng) : depth)) * u.normalized()).transpose();
+    p.row(i++) = (m.sphere.centre + (m.sphere.radius - (random_depth ? D(rng) : depth)) * u.normalized()).transpose();
   }
   return p;
 }
@@ -128,7 +128,7 @@ std::pair<double, double> errors(const PointMatrix& e, const PointMatrix& ref) {
 
 TEST(SphereField, RadialComponentVanishesInside) {
   const PointMatrix p = inside_points(400, 1);
-  const Eigen::Vector3d c = test_sphere().centre;
+  const Eigen::Vector3d c = test_sphere().sphere.centre;
   std::vector<Device> devices{Device::Cpu};
   if (cm::opencl::available()) devices.push_back(Device::OpenCL);
   for (const Coil& coil : {dipole_coil(), square_eight(), ring_eight()})
@@ -149,7 +149,7 @@ TEST(SphereField, DoesNotDependOnTheRadiusInside) {
   for (const Coil& coil : {dipole_coil(), ring_eight()}) {
     const PointMatrix a = coil_field(coil, p, Eigen::Matrix4d::Identity(), sphere_request(Device::Cpu, 78));
     const PointMatrix b = coil_field(coil, p, Eigen::Matrix4d::Identity(), sphere_request(Device::Cpu, 60));
-    ASSERT_LT((p.rowwise() - test_sphere().centre.transpose()).rowwise().norm().maxCoeff(), 60);
+    ASSERT_LT((p.rowwise() - test_sphere().sphere.centre.transpose()).rowwise().norm().maxCoeff(), 60);
     EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0);
   }
 }
@@ -158,7 +158,7 @@ TEST(SphereField, DoesNotDependOnTheRadiusInside) {
 // azimuthal, tangential to every sphere about the centre): the sphere's E is the air E.
 TEST(SphereField, CoaxialSourcesEqualTheAirField) {
   HeadModel m = test_sphere();
-  m.centre = Eigen::Vector3d(0, 0, 80);
+  m.sphere.centre = Eigen::Vector3d(0, 0, 80);
   Coil ring, dip;
   ring.rings.push_back({{0, 0, -4}, {0, 0, 1}, 25.0, 3.0});
   dip.dipoles.push_back({{0, 0, -4}, {0, 0, 2e-4}});
@@ -178,7 +178,7 @@ TEST(SphereField, CoaxialSourcesEqualTheAirField) {
 TEST(SphereField, DipoleClosedFormEqualsTheQuadratureOfB) {
   const Coil coil = dipole_coil();
   const PackedCoil<double> pc = pack_coil<double>(coil);
-  const Eigen::Vector3d c = test_sphere().centre;
+  const Eigen::Vector3d c = test_sphere().sphere.centre;
   const PointMatrix p = inside_points(200, 4);
   double worst = 0;
   for (int i = 0; i < p.rows(); ++i) {
@@ -225,7 +225,7 @@ TEST(SphereField, OpenCLMatchesTheCpuReference) {
     gpu.device = Device::OpenCL;
     PointMatrix q = p.rowwise() + T.topRightCorner<3, 1>().transpose();
     cpu.head_model = gpu.head_model = m;
-    cpu.head_model.centre = gpu.head_model.centre = m.centre + T.topRightCorner<3, 1>();
+    cpu.head_model.sphere.centre = gpu.head_model.sphere.centre = m.sphere.centre + T.topRightCorner<3, 1>();
     const PointMatrix a = coil_field(coil, q, T, cpu), b = coil_field(coil, q, T, gpu);
     EXPECT_LT(errors(b, a).second, 1e-4) << coil.element_count();
   }
