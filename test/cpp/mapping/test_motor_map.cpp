@@ -4,6 +4,7 @@
 
 #include <numeric>
 
+#include "core/input_error.h"
 #include "field/coil_field.h"
 #include "mapping/hotspot.h"
 #include "mapping/motor_map.h"
@@ -190,4 +191,53 @@ TEST(Hotspot, CountsSeparateRegionsWithinFivePercent) {
   Hotspot c = find_hotspot(dist, m, false);
   EXPECT_EQ(c.vertex, 5);
   EXPECT_EQ(c.n_max_regions, 1);
+}
+
+// The sphere model in the mapping engine: the field matrix equals the field module's sphere E per
+// pulse (local fits to the scalp sphere, whose fitted centre is the sphere's), OpenCL agrees with
+// the CPU, and the grid path is refused.
+TEST(MotorMap, SphereHeadModelInTheExactPath) {
+  Session s = make_session(8, 6);
+  field::HeadModel hm;
+  hm.kind = field::HeadModelKind::Sphere;
+  hm.scalp = std::make_shared<const PointMatrix>(s.scalp.vertices);
+  const std::vector<field::Sphere> spheres = field::pose_spheres(hm, s.records.poses);
+  for (const auto& sp : spheres) {
+    EXPECT_LT(sp.centre.norm(), 1.0);  // the icosphere's vertices lie on a sphere about 0 (faces inside)
+    EXPECT_NEAR(sp.radius, 85, 1.0);
+  }
+  FieldMatrixInput in;
+  in.coil = &s.coil;
+  in.poses = s.records.poses;
+  in.didt = s.records.didt;
+  in.spheres = spheres;
+  in.quantity = FieldQuantity::Normal;
+  const int V = 60;
+  std::vector<double> X(V * in.poses.size());
+  field_matrix_cpu(in, s.cortex.vertices.topRows(V), s.cortex.normals.topRows(V), X.data());
+  for (size_t i = 0; i < in.poses.size(); ++i) {
+    field::FieldRequest r;
+    r.didt = in.didt[i];
+    r.device = field::Device::Cpu;
+    r.head_model.kind = field::HeadModelKind::Sphere;
+    r.head_model.sphere = spheres[i];
+    const PointMatrix E = field::coil_field_cpu(s.coil, s.cortex.vertices.topRows(V), in.poses[i], r);
+    for (int v = 0; v < V; ++v) {
+      EXPECT_NEAR(X[i * V + v], E.row(v).dot(s.cortex.normals.row(v)), 1e-12 * E.row(v).norm());
+      // Concentric cortex and scalp: the sphere's E is tangential to the cortex sphere, E.n ~ 0
+      // (the normals are the mesh's, so up to their faceting).
+      EXPECT_LT(std::abs(X[i * V + v]), 0.05 * E.row(v).norm() + 1e-9);
+    }
+  }
+  MapOptions o = options(field::Device::Cpu, FieldMode::Exact);
+  o.head_model = hm;
+  MotorMap cpu = compute_motor_map(s.cortex, s.records, s.coil, o);
+  if (opencl::available()) {
+    o.device = field::Device::OpenCL;
+    MotorMap gpu = compute_motor_map(s.cortex, s.records, s.coil, o);
+    EXPECT_EQ(find_hotspot(cpu.layers[0].values, s.cortex, true).vertex,
+              find_hotspot(gpu.layers[0].values, s.cortex, true).vertex);
+  }
+  o.field = FieldMode::Grid;
+  EXPECT_THROW(compute_motor_map(s.cortex, s.records, s.coil, o), InputError);
 }
