@@ -40,6 +40,14 @@ Session make_session(int n_pulses, std::uint64_t seed) {
   return s;
 }
 
+FieldMatrixInput session_input(const Session& s) {
+  FieldMatrixInput in;
+  in.coil = &s.coil;
+  in.poses = s.records.poses;
+  in.didt = s.records.didt;
+  return in;
+}
+
 MapOptions options(field::Device d, FieldMode f, std::vector<stats::Statistic> st = {stats::Statistic::Kendall}) {
   MapOptions o;
   o.device = d;
@@ -50,29 +58,44 @@ MapOptions options(field::Device d, FieldMode f, std::vector<stats::Statistic> s
 
 }  // namespace
 
+// Air, and the sphere model with local fits to the scalp (an icosphere about 0, so every fitted
+// centre is ~0 and the cortex sphere is concentric: the sphere's E is tangential to it, E.n ~ 0 up
+// to the faceting of the mesh normals).
 TEST(FieldMatrix, EntriesEqualTheFieldModule) {
   Session s = make_session(6, 2);
-  FieldMatrixInput in;
-  in.coil = &s.coil;
-  in.poses = s.records.poses;
-  in.didt = s.records.didt;
+  FieldMatrixInput in = session_input(s);
+  field::HeadModel sphere;
+  sphere.kind = field::HeadModelKind::Sphere;
+  sphere.scalp = std::make_shared<const PointMatrix>(s.scalp.vertices);
+  const std::vector<field::Sphere> spheres = field::pose_spheres(sphere, s.records.poses);
+  for (const auto& sp : spheres) {
+    EXPECT_LT(sp.centre.norm(), 1.0);
+    EXPECT_NEAR(sp.radius, 85, 1.0);
+  }
   const int V = 50;
-  for (FieldQuantity q : {FieldQuantity::Magnitude, FieldQuantity::Normal, FieldQuantity::Tangential}) {
-    in.quantity = q;
-    std::vector<double> X(V * in.poses.size());
-    field_matrix_cpu(in, s.cortex.vertices.topRows(V), s.cortex.normals.topRows(V), X.data());
-    for (size_t i = 0; i < in.poses.size(); ++i) {
-      field::FieldRequest r;
-      r.didt = in.didt[i];
-      r.device = field::Device::Cpu;
-      PointMatrix E = field::coil_field_cpu(s.coil, s.cortex.vertices.topRows(V), in.poses[i], r);
-      for (int v = 0; v < V; ++v) {
-        Eigen::Vector3d e = E.row(v), n = s.cortex.normals.row(v);
-        double expected = q == FieldQuantity::Magnitude ? e.norm() : q == FieldQuantity::Normal ? e.dot(n) : (e - e.dot(n) * n).norm();
-        EXPECT_NEAR(X[i * V + v], expected, 1e-12 * e.norm());
+  for (bool with_sphere : {false, true})
+    for (FieldQuantity q : {FieldQuantity::Magnitude, FieldQuantity::Normal, FieldQuantity::Tangential}) {
+      in.quantity = q;
+      in.spheres = with_sphere ? spheres : std::vector<field::Sphere>{};
+      std::vector<double> X(V * in.poses.size());
+      field_matrix_cpu(in, s.cortex.vertices.topRows(V), s.cortex.normals.topRows(V), X.data());
+      for (size_t i = 0; i < in.poses.size(); ++i) {
+        field::FieldRequest r;
+        r.didt = in.didt[i];
+        r.device = field::Device::Cpu;
+        if (with_sphere) {
+          r.head_model.kind = field::HeadModelKind::Sphere;
+          r.head_model.sphere = spheres[i];
+        }
+        PointMatrix E = field::coil_field_cpu(s.coil, s.cortex.vertices.topRows(V), in.poses[i], r);
+        for (int v = 0; v < V; ++v) {
+          Eigen::Vector3d e = E.row(v), n = s.cortex.normals.row(v);
+          double expected = q == FieldQuantity::Magnitude ? e.norm() : q == FieldQuantity::Normal ? e.dot(n) : (e - e.dot(n) * n).norm();
+          EXPECT_NEAR(X[i * V + v], expected, 1e-12 * e.norm());
+          if (with_sphere && q == FieldQuantity::Normal) EXPECT_LT(std::abs(X[i * V + v]), 0.05 * e.norm());
+        }
       }
     }
-  }
 }
 
 TEST(MotorMap, PlantedHotspotIsFoundOnTheSphere) {
@@ -92,10 +115,7 @@ TEST(MotorMap, OpenClAgreesWithCpuAwayFromTies) {
               find_hotspot(gpu.layers[0].values, s.cortex, true).vertex);
     // Near-ties: two pulses whose field at a vertex differs by less than float precision can
     // swap order in float; such vertices are excluded (counted, and they must be rare).
-    FieldMatrixInput in;
-    in.coil = &s.coil;
-    in.poses = s.records.poses;
-    in.didt = s.records.didt;
+    FieldMatrixInput in = session_input(s);
     const long V = s.cortex.vertices.rows();
     const int n = static_cast<int>(in.poses.size());
     std::vector<double> X(V * n);
@@ -193,44 +213,12 @@ TEST(Hotspot, CountsSeparateRegionsWithinFivePercent) {
   EXPECT_EQ(c.n_max_regions, 1);
 }
 
-// The sphere model in the mapping engine: the field matrix equals the field module's sphere E per
-// pulse (local fits to the scalp sphere, whose fitted centre is the sphere's), OpenCL agrees with
-// the CPU, and the grid path is refused.
+// The sphere model in the mapping engine: OpenCL agrees with the CPU, the grid path is refused.
 TEST(MotorMap, SphereHeadModelInTheExactPath) {
   Session s = make_session(8, 6);
-  field::HeadModel hm;
-  hm.kind = field::HeadModelKind::Sphere;
-  hm.scalp = std::make_shared<const PointMatrix>(s.scalp.vertices);
-  const std::vector<field::Sphere> spheres = field::pose_spheres(hm, s.records.poses);
-  for (const auto& sp : spheres) {
-    EXPECT_LT(sp.centre.norm(), 1.0);  // the icosphere's vertices lie on a sphere about 0 (faces inside)
-    EXPECT_NEAR(sp.radius, 85, 1.0);
-  }
-  FieldMatrixInput in;
-  in.coil = &s.coil;
-  in.poses = s.records.poses;
-  in.didt = s.records.didt;
-  in.spheres = spheres;
-  in.quantity = FieldQuantity::Normal;
-  const int V = 60;
-  std::vector<double> X(V * in.poses.size());
-  field_matrix_cpu(in, s.cortex.vertices.topRows(V), s.cortex.normals.topRows(V), X.data());
-  for (size_t i = 0; i < in.poses.size(); ++i) {
-    field::FieldRequest r;
-    r.didt = in.didt[i];
-    r.device = field::Device::Cpu;
-    r.head_model.kind = field::HeadModelKind::Sphere;
-    r.head_model.sphere = spheres[i];
-    const PointMatrix E = field::coil_field_cpu(s.coil, s.cortex.vertices.topRows(V), in.poses[i], r);
-    for (int v = 0; v < V; ++v) {
-      EXPECT_NEAR(X[i * V + v], E.row(v).dot(s.cortex.normals.row(v)), 1e-12 * E.row(v).norm());
-      // Concentric cortex and scalp: the sphere's E is tangential to the cortex sphere, E.n ~ 0
-      // (the normals are the mesh's, so up to their faceting).
-      EXPECT_LT(std::abs(X[i * V + v]), 0.05 * E.row(v).norm() + 1e-9);
-    }
-  }
   MapOptions o = options(field::Device::Cpu, FieldMode::Exact);
-  o.head_model = hm;
+  o.head_model.kind = field::HeadModelKind::Sphere;
+  o.head_model.scalp = std::make_shared<const PointMatrix>(s.scalp.vertices);
   MotorMap cpu = compute_motor_map(s.cortex, s.records, s.coil, o);
   if (opencl::available()) {
     o.device = field::Device::OpenCL;
