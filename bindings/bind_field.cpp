@@ -3,6 +3,7 @@
 
 #include "convert.h"
 #include "field/coil_field.h"
+#include "field/head_model.h"
 #include "bench/field_benchmark.h"
 #include "field/sampled_grid.h"
 #include "mapping/field_matrix.h"
@@ -10,18 +11,24 @@
 namespace cm::py_bindings {
 namespace {
 
-// One evaluation: exact elements or the default sampled grid (exact outside it).
+// One evaluation: exact elements or the default sampled grid (exact outside it); E also in a head model.
+PointMatrix evaluate(field::Quantity q, const coil::Coil& coil, const PointMatrix& points,
+                     const std::optional<Pose>& pose, double scale, const std::string& device,
+                     const std::string& mode, const field::HeadModel& head_model = {}) {
+  field::FieldRequest r;
+  r.quantity = q;
+  (q == field::Quantity::E ? r.didt : r.current) = scale;
+  r.device = field::parse_device(device);
+  r.head_model = head_model;
+  const Pose T = pose.value_or(Pose::Identity());
+  py::gil_scoped_release release;
+  if (mapping::parse_field_mode(mode) == mapping::FieldMode::Exact) return field::coil_field(coil, points, T, r);
+  return field::grid_field(field::sample_coil_grid(coil, field::GridSpec{}, q, r.device), coil, points, T, r);
+}
 auto evaluate(field::Quantity q) {
   return [q](const coil::Coil& coil, const PointMatrix& points, const std::optional<Pose>& pose, double scale,
              const std::string& device, const std::string& mode) {
-    field::FieldRequest r;
-    r.quantity = q;
-    (q == field::Quantity::E ? r.didt : r.current) = scale;
-    r.device = field::parse_device(device);
-    const Pose T = pose.value_or(Pose::Identity());
-    py::gil_scoped_release release;
-    if (mapping::parse_field_mode(mode) == mapping::FieldMode::Exact) return field::coil_field(coil, points, T, r);
-    return field::grid_field(field::sample_coil_grid(coil, field::GridSpec{}, q, r.device), coil, points, T, r);
+    return evaluate(q, coil, points, pose, scale, device, mode);
   };
 }
 
@@ -32,8 +39,22 @@ void bind_field(py::module_& m) {
   const field::FieldRequest d;
 #define CM_FIELD_ARGS py::arg("coil"), py::arg("points"), py::arg("pose") = py::none()
 #define CM_FIELD_WHERE py::arg("device") = field::device_name(d.device), py::arg("field") = "exact"
-  f.def("efield", evaluate(field::Quantity::E), CM_FIELD_ARGS, py::arg("didt") = d.didt, CM_FIELD_WHERE,
-        "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame).");
+  f.def(
+      "efield",
+      [](const coil::Coil& c, const PointMatrix& p, const std::optional<Pose>& pose, double didt,
+         const std::string& device, const std::string& field, const std::string& head_model,
+         const std::optional<Eigen::Vector3d>& sphere_centre, std::optional<double> sphere_radius,
+         const std::optional<PointMatrix>& scalp) {
+        const field::HeadModel hm = field::make_head_model(field::parse_head_model(head_model), sphere_centre,
+                                                           sphere_radius, scalp ? &*scalp : nullptr);
+        return evaluate(field::Quantity::E, c, p, pose, didt, device, field, hm);
+      },
+      CM_FIELD_ARGS, py::arg("didt") = d.didt, CM_FIELD_WHERE,
+      py::arg("head_model") = field::head_model_name(d.head_model.kind), py::arg("sphere_centre") = py::none(),
+      py::arg("sphere_radius") = py::none(), py::arg("scalp") = py::none(),
+      "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame). "
+      "head_model 'sphere': the total E in a homogeneous sphere (sphere_centre (3,) and sphere_radius mm, or "
+      "scalp vertices (N, 3) for a local fit under the coil; exact field only; field/head_model.h).");
   f.def("bfield", evaluate(field::Quantity::B), CM_FIELD_ARGS, py::arg("current") = d.current, CM_FIELD_WHERE,
         "B (T) at points for the coil current (A).");
   f.def("afield", evaluate(field::Quantity::A), CM_FIELD_ARGS, py::arg("current") = d.current, CM_FIELD_WHERE,

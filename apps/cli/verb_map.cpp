@@ -2,6 +2,7 @@
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "coil/load_coil.h"
 #include "core/ends_with.h"
@@ -12,6 +13,7 @@
 #include "mapping/map_outputs.h"
 #include "mapping/motor_map.h"
 #include "mapping/regular_grid_cortex.h"
+#include "head_model_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -40,13 +42,15 @@ int run_map(const std::vector<std::string>& args) {
       ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
       ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
       ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
+  add_head_model_options(opts);
   po::variables_map vm;
   if (parse_options(args, "corticomap map (--cortex MESH | --grid SPEC) --stimuli STIM.csv --coil COIL [--stat kendall] "
                           "[--quantity magnitude] [--field grid] [--response-kind amplitude] [--device auto] "
+                          "[--head-model sphere --field exact (--scalp MESH | --sphere-centre x,y,z --sphere-radius R)] "
                           "--out MAP.vtp [--summary S.json]", opts, vm))
     return 0;
   if (vm.count("cortex") == vm.count("grid")) throw InputError("give exactly one of --cortex and --grid");
-  OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil"}), option_paths(vm, {"out", "summary"}));
+  OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil", "scalp"}), option_paths(vm, {"out", "summary"}));
   mapping::MapOptions o;
   o.statistics = mapping::parse_statistics(vm["stat"].as<std::string>());
   o.quantity = mapping::parse_field_quantity(vm["quantity"].as<std::string>());
@@ -60,6 +64,7 @@ int run_map(const std::vector<std::string>& args) {
   if (!std::isfinite(o.no_response_value)) throw InputError("--no-response-value must be a finite number");
   o.artificial_zeros = vm["artificial-zeros"].as<int>();
   o.artificial_radius = vm["artificial-radius"].as<double>();
+  o.head_model = head_model_from_options(vm);
   const std::string out_path = vm["out"].as<std::string>();
 
   TriangleMesh cortex;

@@ -66,7 +66,8 @@ void to_json(nlohmann::json& j, const MapResult& r) {
        {"field", field_mode_name(r.options.field)},
        {"quantity", field_quantity_name(r.options.quantity)},
        {"response_kind", stats::response_kind_name(r.options.kind)},
-       {"no_response_value", r.options.no_response_value}};
+       {"no_response_value", r.options.no_response_value},
+       {"head_model", r.options.head_model}};
   if (r.map.grid_nodes > 0) j["grid"] = {{"nodes", r.map.grid_nodes}, {"spacing_mm", r.map.grid_spacing_mm}};
   // [Matthaeus2008] §4.5.3.1-2: the artificial zero sites (also counted in n_pulses).
   const ArtificialZeros& a = r.map.artificial;
