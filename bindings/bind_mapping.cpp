@@ -4,6 +4,7 @@
 
 #include "convert.h"
 #include "bench/map_benchmark.h"
+#include "field/field_request.h"
 #include "mapping/map_outputs.h"
 #include "mapping/simulate_mapping.h"
 #include "mapping/stimulation_records.h"
@@ -101,8 +102,8 @@ void bind_mapping(py::module_& m) {
          const coil::Coil& coil, const Floats& didt, const std::string& quantity, const std::string& field,
          double grid_spacing) {
         if (normals.rows() != vertices.rows()) throw py::value_error("normals must match vertices");
-        FieldMatrixInput in{&coil, nullptr, poses, didt.value_or(std::vector<double>(poses.size(), 1e6)),
-                            parse_field_quantity(quantity)};
+        const std::vector<double> d1(poses.size(), field::FieldRequest{}.didt);  // 1 A/us
+        FieldMatrixInput in{&coil, nullptr, poses, didt.value_or(d1), parse_field_quantity(quantity), {}};
         if (in.didt.size() != in.poses.size()) throw py::value_error("didt needs one value per pose");
         const bool grid = parse_field_mode(field) == FieldMode::Grid;
         py::gil_scoped_release release;
