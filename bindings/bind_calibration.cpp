@@ -1,4 +1,4 @@
-// corticomap.calibration: one-step hand/eye + coil calibration (qr36 paper; lib/calibration).
+// corticomap.calibration: one-step hand/eye + coil calibration ([Wang2018]; lib/calibration).
 // Pose stacks are float64 numpy arrays of shape (n, 4, 4): A = ^R T_E (robot base <- flange),
 // B = ^T T_M (tracker <- marker), C = ^T T_P (tracker <- probe); single poses are (4, 4); mm.
 // Results: X = ^E T_M, Y = ^E T_P, Z = ^R T_T (orthonormalised) and the raw linear solutions.
@@ -74,7 +74,7 @@ void bind_calibration(py::module_& m) {
       .def_property_readonly("C", [](const CalibrationData& d) { return d.has_probe() ? OptStack(d.C) : std::nullopt; });
   using SC = SimulatedCalibration;
   fields(result_class<SC>(cal, "SimulatedCalibration",
-                          "the qr36 paper's simulated protocol: disturbed A, B, C (n, 4, 4), the truth X, Y, Z and "
+                          "[Wang2018]'s simulated protocol: disturbed A, B, C (n, 4, 4), the truth X, Y, Z and "
                           "the undisturbed A_true, B_true, C_true"),
          "X", &SC::X, "Y", &SC::Y, "Z", &SC::Z, "A_true", &SC::A_true, "B_true", &SC::B_true, "C_true", &SC::C_true)
       .def_property_readonly("A", [](const SC& s) { return s.data.A; })
@@ -84,7 +84,7 @@ void bind_calibration(py::module_& m) {
   auto nogil = py::call_guard<py::gil_scoped_release>();
   cal.def("qr36", [](const Stack& A, const Stack& B, const Stack& C) { return solve_qr36(A, B, C); }, py::arg("A"),
           py::arg("B"), py::arg("C"), nogil,
-          "QR36 (qr36 paper Eqs 3-6): X, Y, Z from A_i X = Z B_i, A_i Y = Z C_i by QR least squares.");
+          "QR36 ([Wang2018] Eqs 3-6): X, Y, Z from A_i X = Z B_i, A_i Y = Z C_i by QR least squares.");
   cal.def("qr24", [](const Stack& A, const Stack& B) { return solve_qr24(A, B); }, py::arg("A"), py::arg("B"), nogil,
           "QR24 (Ernst et al. 2012): X, Z from A_i X = Z B_i by QR least squares.");
   cal.def(
@@ -146,7 +146,7 @@ void bind_calibration(py::module_& m) {
       py::arg("n") = so.n, py::arg("seed") = so.seed, py::arg("point_sigma") = so.point_sigma,
       py::arg("robot_sigma_deg") = so.robot_sigma_deg, py::arg("robot_sigma_mm") = so.robot_sigma_mm,
       py::arg("robot_range") = so.robot_range, py::arg("marker_side") = so.marker_side,
-      py::arg("probe_side") = so.probe_side, "The qr36 paper's simulated-data protocol (deterministic per seed).");
+      py::arg("probe_side") = so.probe_side, "The [Wang2018]'s simulated-data protocol (deterministic per seed).");
   cal.def("handheld", &handheld_probe_calibration, py::arg("X"), py::arg("B_a"), py::arg("C_a"),
           "Handheld coil calibration, Eq. 15: Y = X B_a^-1 C_a.");
   cal.def("coil_frame", &coil_frame_from_points, py::arg("c0"), py::arg("c1"), py::arg("c2"),

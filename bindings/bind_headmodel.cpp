@@ -1,4 +1,4 @@
-// corticomap.headmodel: the virtual head outline (thesis §3.3.2; lib/headmodel) from a NIfTI MRI
+// corticomap.headmodel: the virtual head outline ([Matthaeus2008] §3.3.2; lib/headmodel) from a NIfTI MRI
 // or from digitised points. Meshes out as (vertices (N, 3) float64 mm, faces (F, 3) int32,
 // normals (N, 3) outward unit vectors).
 #include "convert.h"

@@ -1,4 +1,4 @@
-// corticomap.mapping: motor-cortex maps (thesis ch. 4), field matrices, stimulation records and
+// corticomap.mapping: motor-cortex maps ([Matthaeus2008] ch. 4), field matrices, stimulation records and
 // simulated sessions. Poses (n, 4, 4) ^M T_C, responses (n,) or (n, m), mm, A/s.
 #include <variant>
 
@@ -25,7 +25,7 @@ TriangleMesh cortex_mesh(const PointMatrix& vertices, const MeshFaces& faces, co
 }  // namespace
 
 void bind_mapping(py::module_& m) {
-  auto mp = m.def_submodule("mapping", "motor-cortex maps (thesis ch. 4)");
+  auto mp = m.def_submodule("mapping", "motor-cortex maps ([Matthaeus2008] ch. 4)");
   using SR = StimulationRecords;
   fields(py::class_<SR>(mp, "StimulationRecords",
                         "a mapping session: poses (n, 4, 4) ^M T_C (coil -> mesh, mm), didt (n,) A/s, muscles, "
@@ -33,7 +33,7 @@ void bind_mapping(py::module_& m) {
          "poses", &SR::poses, "didt", &SR::didt, "muscles", &SR::muscles, "responses", &SR::responses, "lines", &SR::lines);
   fields(result_class<Hotspot>(mp, "Hotspot",
                                "the best vertex of one map (muscle, stat): vertex, position_mm, value and n_max_regions, "
-                               "the connected regions within 5 % of it (thesis §4.5.3)"),
+                               "the connected regions within 5 % of it ([Matthaeus2008] §4.5.3)"),
          "muscle", &Hotspot::muscle, "stat", &Hotspot::stat, "vertex", &Hotspot::vertex, "position_mm",
          &Hotspot::position_mm, "value", &Hotspot::value, "n_max_regions", &Hotspot::n_max_regions);
   using AZ = ArtificialZeros;

@@ -1,4 +1,4 @@
-// corticomap.planning: joint-solution choice along trajectories (thesis Sec. 3.4.3), motion
+// corticomap.planning: joint-solution choice along trajectories ([Matthaeus2008] Sec. 3.4.3), motion
 // compensation (Sec. 3.4.4) and speed-monitor stop distances (Sec. 3.5.2). Degrees and mm.
 #include <variant>
 

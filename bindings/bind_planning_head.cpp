@@ -1,4 +1,4 @@
-// The head-surface parts of corticomap.planning: target (thesis Sec. 3.4.1), grid (Sec. 5.1.1
+// The head-surface parts of corticomap.planning: target ([Matthaeus2008] Sec. 3.4.1), grid (Sec. 5.1.1
 // method 3), trajectory (Sec. 3.4.2), casing collision checks and the plan_trajectory workflow
 // (trajectory -> collision check -> joint path -> FK). mm and degrees, image coordinates.
 #include <cmath>

@@ -1,4 +1,4 @@
-// corticomap.registration: head-to-image registration (thesis §3.3.3; lib/registration). Points
+// corticomap.registration: head-to-image registration ([Matthaeus2008] §3.3.3; lib/registration). Points
 // (N, 3) float64 mm, surfaces as (vertices (N, 3) float64, faces (F, 3) int32), transforms 4x4
 // ^I T_H (image <- head marker).
 #include "convert.h"
@@ -102,7 +102,7 @@ void bind_registration(py::module_& m) {
         return r;
       },
       py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("head_landmarks"), py::arg("image_landmarks"),
-      CM_ICP_ARGS, py::arg("landmark_names") = py::none(), "Thesis §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).");
+      CM_ICP_ARGS, py::arg("landmark_names") = py::none(), "[Matthaeus2008] §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).");
   reg.def("target_errors", [](const Pose& T, const PointMatrix& head, const PointMatrix& image) {
         require_rigid(T, "T");
         return Eigen::VectorXd(target_errors(T, head, image));

@@ -41,7 +41,7 @@ Eigen::VectorXd map_statistic(Statistic s, const FieldMatrix& X, const std::vect
 }  // namespace
 
 void bind_stats(py::module_& m) {
-  auto st = m.def_submodule("stats", "per-vertex mapping statistics (thesis §4.3) on a field matrix");
+  auto st = m.def_submodule("stats", "per-vertex mapping statistics ([Matthaeus2008] §4.3) on a field matrix");
   const StatOptions d;
   const std::string common =
       "X: (n_vertices, n_pulses) field values; y: (n_pulses,) responses; device 'auto'|'cpu'|'opencl'; "
@@ -56,7 +56,7 @@ void bind_stats(py::module_& m) {
                                "'auto'|'pairs'|'merge' (Kendall only). "},
                          Entry{"pearson", Statistic::Pearson, "Pearson's rho per vertex (|rho| for threshold data). "},
                          Entry{"correlation_ratio", Statistic::Ratio,
-                               "Correlation ratio eta(Y|X), hybrid Parzen formula (thesis 4.14). "},
+                               "Correlation ratio eta(Y|X), hybrid Parzen formula ([Matthaeus2008] 4.14). "},
                          Entry{"nmi", Statistic::NMI, "Normalised mutual information, Sturges' equal-width bins. "}}) {
     const Statistic s = e.stat;
     st.def(

@@ -1,4 +1,4 @@
-// corticomap calibrate: one-step hand/eye + coil calibration (qr36 paper; lib/calibration).
+// corticomap calibrate: one-step hand/eye + coil calibration ([Wang2018]; lib/calibration).
 //   calibrate --method qr36|qr24|refined|robust --data cal.csv [--train 1:20] [--test 251:500] --out calib.json
 //   calibrate --convergence [--data cal.csv | --seed S] [--methods qr36,qr24] [--n-min 5] [--n-max 250]
 //             [--test 251:500] [--out table.json]
@@ -121,7 +121,7 @@ int run_convergence(const po::variables_map& vm) {
     o.n = 500;
     o.seed = vm["seed"].as<std::uint64_t>();
     data = simulate_calibration(o).data;
-    source = "simulated (qr36 paper protocol, 500 poses, seed " + std::to_string(o.seed) + ")";
+    source = "simulated ([Wang2018] protocol, 500 poses, seed " + std::to_string(o.seed) + ")";
   }
   const RowRange test = parse_row_range(vm.count("test") ? vm["test"].as<std::string>() : "251:500", data.size(),
                                         "--test");

@@ -1,4 +1,4 @@
-// corticomap headmodel: the virtual head outline (thesis §3.3.2) from an MRI (--mri) or from
+// corticomap headmodel: the virtual head outline ([Matthaeus2008] §3.3.2) from an MRI (--mri) or from
 // digitised scalp points (--points), written as .vtp with outward normals. --compare-to measures
 // the result against a reference surface (used for the reconstruction comparison in
 // docs/registration.md) and prints JSON on stdout.

@@ -1,4 +1,4 @@
-// corticomap map: motor-cortex maps from coil poses and muscle responses (thesis ch. 4).
+// corticomap map: motor-cortex maps from coil poses and muscle responses ([Matthaeus2008] ch. 4).
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -24,7 +24,7 @@ int run_map(const std::vector<std::string>& args) {
   const mapping::MapOptions d;
   opts.add_options()
       ("cortex", po::value<std::string>(), "cortex surface (.vtp .vtk .stl .ply .obj .gii[.gz], FreeSurfer lh.pial)")
-      ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI (thesis 4.5.2.1)")
+      ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI ([Matthaeus2008] 4.5.2.1)")
       ("stimuli", po::value<std::string>()->required(), "stimulation records CSV (pose columns, optional didt, one column per muscle)")
       ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
       ("stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])), "kendall|pearson|ratio|nmi|cog|all or a comma list")
@@ -35,7 +35,7 @@ int run_map(const std::vector<std::string>& args) {
       ("no-response-value", po::value<double>()->default_value(d.no_response_value),
        "threshold data: responses at or above this (%MSO) are non-responders (CoG Eq. 4.18, artificial zeros)")
       ("artificial-zeros", po::value<int>()->default_value(d.artificial_zeros),
-       "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value (threshold), thesis 4.5.3.1-2")
+       "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value (threshold), [Matthaeus2008] 4.5.3.1-2")
       ("artificial-radius", po::value<double>()->default_value(d.artificial_radius),
        "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")
       ("device", po::value<std::string>()->default_value(field::device_name(d.device)), "auto|cpu|opencl")

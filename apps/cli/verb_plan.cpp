@@ -1,4 +1,4 @@
-// corticomap plan <what> ...: robot kinematics and trajectory optimisation (thesis Sec. 3.2.3, 3.4.3).
+// corticomap plan <what> ...: robot kinematics and trajectory optimisation ([Matthaeus2008] Sec. 3.2.3, 3.4.3).
 // Each <what> is one function in the table below; JSON out (poses as 4x4 row-major, joints in deg).
 #include <algorithm>
 #include <cmath>

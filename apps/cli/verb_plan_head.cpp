@@ -1,4 +1,4 @@
-// corticomap plan target|grid|trajectory: coil targets on a head surface (thesis Sec. 3.4.1), target
+// corticomap plan target|grid|trajectory: coil targets on a head surface ([Matthaeus2008] Sec. 3.4.1), target
 // grids (Sec. 5.1.1 method 3), the lift-arc-lower trajectory heuristic (Sec. 3.4.2) with a casing
 // collision check, and with --robot the joint solutions (IK, Sec. 3.2.3) or the optimal joint path
 // (Sec. 3.4.3). Registered in verb_plan.cpp's sub-verb table. JSON out: poses as 4x4 row-major (mm),

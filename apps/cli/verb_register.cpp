@@ -1,4 +1,4 @@
-// corticomap register: head-to-image registration (thesis §3.3.3): landmark transform (Horn) as
+// corticomap register: head-to-image registration ([Matthaeus2008] §3.3.3): landmark transform (Horn) as
 // start, ICP of the digitised points to the surface, 3 x RMS outlier deletion until none is left.
 #include <chrono>
 #include <iostream>

@@ -13,7 +13,7 @@ int run_simulate_contact(const std::vector<std::string>& args);
 namespace {
 const std::vector<Verb>& simulations() {
   static const std::vector<Verb> table = {
-      {"calibration", run_simulate_calibration, "robot/marker/probe poses, the qr36 paper's protocol"},
+      {"calibration", run_simulate_calibration, "robot/marker/probe poses, [Wang2018]'s protocol"},
       {"mapping", run_simulate_mapping, "a motor-mapping session: coil sites around a planted hotspot, sigmoid MEPs"},
       {"digitization", run_simulate_digitization, "digitised scalp points + landmarks for registration (hat + face)"},
       {"compensation", run_simulate_compensation,

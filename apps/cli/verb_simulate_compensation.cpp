@@ -69,7 +69,7 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
       "command-latency", po::value<double>()->default_value(D.command_latency_s), "command to motion start (s)")(
       "max-step", po::value<double>()->default_value(D.max_step_deg[0]), "per-update joint limit (deg)")(
       "max-joint-speed-fraction", po::value<double>()->default_value(L.joint_speed_fraction),
-      "safety cap on the joint speed fraction (thesis: 0.03 near the head)")(
+      "safety cap on the joint speed fraction ([Matthaeus2008]: 0.03 near the head)")(
       "max-coil-speed", po::value<double>()->default_value(L.max_coil_speed_mm_s), "safety: coil speed limit (mm/s)")(
       "max-marker-loss", po::value<double>()->default_value(L.max_marker_loss_s), "safety: e-stop after this loss (s)")(
       "max-head-speed", po::value<double>()->default_value(L.max_head_speed_mm_s), "safety: e-stop above (mm/s; 0 off)")(
@@ -104,7 +104,7 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
   if (vm.count("direction")) {
     const auto d = option_numbers(vm, "direction", 3);
     head.direction = {d[0], d[1], d[2]};
-  } else {  // away from the coil, as in the thesis' experiment
+  } else {  // away from the coil, as in [Matthaeus2008]'s experiment
     const Pose coil = rigid_inverse(sc.frames.robot_from_tracker) * robot::forward_kinematics(robot, sc.start_deg) *
                       rigid_inverse(sc.frames.coil_from_flange);
     head.direction = head.start.topRightCorner<3, 1>() - coil.topRightCorner<3, 1>();
