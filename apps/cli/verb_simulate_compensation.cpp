@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,6 @@
 #include "core/input_error.h"
 #include "planning/compensation_simulation.h"
 #include "planning/force_sensor.h"
-#include "robot/forward_kinematics.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -86,28 +86,18 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
                     o, vm))
     return 0;
   const robot::Robot robot = robot::Robot::load(vm["robot"].as<std::string>());
-  planning::CompensationScenario sc;
-  try {
-    sc = planning::thesis_step_scenario(robot);
-  } catch (const std::logic_error&) {
-    throw InputError("--robot: the example set-up (thesis_step_scenario) is only reachable by adept-viper-s850");
-  }
   planning::HeadMotionScript head;
   head.kind = planning::parse_head_motion_kind(vm["motion"].as<std::string>());
-  head.start = sc.head.start;
   head.amplitude_mm = vm["amplitude"].as<double>();
   head.speed_mm_s = vm["head-speed"].as<double>();
   head.period_s = vm["period"].as<double>();
   head.rotation_deg = vm["rotation"].as<double>();
   head.t0_s = vm["t0"].as<double>();
   head.seed = vm["seed"].as<unsigned long long>();
+  std::optional<Eigen::Vector3d> direction;  // default: away from the coil, as in [Matthaeus2008]'s experiment
   if (vm.count("direction")) {
     const auto d = option_numbers(vm, "direction", 3);
-    head.direction = {d[0], d[1], d[2]};
-  } else {  // away from the coil, as in [Matthaeus2008]'s experiment
-    const Pose coil = rigid_inverse(sc.frames.robot_from_tracker) * robot::forward_kinematics(robot, sc.start_deg) *
-                      rigid_inverse(sc.frames.coil_from_flange);
-    head.direction = head.start.topRightCorner<3, 1>() - coil.topRightCorner<3, 1>();
+    direction = Eigen::Vector3d(d[0], d[1], d[2]);
   }
   planning::LoopSettings S;
   S.duration_s = vm["duration"].as<double>();
@@ -146,7 +136,7 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
   }
   S.sample_rate_hz = vm["sample-rate"].as<double>();
   S.seed = vm["seed"].as<unsigned long long>();
-  const auto r = planning::simulate_compensation_loop(robot, sc.frames, sc.start_deg, head, S);
+  const auto r = planning::simulate_example_loop(robot, head, direction, S);
   nlohmann::json out = planning::to_json(r, !vm.count("no-samples"));
   out["motion"] = planning::head_motion_kind_name(head.kind);
   out["robot"] = robot.name;

@@ -123,6 +123,22 @@ void LoopSettings::validate() const {
 
 CompensationScenario thesis_step_scenario(const robot::Robot& viper) { return example_compensation_scenario(viper); }
 
+LoopResult simulate_example_loop(const robot::Robot& robot, HeadMotionScript head,
+                                 const std::optional<Eigen::Vector3d>& direction, const LoopSettings& settings) {
+  CompensationScenario sc;
+  try {
+    sc = thesis_step_scenario(robot);
+  } catch (const std::logic_error&) {
+    throw InputError("robot " + robot.name + ": the example set-up (thesis_step_scenario) is only reachable by "
+                     "adept-viper-s850");
+  }
+  head.start = sc.head.start;
+  const Pose coil = rigid_inverse(sc.frames.robot_from_tracker) * robot::forward_kinematics(robot, sc.start_deg) *
+                    rigid_inverse(sc.frames.coil_from_flange);
+  head.direction = direction.value_or(head.start.topRightCorner<3, 1>() - coil.topRightCorner<3, 1>());
+  return simulate_compensation_loop(robot, sc.frames, sc.start_deg, head, settings);
+}
+
 LoopResult simulate_compensation_loop(const robot::Robot& robot, const CompensationFrames& f,
                                       const robot::Joints& start, const HeadMotionScript& head, const LoopSettings& S) {
   S.validate();

@@ -119,4 +119,10 @@ nlohmann::json to_json(const LoopResult& r, bool with_samples = true);
 // head centre, 130 mm from the coil) steps by amplitude_mm away from the coil at speed_mm_s.
 CompensationScenario thesis_step_scenario(const robot::Robot& viper);
 
+// `corticomap simulate compensation` and Python's simulate_compensation_loop: the loop on that example
+// set-up, the head script starting at its head pose and moving along `direction` (tracker frame; default:
+// away from the coil, as in the experiment). InputError when the robot cannot reach the set-up.
+LoopResult simulate_example_loop(const robot::Robot& robot, HeadMotionScript head,
+                                 const std::optional<Eigen::Vector3d>& direction, const LoopSettings& settings);
+
 }  // namespace cm::planning
