@@ -49,19 +49,22 @@ void emit(const json& j, const po::variables_map& vm, OutputFiles& outputs) {
 }
 
 void add_head_options(po::options_description& o) {
+  const planning::TargetFrame f;
+  auto text = [](const Eigen::Vector3d& v) { return numbers_text({v.x(), v.y(), v.z()}); };
   o.add_options()("head", po::value<std::string>()->required(), "closed head surface mesh (image coordinates, mm)")(
-      "anterior", po::value<std::string>()->default_value("0,1,0"), "coronal-plane normal N in image coordinates")(
-      "superior", po::value<std::string>()->default_value("0,0,1"), "used where N is normal to the surface")(
-      "normal-radius", po::value<double>()->default_value(10), "neighbourhood radius of the surface normal (mm)")(
+      "anterior", po::value<std::string>()->default_value(text(f.anterior)), "coronal-plane normal N in image coordinates")(
+      "superior", po::value<std::string>()->default_value(text(f.superior)), "used where N is normal to the surface")(
+      "normal-radius", po::value<double>()->default_value(f.normal_radius_mm), "neighbourhood radius of the surface normal (mm)")(
       "out", po::value<std::string>(), "write the JSON here (default: stdout)");
 }
 
 void add_target_options(po::options_description& o, const std::string& prefix) {
+  const planning::TargetSpec d;
   o.add_options()((prefix + "point").c_str(), po::value<std::string>(), "marked point x,y,z (image, mm)")(
-      "distance", po::value<double>()->default_value(0), "coil distance d_C from the scalp (mm)")(
-      "yaw", po::value<double>()->default_value(0), "yaw gamma (deg; 0: handle along the projected anterior direction)")(
-      "shift-x", po::value<double>()->default_value(0), "shift along the coil x axis (mm)")(
-      "shift-y", po::value<double>()->default_value(0), "shift along the coil y axis (mm)");
+      "distance", po::value<double>()->default_value(d.distance_mm), "coil distance d_C from the scalp (mm)")(
+      "yaw", po::value<double>()->default_value(d.yaw_deg), "yaw gamma (deg; 0: handle along the projected anterior direction)")(
+      "shift-x", po::value<double>()->default_value(d.shift_x_mm), "shift along the coil x axis (mm)")(
+      "shift-y", po::value<double>()->default_value(d.shift_y_mm), "shift along the coil y axis (mm)");
 }
 
 void add_robot_options(po::options_description& o) {
@@ -147,9 +150,12 @@ int run_plan_grid(const std::vector<std::string>& args) {
   add_head_options(o);
   add_target_options(o, "");
   add_robot_options(o);
-  o.add_options()("spacing", po::value<std::string>()->default_value("10,10"), "grid spacing s_x,s_y (mm)")(
+  const planning::GridSpec gd;
+  o.add_options()("spacing", po::value<std::string>()->default_value(numbers_text({gd.spacing_x_mm, gd.spacing_y_mm})),
+                  "grid spacing s_x,s_y (mm)")(
       "extent", po::value<std::string>()->default_value("1,1,1,1"), "numbers of columns/rows x+,x-,y+,y-")(
-      "projection", po::value<std::string>()->default_value("ray"), "ray (along the base z axis) or closest");
+      "projection", po::value<std::string>()->default_value(planning::grid_projection_name(gd.projection)),
+      "ray (along the base z axis) or closest");
   po::variables_map vm;
   if (parse_options(args, "corticomap plan grid --head MESH --point x,y,z [--spacing sx,sy] [--extent x+,x-,y+,y-]", o, vm))
     return 0;
@@ -189,13 +195,6 @@ int run_plan_grid(const std::vector<std::string>& args) {
 int run_plan_trajectory(const std::vector<std::string>& args) {
   const planning::TrajectoryRequest D;  // defaults
   const planning::CoilCasing& C = D.collision.casing;
-  auto csv = [](std::initializer_list<double> v) {
-    std::ostringstream ss;
-    ss.precision(12);
-    bool first = true;
-    for (double x : v) ss << (first ? "" : ",") << x, first = false;
-    return ss.str();
-  };
   po::options_description o("options");
   add_head_options(o);
   add_target_options(o, "target-");
@@ -204,22 +203,22 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
       "start-pose", po::value<std::string>(), "start coil pose ^I T_C^s (4x4 file); without --robot")(
       "start-joints", po::value<std::string>(), "start joints q1..q6 (deg); with --robot (start pose by FK)")(
       "centre", po::value<std::string>(), "head centre m (image, mm; default the surface's area centroid)")(
-      "lift", po::value<std::string>()->default_value(csv({D.heuristic.lift_min_mm, D.heuristic.lift_per_deg, D.heuristic.lift_max_mm})),
+      "lift", po::value<std::string>()->default_value(numbers_text({D.heuristic.lift_min_mm, D.heuristic.lift_per_deg, D.heuristic.lift_max_mm})),
       "d = min(max, min + per_deg * phi): min,per_deg,max")(
-      "arc-poses", po::value<std::string>()->default_value(csv({D.heuristic.arc_deg_per_pose, double(D.heuristic.arc_poses_max)})),
+      "arc-poses", po::value<std::string>()->default_value(numbers_text({D.heuristic.arc_deg_per_pose, double(D.heuristic.arc_poses_max)})),
       "n_a = clamp(ceil(phi / deg), 1, max): deg,max")(
-      "lower-poses", po::value<std::string>()->default_value(csv({D.heuristic.lower_deg_per_pose, double(D.heuristic.lower_poses_max)})),
+      "lower-poses", po::value<std::string>()->default_value(numbers_text({D.heuristic.lower_deg_per_pose, double(D.heuristic.lower_poses_max)})),
       "n_t = clamp(1 + floor(phi / deg), 1, max): deg,max")(
       "skip-lift-beyond", po::value<double>()->default_value(D.heuristic.skip_lift_beyond_mm),
       "no lift when the start is farther from the head (mm)")(
-      "casing", po::value<std::string>()->default_value(csv({C.x_min, C.x_max, C.y_min, C.y_max, C.z_min, C.z_max})),
+      "casing", po::value<std::string>()->default_value(numbers_text({C.x_min, C.x_max, C.y_min, C.y_max, C.z_min, C.z_max})),
       "coil casing box x_min,x_max,y_min,y_max,z_min,z_max (coil frame, mm)")(
-      "handle", po::value<std::string>()->default_value(csv({C.handle_length_mm, C.handle_x_min, C.handle_x_max, C.handle_z_min, C.handle_z_max})),
+      "handle", po::value<std::string>()->default_value(numbers_text({C.handle_length_mm, C.handle_x_min, C.handle_x_max, C.handle_z_min, C.handle_z_max})),
       "coil handle box behind y_max: length,x_min,x_max,z_min,z_max (coil frame, mm; length 0: no handle)")(
       "casing-spacing", po::value<double>()->default_value(C.sample_spacing_mm), "casing sample spacing (mm)")(
       "contact-tolerance", po::value<double>()->default_value(C.contact_tolerance_mm),
       "casing depth inside the head still counted as contact (mm)")(
-      "max-step", po::value<std::string>()->default_value(csv({D.collision.max_step_mm, D.collision.max_step_deg})),
+      "max-step", po::value<std::string>()->default_value(numbers_text({D.collision.max_step_mm, D.collision.max_step_deg})),
       "with --robot: motion sampling, most mm / deg any coil point moves between checked samples")(
       "no-link-check", "with --robot: do not check the robot links (capsules of robots/*.json link_radii_mm)")(
       "no-collision-check", "skip every collision check (casing, handle, links, moves)")(

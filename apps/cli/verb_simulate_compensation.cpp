@@ -21,14 +21,6 @@ namespace cm::cli {
 namespace {
 namespace po = boost::program_options;
 
-std::string csv(std::initializer_list<double> v) {
-  std::ostringstream ss;
-  ss.precision(12);
-  bool first = true;
-  for (double x : v) ss << (first ? "" : ",") << x, first = false;
-  return ss.str();
-}
-
 void emit(const nlohmann::json& j, const po::variables_map& vm) {
   const std::string text = j.dump(2) + "\n";
   if (vm.count("out")) write_output_text(vm["out"].as<std::string>(), text);
@@ -53,7 +45,7 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
       "t0", po::value<double>()->default_value(H.t0_s), "motion start (s)")(
       "duration", po::value<double>()->default_value(D.duration_s), "simulated time (s)")(
       "rate", po::value<double>()->default_value(D.tracker_rate_hz), "tracker rate (Hz)")(
-      "jitter", po::value<std::string>()->default_value(csv({D.tracker_jitter_mm, D.tracker_jitter_deg})),
+      "jitter", po::value<std::string>()->default_value(numbers_text({D.tracker_jitter_mm, D.tracker_jitter_deg})),
       "tracker jitter sigma mm,deg")(
       "tracker-latency", po::value<double>()->default_value(D.tracker_latency_s), "tracker latency (s)")(
       "dropout", po::value<double>()->default_value(D.dropout_probability), "probability that a reading is lost")(
@@ -62,7 +54,7 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
       "predict", "use the constant-velocity Kalman predictor instead of the ring-buffer mean")(
       "horizon", po::value<double>()->default_value(D.prediction_horizon_s),
       "prediction horizon (s; < 0: the reading's age + command latency + the last move's duration)")(
-      "predictor-acceleration", po::value<std::string>()->default_value(csv({D.predictor.accel_sigma_mm_s2, D.predictor.accel_sigma_deg_s2})),
+      "predictor-acceleration", po::value<std::string>()->default_value(numbers_text({D.predictor.accel_sigma_mm_s2, D.predictor.accel_sigma_deg_s2})),
       "Kalman white-acceleration sigmas of the head: mm/s^2,deg/s^2")(
       "speed", po::value<double>()->default_value(100 * D.speed_fraction), "robot speed (% of maximum)")(
       "acceleration", po::value<double>()->default_value(100 * D.acceleration_fraction), "robot acceleration (% of maximum)")(

@@ -60,6 +60,14 @@ std::vector<double> option_numbers(const boost::program_options::variables_map& 
   return v;
 }
 
+std::string numbers_text(std::initializer_list<double> values) {
+  std::ostringstream ss;
+  ss.precision(12);
+  bool first = true;
+  for (double x : values) ss << (first ? "" : ",") << x, first = false;
+  return ss.str();
+}
+
 bool parse_options(const std::vector<std::string>& args, const std::string& usage,
                    const boost::program_options::options_description& options,
                    boost::program_options::variables_map& vm,

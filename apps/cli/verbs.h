@@ -4,6 +4,7 @@
 // (args exclude the program and verb names) and is listed once in verbs.cpp.
 // Verbs throw cm::InputError for bad input; main() prints it and exits with 2.
 #include <boost/program_options.hpp>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ int run_sub_verb(const std::string& verb, const std::vector<Verb>& table, const 
 // throws InputError naming the option and the text otherwise.
 std::vector<double> option_numbers(const boost::program_options::variables_map& vm, const std::string& option,
                                    size_t expected);
+
+// "a,b,c" (12 significant digits): the default text of a comma-list option from the C++ option
+// struct's values, the inverse of option_numbers.
+std::string numbers_text(std::initializer_list<double> values);
 
 // Parses args against options; prints usage + options and returns true when --help was given.
 // Unknown options and bad values throw InputError.
