@@ -124,16 +124,18 @@ void bind_calibration(py::module_& m) {
       [](const Stack& A, const Stack& B, const OptStack& C, const std::string& method) {
         return calibrate(data_from(A, B, C), method);
       },
-      py::arg("A"), py::arg("B"), py::arg("C") = py::none(), py::arg("method") = "qr36",
+      py::arg("A"), py::arg("B"), py::arg("C") = py::none(), py::arg("method") = kDefaultMethod,
       "The CLI's methods (qr36, qr24, refined, robust) on arrays; qr24 with C also gives Y and Z_probe.");
+  const ConvergenceDefaults cd;
   cal.def(
       "convergence",
       [](const Stack& A, const Stack& B, const Stack& C, const std::string& method, size_t n_min, size_t n_max,
          size_t test_first, size_t test_last, bool use_raw) {
         return convergence_run(data_from(A, B, C), method, n_min, n_max, {test_first, test_last}, use_raw);
       },
-      py::arg("A"), py::arg("B"), py::arg("C"), py::arg("method") = "qr36", py::arg("n_min") = 5,
-      py::arg("n_max") = 250, py::arg("test_first") = 251, py::arg("test_last") = 500, py::arg("use_raw") = true,
+      py::arg("A"), py::arg("B"), py::arg("C"), py::arg("method") = kDefaultMethod, py::arg("n_min") = cd.n_min,
+      py::arg("n_max") = cd.n_max, py::arg("test_first") = cd.test.first, py::arg("test_last") = cd.test.last,
+      py::arg("use_raw") = true,
       "The paper's convergence study: errors on rows test_first..test_last (1-based) after training on 1..n.");
   const CalibrationSimulationOptions so;
   cal.def(

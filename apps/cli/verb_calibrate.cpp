@@ -123,8 +123,10 @@ int run_convergence(const po::variables_map& vm) {
     data = simulate_calibration(o).data;
     source = "simulated ([Wang2018] protocol, 500 poses, seed " + std::to_string(o.seed) + ")";
   }
-  const RowRange test = parse_row_range(vm.count("test") ? vm["test"].as<std::string>() : "251:500", data.size(),
-                                        "--test");
+  const ConvergenceDefaults d;
+  const RowRange test = parse_row_range(vm.count("test") ? vm["test"].as<std::string>()
+                                                         : std::to_string(d.test.first) + ":" + std::to_string(d.test.last),
+                                        data.size(), "--test");
   const long n_min = vm["n-min"].as<long>(), n_max = vm["n-max"].as<long>();
   if (n_min < 3 || n_max < n_min) throw InputError("--n-min/--n-max: need 3 <= n-min <= n-max");
   const bool orthonormal = vm["orthonormal-errors"].as<bool>();
@@ -179,15 +181,16 @@ int run_convergence(const po::variables_map& vm) {
 
 int run_calibrate(const std::vector<std::string>& args) {
   po::options_description opts("calibrate options");
-  opts.add_options()("method", po::value<std::string>()->default_value("qr36"), "qr36, qr24, refined or robust")(
+  const ConvergenceDefaults d;
+  opts.add_options()("method", po::value<std::string>()->default_value(kDefaultMethod), "qr36, qr24, refined or robust")(
       "data", po::value<std::string>(), "calibration CSV: A11..A34, B11..B34[, C11..C34] per robot pose (mm)")(
       "train", po::value<std::string>(), "training rows FIRST:LAST (1-based, inclusive; default all)")(
       "test", po::value<std::string>(), "test rows FIRST:LAST: report the mean errors of Eqs 8-13 on them")(
       "out", po::value<std::string>(), "output JSON (with --convergence: optional, all per-n errors); '-': stdout")(
       "convergence", po::bool_switch(), "the paper's convergence study: n = n-min..n-max, Tables 1 and 3")(
       "methods", po::value<std::string>()->default_value("qr36,qr24"), "--convergence: methods to compare")(
-      "n-min", po::value<long>()->default_value(5), "--convergence: smallest n")(
-      "n-max", po::value<long>()->default_value(250), "--convergence: largest n")(
+      "n-min", po::value<long>()->default_value(long(d.n_min)), "--convergence: smallest n")(
+      "n-max", po::value<long>()->default_value(long(d.n_max)), "--convergence: largest n")(
       "seed", po::value<std::uint64_t>()->default_value(1), "--convergence without --data: simulator seed")(
       "orthonormal-errors", po::bool_switch(),
       "--convergence: evaluate orthonormalised instead of raw linear X, Y, Z");

@@ -26,7 +26,9 @@ struct CalibrationResult {
   double condition = 0;                  // of the (column-scaled) linear system, the worse of two for qr24
 };
 
-// Throws InputError for an unknown method or when the method needs probe data the set lacks.
+// "qr36", "qr24", "refined" or "robust". Throws InputError for an unknown method or when the method
+// needs probe data the set lacks.
+constexpr const char* kDefaultMethod = "qr36";
 CalibrationResult calibrate(const CalibrationData& train, const std::string& method);
 
 // Mean errors on the test poses; use_raw selects X_raw... (default: as described above).

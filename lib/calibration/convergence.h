@@ -17,6 +17,13 @@ struct ConvergenceRow {
   CalibrationErrors errors;
 };
 
+// The paper's protocol: n = 5..250, test rows 251..500 of the 500 simulated poses (the CLI's and
+// Python's defaults).
+struct ConvergenceDefaults {
+  size_t n_min = 5, n_max = 250;
+  RowRange test{251, 500};
+};
+
 // Throws InputError when the training rows 1..n_max overlap the test rows or leave the data.
 std::vector<ConvergenceRow> convergence_run(const CalibrationData& data, const std::string& method, size_t n_min,
                                             size_t n_max, RowRange test, bool use_raw = true);
