@@ -63,7 +63,7 @@ void bind_stats(py::module_& m) {
         e.name,
         [s](const FieldMatrix& X, const std::vector<double>& y, const std::string& device, const std::string& kind,
             const std::string& method) { return map_statistic(s, X, y, device, kind, method); },
-        py::arg("X"), py::arg("y"), py::arg("device") = "auto",
+        py::arg("X"), py::arg("y"), py::arg("device") = field::device_name(field::Device::Auto),
         py::arg("response_kind") = response_kind_name(d.kind), py::arg("method") = kendall_method_name(d.kendall),
         (e.doc + common).c_str());
   }
@@ -95,6 +95,13 @@ void bind_stats(py::module_& m) {
       "no_response_value are non-responders and carry no weight; y_max is the largest responder threshold, "
       "weights y_max - y).");
   st.def("sturges_bins", &sturges_bins, py::arg("n"), "NMI bin count for n pulses: ceil(log2 n) + 1.");
+  using SB = bench::StatsBenchmark;
+  fields(result_class<SB>(st, "StatsBenchmark",
+                          "statistic timings: opencl_device ('' without OpenCL), cpu_threads, timings (stat, device, "
+                          "method, n_vertices, n_pulses, seconds, checksum per case)"),
+         "opencl_device", &SB::opencl_device, "cpu_threads", &SB::cpu_threads)
+      .def_property_readonly("timings", [](const SB& b) { return nlohmann::json(b)["timings"]; });
+  const bench::StatsBenchmarkCase bc;
   st.def(
       "run_benchmark",
       [](const std::vector<std::pair<size_t, int>>& sizes, const std::string& stat, const std::string& method,
@@ -104,10 +111,11 @@ void bind_stats(py::module_& m) {
         for (size_t i = 0; i < sizes.size(); ++i) cases[i].n_vertices = sizes[i].first, cases[i].n_pulses = sizes[i].second;
         for (auto& c : cases) c.stat = parse_statistic(stat), c.kendall = parse_kendall_method(method), c.opencl = opencl, c.cpu = cpu;
         py::gil_scoped_release release;
-        return nlohmann::json(bench::run_stats_benchmark(cases, repeats));
+        return bench::run_stats_benchmark(cases, repeats);
       },
-      py::arg("sizes") = std::vector<std::pair<size_t, int>>{}, py::arg("stat") = "kendall",
-      py::arg("method") = "auto", py::arg("opencl") = true, py::arg("cpu") = true, py::arg("repeats") = 3,
+      py::arg("sizes") = std::vector<std::pair<size_t, int>>{}, py::arg("stat") = statistic_name(bc.stat),
+      py::arg("method") = kendall_method_name(bc.kendall), py::arg("opencl") = bc.opencl, py::arg("cpu") = bc.cpu,
+      py::arg("repeats") = 3,
       "Statistic-only timings over synthetic field matrices; sizes [(n_vertices, n_pulses), ...], "
       "default 327,684 x 34 and 100,000 x 1000. Not a test.");
 }
