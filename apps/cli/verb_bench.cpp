@@ -38,9 +38,10 @@ void print_figures(const std::map<std::string, double>& r, bool json, const std:
 int bench_field(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
+  const bench::FieldBenchmarkOptions d;
   opts.add_options()
-      ("points", po::value<int>()->default_value(100000), "field points per call")
-      ("seconds", po::value<double>()->default_value(0.5), "minimum time per figure")
+      ("points", po::value<int>()->default_value(d.points), "field points per call")
+      ("seconds", po::value<double>()->default_value(d.min_seconds), "minimum time per figure")
       ("json", po::bool_switch(), "print one JSON object instead of a table");
   po::variables_map vm;
   if (parse_options(args, "corticomap bench field [--points N] [--seconds S] [--json]", opts, vm)) return 0;
