@@ -7,7 +7,7 @@ if(NOT SKBUILD)  # a wheel's install prefix is a temporary folder; the Python pa
 endif()
 cm_add_module(io DEPS cm_core VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::IOGeometry
   VTK::IOPLY VTK::IOImage VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling ZLIB::ZLIB)
-cm_add_module(coil DEPS cm_core nlohmann_json::nlohmann_json ZLIB::ZLIB)
+cm_add_module(coil DEPS cm_core cm_io nlohmann_json::nlohmann_json ZLIB::ZLIB)
 cm_add_module(opencl DEPS cm_core OpenCL::OpenCL EXTRA_SOURCES ${CM_EMBEDDED_KERNELS})
 target_compile_definitions(cm_opencl PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120
   CL_TARGET_OPENCL_VERSION=120)

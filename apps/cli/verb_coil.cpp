@@ -1,7 +1,8 @@
 // corticomap coil <sub-verb>: coil models.
 //   coil info FILE [--json] [--stimulator K]        elements, wire length, bounding box, dI/dt max
 //   coil generate --kind KIND [parameters] --out FILE.json
-//   coil convert IN OUT [--stimulator K]            e.g. .tcd or .ccd -> .json, dipole .json -> .ccd
+//   coil convert IN OUT [--stimulator K]            e.g. .tcd or .ccd -> .json, dipole .json -> .ccd,
+//                [--grid-spacing H --grid-box ...]  any coil -> SimNIBS A-field .nii.gz (sampled)
 // Parameter names and defaults are those of lib/coil/generators.h (and corticomap.coil.*).
 #include <algorithm>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "core/input_error.h"
 #include "core/limits.h"
 #include "core/validate.h"
+#include "field/sampled_grid.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -44,15 +46,47 @@ int run_info(const std::vector<std::string>& args) {
 
 int run_convert(const std::vector<std::string>& args) {
   po::options_description opts("coil convert options");
-  opts.add_options()("in", po::value<std::string>()->required(), "input coil file (.json, .ccd, .tcd)")(
-      "out", po::value<std::string>()->required(), "output coil file (.json, or .ccd for dipole-only coils)")(
-      "stimulator", po::value<int>(), ".tcd only: read the elements of this stimulator (index) only");
+  const field::GridSpec d;
+  const std::string box = std::to_string(d.min.x()) + "," + std::to_string(d.max.x()) + "," + std::to_string(d.min.y()) +
+                          "," + std::to_string(d.max.y()) + "," + std::to_string(d.min.z()) + "," +
+                          std::to_string(d.max.z());
+  opts.add_options()("in", po::value<std::string>()->required(), "input coil file (.json, .ccd, .tcd, .nii[.gz])")(
+      "out", po::value<std::string>()->required(),
+      "output coil file (.json, .ccd for dipole-only coils, or .nii[.gz]: SimNIBS A field sampled on a grid)")(
+      "stimulator", po::value<int>(), ".tcd only: read the elements of this stimulator (index) only")(
+      "grid-spacing", po::value<double>()->default_value(d.spacing), ".nii[.gz] output: grid spacing (mm)")(
+      "grid-box", po::value<std::string>()->default_value(box),
+      ".nii[.gz] output: coil-frame box xmin,xmax,ymin,ymax,zmin,zmax (mm)")(
+      "device", po::value<std::string>()->default_value(field::device_name(field::FieldRequest{}.device)),
+      ".nii[.gz] output: where the grid is sampled (auto, cpu, opencl)");
   po::positional_options_description pos;
   pos.add("in", 1).add("out", 1);
   po::variables_map vm;
-  if (parse_options(args, "corticomap coil convert IN OUT [--stimulator K]", opts, vm, &pos)) return 0;
+  if (parse_options(args, "corticomap coil convert IN OUT [--stimulator K] [--grid-spacing 1.5 --grid-box ...]", opts,
+                    vm, &pos))
+    return 0;
   OutputFiles outputs(option_paths(vm, {"in"}), option_paths(vm, {"out"}));
-  coil::save_coil(vm["out"].as<std::string>(), coil::load_coil(vm["in"].as<std::string>(), tcd_options(vm)));
+  const std::string out = vm["out"].as<std::string>();
+  coil::Coil c = coil::load_coil(vm["in"].as<std::string>(), tcd_options(vm));
+  if (coil::is_nifti_path(out) && !c.potential) {
+    field::GridSpec spec;
+    spec.spacing = vm["grid-spacing"].as<double>();
+    require_range(spec.spacing, 0.05, 100, "--grid-spacing");
+    const std::vector<double> b = option_numbers(vm, "grid-box", 6);
+    spec.min = Eigen::Vector3d(b[0], b[2], b[4]);
+    spec.max = Eigen::Vector3d(b[1], b[3], b[5]);
+    if (!((spec.max - spec.min).minCoeff() > 0)) throw InputError("--grid-box: expected xmin < xmax, ymin < ymax, zmin < zmax");
+    const double nodes = ((spec.max - spec.min) / spec.spacing).array().ceil().cwiseMax(0).prod();
+    require_count(nodes, limits::kMaxVoxels, "--grid-box / --grid-spacing: grid nodes");
+    auto p = std::make_shared<coil::SampledPotential>(
+        field::sample_potential(c, spec, field::parse_device(vm["device"].as<std::string>())));
+    coil::Coil sampled;
+    sampled.name = c.name;
+    sampled.didt_max = c.didt_max;
+    sampled.potential = p;
+    c = sampled;
+  }
+  coil::save_coil(out, c);
   outputs.commit();
   return 0;
 }
@@ -150,7 +184,7 @@ int run_coil(const std::vector<std::string>& args) {
       "usage: corticomap coil <info|generate|convert> ...\n\n"
       "  info FILE [--json] [--stimulator K]   elements, wire length, bounding box (mm), dI/dt max\n"
       "  generate --kind KIND [...] --out F    parametric coil (concentric, spiral, figure8, angled-figure8)\n"
-      "  convert IN OUT [--stimulator K]       between .json, .ccd (dipoles) and from .tcd\n";
+      "  convert IN OUT [--stimulator K]       between .json, .ccd (dipoles), from .tcd, to and from .nii.gz (A field)\n";
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << usage;
     return args.empty() ? 2 : 0;

@@ -23,6 +23,19 @@ bool check_weight(double w, const std::string& what, const char* name) {
 
 void validate_coil(const Coil& c, const std::string& source) {
   const std::string where = source.empty() ? "coil" : source;
+  if (c.potential) {
+    const SampledPotential& p = *c.potential;
+    if (c.element_count() > 0) throw InputError(where + ": a sampled coil cannot have current elements too");
+    if (p.nx < 2 || p.ny < 2 || p.nz < 2 || !(p.spacing > 0) || !std::isfinite(p.spacing))
+      throw InputError(where + ": a sampled grid needs >= 2 nodes per axis and a spacing > 0 mm");
+    check_point(p.origin, where + ": grid origin");
+    if (p.values.size() != 4 * size_t(p.nx) * size_t(p.ny) * size_t(p.nz))
+      throw InputError(where + ": sampled grid holds " + std::to_string(p.values.size()) + " floats, expected 4 per node");
+    for (size_t i = 0; i < p.values.size(); ++i)
+      if (!std::isfinite(p.values[i]))
+        throw InputError(where + ": sampled grid node " + std::to_string(i / 4) + " is not finite");
+    return;
+  }
   if (c.element_count() == 0)
     throw InputError(where + ": the coil has no elements (expected segments, rings or dipoles)");
   require_count(double(c.element_count()), limits::kMaxCoilElements, where + ": number of coil elements");

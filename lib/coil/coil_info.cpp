@@ -46,6 +46,11 @@ CoilInfo coil_info(const Coil& coil) {
     info.bbox_min = lo;
     info.bbox_max = hi;
   }
+  if (coil.potential) {  // a sampled coil: the box of its grid
+    const SampledPotential& p = *coil.potential;
+    info.bbox_min = p.origin;
+    info.bbox_max = p.origin + p.spacing * Eigen::Vector3d(p.nx - 1, p.ny - 1, p.nz - 1);
+  }
   return info;
 }
 

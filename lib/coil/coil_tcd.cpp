@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "coil/base64_zlib.h"
+#include "coil/coil_nifti.h"
 #include "coil/json_fields.h"
 #include "core/input_error.h"
 #include "core/limits.h"
@@ -155,6 +156,63 @@ Eigen::Matrix4d tcd_deformation_matrix(const std::string& type, double value, co
   return M;
 }
 
+namespace {
+
+// A sampled-grid element (type 3): "data" nested as [nx][ny][nz][3] (A per ampere, T*m/A; SimNIBS'
+// ascii mode: its binary mode is a zlib-compressed Python pickle, which is never unpickled here)
+// and "affine" (voxel -> coil frame, mm), deformed by M like SimNIBS' freeze_deformations.
+std::shared_ptr<const SampledPotential> read_sampled_grid_element(const json& e, const Eigen::Matrix4d& M,
+                                                                  const std::string& path, const std::string& where) {
+  const json& data = json_require(e, "data", path, where);
+  if (data.is_string())
+    json_error(path, where + ", key 'data'",
+               "a base64 string (SimNIBS' binary mode stores a Python pickle, which is not read: it can run code); "
+               "save the coil with ascii_mode=True or as .nii.gz");
+  const json& affine = json_require(e, "affine", path, where);
+  Eigen::Matrix4d A;
+  if (!affine.is_array() || affine.size() != 4) json_error(path, where + ", key 'affine'", "expected a 4 x 4 array");
+  for (int r = 0; r < 4; ++r) {
+    if (!affine[r].is_array() || affine[r].size() != 4) json_error(path, where + ", key 'affine'", "expected a 4 x 4 array");
+    for (int c = 0; c < 4; ++c) {
+      if (!affine[r][c].is_number()) json_error(path, where + ", key 'affine'", "expected numbers");
+      A(r, c) = affine[r][c].get<double>();
+    }
+  }
+  const Eigen::Matrix4d W = M * A;
+  auto p = std::make_shared<SampledPotential>();
+  p->spacing = grid_spacing_of_affine(W, path + " (" + where + ")");
+  p->origin = W.topRightCorner<3, 1>();
+  auto size_of = [&](const json& a, const std::string& what) {
+    if (!a.is_array() || a.empty()) json_error(path, where + ", key 'data'", "expected nested arrays [nx][ny][nz][3] (" + what + ")");
+    return a.size();
+  };
+  const size_t nx = size_of(data, "x"), ny = size_of(data[0], "y"), nz = size_of(data[0][0], "z");
+  if (double(nx) * double(ny) * double(nz) > double(limits::kMaxVoxels))
+    json_error(path, where + ", key 'data'", "more than " + std::to_string(limits::kMaxVoxels) + " grid nodes");
+  p->nx = int(nx);
+  p->ny = int(ny);
+  p->nz = int(nz);
+  p->values.assign(4 * nx * ny * nz, 0.0f);
+  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  for (size_t i = 0; i < nx; ++i) {
+    if (size_of(data[i], "y") != ny) json_error(path, where + ", key 'data'", "rows of unequal length");
+    for (size_t j = 0; j < ny; ++j) {
+      if (size_of(data[i][j], "z") != nz) json_error(path, where + ", key 'data'", "rows of unequal length");
+      for (size_t k = 0; k < nz; ++k) {
+        const json& v = data[i][j][k];
+        if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+          json_error(path, where + ", key 'data'", "expected three numbers (Ax, Ay, Az) per grid node");
+        const Eigen::Vector3d a = R * Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+        const size_t node = i + nx * (j + ny * k);
+        for (int c = 0; c < 3; ++c) p->values[4 * node + c] = float(a[c]);
+      }
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
 Coil parse_tcd(const std::string& text, const std::string& path, const TcdOptions& options) {
   json doc = parse_json(text, path);
   if (!doc.is_object()) json_error(path, "", "expected a JSON object (a SimNIBS .tcd coil)");
@@ -181,10 +239,9 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
     const json& type_value = json_require(e, "type", path, where);
     if (!type_value.is_number_integer()) json_error(path, where + ", key 'type'", "expected 1 (dipoles) or 2 (line elements)");
     int type = type_value.get<int>();
-    if (type == 3)
-      json_error(path, where, "type 3 (sampled-grid A field) holds no currents and is not supported; "
-                              "use a .tcd with dipole (1) or line (2) elements");
-    if (type != 1 && type != 2) json_error(path, where + ", key 'type'", "expected 1 (dipoles) or 2 (line elements), found " + std::to_string(type));
+    if (type != 1 && type != 2 && type != 3)
+      json_error(path, where + ", key 'type'",
+                 "expected 1 (dipoles), 2 (line elements) or 3 (sampled A grid), found " + std::to_string(type));
     int stimulator = -1;
     if (auto s = e.find("stimulator"); s != e.end() && !s->is_null())
       stimulator = json_index(*s, stimulators.size(), path, where + ", key 'stimulator'", "stimulatorList");
@@ -208,6 +265,11 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
     }
     const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
     const Eigen::Vector3d t = M.topRightCorner<3, 1>();
+    if (type == 3) {
+      if (coil.potential) json_error(path, where, "a second sampled-grid element (type 3): one is read per coil");
+      coil.potential = read_sampled_grid_element(e, M, path, where);
+      continue;
+    }
     // Coil elements are bounded in all (limits.h); 'values' has as many rows as 'points'.
     const size_t room = limits::kMaxCoilElements - std::min(limits::kMaxCoilElements, coil.element_count());
     auto points = read_array3(json_require(e, "points", path, where), path, where + ", key 'points'", room);
@@ -227,7 +289,9 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
       }
     }
   }
-  if (coil.element_count() == 0 && zero_length == 0)
+  if (coil.potential && coil.element_count() > 0)
+    throw_input_error(path, 0, "a sampled-grid element (type 3) together with current elements is not supported");
+  if (coil.element_count() == 0 && zero_length == 0 && !coil.potential)
     throw_input_error(path, 0, "no coil elements are driven by stimulator " + std::to_string(options.stimulator));
 
   if (line_elements)

@@ -2,7 +2,9 @@
 #include "sphere_field.h"
 #include "field/coil_field.h"
 #include "field/internal/packed_coil.h"
+#include "core/input_error.h"
 #include "core/validate.h"
+#include "field/sampled_grid.h"
 
 namespace cm::field {
 
@@ -46,6 +48,14 @@ void check_field_inputs(const coil::Coil& coil, const PointsRef& points, const E
 PointMatrix coil_field(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,
                        const FieldRequest& request) {
   check_field_inputs(coil, points, coil_to_world, request);
+  if (coil.potential) {  // a sampled coil: its grid, zero outside it
+    if (request.quantity == Quantity::B)
+      throw InputError("coil '" + coil.name + "' is a sampled A field: B (the curl of A) is not computed from it");
+    if (request.head_model.kind == HeadModelKind::Sphere)
+      throw InputError("coil '" + coil.name + "' is a sampled A field: the sphere model needs B of current elements; "
+                       "use a coil with elements (.json, .ccd, .tcd)");
+    return grid_field(potential_grid(*coil.potential), coil, points, coil_to_world, request);
+  }
   return resolve_device(request.device) == Device::OpenCL ? coil_field_opencl(coil, points, coil_to_world, request)
                                                           : coil_field_cpu(coil, points, coil_to_world, request);
 }

@@ -38,6 +38,12 @@ SampledGrid sample_coil_grid(const coil::Coil& coil, const GridSpec& spec, Quant
 PointMatrix grid_field(const SampledGrid& grid, const coil::Coil& coil, const PointsRef& points,
                        const Eigen::Matrix4d& coil_to_world, const FieldRequest& request);
 
+// A sampled coil's potential (coil::SampledPotential, e.g. a SimNIBS .nii.gz) as a grid of A.
+SampledGrid potential_grid(const coil::SampledPotential& potential);
+
+// The coil's A per ampere on spec's nodes as a sampled coil's potential (coil convert to .nii.gz).
+coil::SampledPotential sample_potential(const coil::Coil& coil, const GridSpec& spec, Device device);
+
 // Which quantity a grid must tabulate to serve a request (E -> A).
 Quantity tabulated_quantity(Quantity requested);
 

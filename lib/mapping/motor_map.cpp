@@ -115,7 +115,14 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   in.quantity = o.quantity;
   in.spheres = spheres;
   std::unique_ptr<field::SampledGrid> grid;
-  if (o.field == FieldMode::Grid) {
+  if (coil.potential) {  // a sampled coil: its own grid (zero outside), whatever the field mode
+    if (o.head_model.kind == field::HeadModelKind::Sphere)
+      throw InputError("the sphere model needs a coil with current elements, not a sampled A field");
+    grid = std::make_unique<field::SampledGrid>(field::potential_grid(*coil.potential));
+    in.grid = grid.get();
+    out.grid_nodes = static_cast<long>(grid->nx) * grid->ny * grid->nz;
+    out.grid_spacing_mm = grid->spacing;
+  } else if (o.field == FieldMode::Grid) {
     auto t = Clock::now();
     field::GridSpec spec = mapping_grid_spec(cortex.vertices, records.poses, o.grid_spacing);
     grid = std::make_unique<field::SampledGrid>(field::sample_coil_grid(coil, spec, field::Quantity::E, device));

@@ -252,6 +252,30 @@ def seeds():
     s["nifti/seed-blob.nii"] = nifti()
     s["nifti/seed-blob.nii.gz"] = gzip.compress(nifti(), mtime=0)
 
+    # SimNIBS A-field coil: a 3x3x2 float32 grid of 3 components (shape (3, 3, 2, 3)), 2 mm, with
+    # dIdtmax and coilname in the description.
+    def coil_nifti():
+        h = bytearray(348)
+        struct.pack_into("<i", h, 0, 348)
+        struct.pack_into("<8h", h, 40, 4, 3, 3, 2, 3, 1, 1, 1)  # dim
+        struct.pack_into("<h", h, 70, 16)  # datatype float32
+        struct.pack_into("<h", h, 72, 32)  # bitpix
+        struct.pack_into("<8f", h, 76, 1, 2, 2, 2, 1, 1, 1, 1)  # pixdim
+        struct.pack_into("<f", h, 108, 352)  # vox_offset
+        struct.pack_into("<f", h, 112, 1)  # scl_slope
+        struct.pack_into("<B", h, 123, 2)  # xyzt_units: mm
+        h[148:180] = b"dIdtmax=147.5;coilname=seed".ljust(32, b"\0")
+        struct.pack_into("<2h", h, 252, 0, 1)  # qform_code, sform_code
+        struct.pack_into("<4f", h, 280, 2, 0, 0, -2)  # srow_x
+        struct.pack_into("<4f", h, 296, 0, 2, 0, -2)
+        struct.pack_into("<4f", h, 312, 0, 0, 2, 0)
+        h[344:348] = b"n+1\0"
+        values = [1e-7 * (i % 7 - 3) for i in range(54)]
+        return bytes(h) + b"\0\0\0\0" + struct.pack("<54f", *values)
+
+    s["coil_nifti/seed-grid.nii"] = coil_nifti()
+    s["coil_nifti/seed-grid.nii.gz"] = gzip.compress(coil_nifti(), mtime=0)
+
     # Localite XML (SimNIBS nnav.py layout): trigger markers with a tracked, an untracked (identity)
     # and a NaN pulse; instrument markers in LPS; with a BOM and CR LF.
     def matrix(m):

@@ -153,7 +153,9 @@ TEST(CoilTcd, MalformedFilesNameTheElementAndKey) {
   };
   json d = simple_tcd(true);
   d["coilElementList"][1]["type"] = 3;
-  err(d, {"bad.tcd", "coilElementList[1]", "type 3"});
+  err(d, {"bad.tcd", "coilElementList[1]", "data"});  // type 3: a sampled grid needs 'data' and 'affine'
+  d["coilElementList"][1]["type"] = 4;
+  err(d, {"bad.tcd", "coilElementList[1]", "found 4"});
   d = simple_tcd(true);
   d["coilElementList"][0]["points"] = "not*base64";
   err(d, {"coilElementList[0], key 'points'", "base64"});
