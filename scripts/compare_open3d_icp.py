@@ -58,16 +58,16 @@ def main():
     for k in range(a.trials):
         s = reg.simulate_digitization(v, f, fid, n=500, noise=0.5, landmark_noise=3.0, max_translation=20,
                                       max_rotation=20, seed=100 + k)
-        start = reg.landmark_transform(s["landmarks"]["head"], s["landmarks"]["image"])["T"]
+        start = reg.landmark_transform(s.landmarks.head, s.landmarks.image).T
         runs = []
         t0 = time.perf_counter()
-        r = reg.register(v, f, s["points"], s["landmarks"]["head"], s["landmarks"]["image"])
-        runs.append((r["T"], time.perf_counter() - t0, r["inlier"]))
+        r = reg.register(v, f, s.points, s.landmarks.head, s.landmarks.image)
+        runs.append((r.icp.T, time.perf_counter() - t0, r.icp.inlier))
         t0 = time.perf_counter()
-        r = reg.icp(v, f, s["points"], start, reject_outliers=False)
-        runs.append((r["T"], time.perf_counter() - t0, None))
+        r = reg.icp(v, f, s.points, start, reject_outliers=False)
+        runs.append((r.T, time.perf_counter() - t0, None))
         if o3d is not None:
-            src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(s["points"]))
+            src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(s.points))
             for tgt in targets.values():
                 t0 = time.perf_counter()
                 res = o3d.pipelines.registration.registration_icp(
@@ -75,11 +75,11 @@ def main():
                     o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
                 runs.append((np.asarray(res.transformation), time.perf_counter() - t0, None))
         for (T, dt, inlier), name in zip(runs, methods):
-            tre = reg.target_errors(T, s["targets"]["head"], s["targets"]["image"])
-            moved = s["points"] @ T[:3, :3].T + T[:3, 3]
+            tre = reg.target_errors(T, s.targets.head, s.targets.image)
+            moved = s.points @ T[:3, :3].T + T[:3, 3]
             _, d = reg.closest_points(v, f, moved if inlier is None else moved[inlier])
             methods[name].append((tre.mean(), tre.max(), np.sqrt(np.mean(d ** 2)), dt))
-        landmark_tre = reg.target_errors(start, s["targets"]["head"], s["targets"]["image"])
+        landmark_tre = reg.target_errors(start, s.targets.head, s.targets.image)
         methods.setdefault("landmarks only (Horn, start value)", []).append(
             (landmark_tre.mean(), landmark_tre.max(), np.nan, np.nan))
 

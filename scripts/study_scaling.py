@@ -27,8 +27,8 @@ from corticomap import io, mapping, study, study_map  # noqa: E402
 
 
 def _mesh(path):
-    m = io.read_mesh(path)
-    return (m.vertices, m.faces) if hasattr(m, "vertices") else (m[0], m[1])
+    v, f, _ = io.read_mesh(path)
+    return v, f
 
 
 def make_sessions(folder, n, pulses):
@@ -39,9 +39,8 @@ def make_sessions(folder, n, pulses):
     files = []
     for k in range(n):
         r = mapping.simulate(cv, cf, sv, sf, coil, 4526 + 13 * k, n=pulses, seed=k + 1, noise=0.2)
-        r = r.to_dict() if hasattr(r, "to_dict") else r
         path = os.path.join(folder, f"session{k:02d}.csv")
-        mapping.write_stimuli(path, r["poses"], r["responses"], r["muscles"], list(r["didt"]))
+        mapping.write_stimuli(path, r.poses, r.responses, r.muscles, r.didt)
         files.append(path)
     return cortex, files
 

@@ -17,40 +17,28 @@
 #include "verbs.h"
 
 namespace cm::cli {
-namespace {
-
-std::vector<stats::Statistic> parse_statistics(const std::string& s) {
-  if (s == "all") return stats::all_statistics();
-  std::vector<stats::Statistic> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(stats::parse_statistic(item));
-  if (out.empty()) throw InputError("--stat: expected kendall, pearson, ratio, nmi, cog, all or a comma list");
-  return out;
-}
-
-}  // namespace
 
 int run_map(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
+  const mapping::MapOptions d;
   opts.add_options()
       ("cortex", po::value<std::string>(), "cortex surface (.vtp .vtk .stl .ply .obj .gii[.gz], FreeSurfer lh.pial)")
       ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI (thesis 4.5.2.1)")
       ("stimuli", po::value<std::string>()->required(), "stimulation records CSV (pose columns, optional didt, one column per muscle)")
       ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
-      ("stat", po::value<std::string>()->default_value("kendall"), "kendall|pearson|ratio|nmi|cog|all or a comma list")
-      ("quantity", po::value<std::string>()->default_value("magnitude"), "field quantity: magnitude|normal|tangential")
-      ("field", po::value<std::string>()->default_value("grid"), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
-      ("grid-spacing", po::value<double>()->default_value(1.5), "spacing (mm) of the coil's field table for --field grid")
-      ("response-kind", po::value<std::string>()->default_value("amplitude"), "amplitude (MEP) or threshold (|tau|, |rho|)")
-      ("no-response-value", po::value<double>()->default_value(mapping::MapOptions{}.no_response_value),
+      ("stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])), "kendall|pearson|ratio|nmi|cog|all or a comma list")
+      ("quantity", po::value<std::string>()->default_value(mapping::field_quantity_name(d.quantity)), "field quantity: magnitude|normal|tangential")
+      ("field", po::value<std::string>()->default_value(mapping::field_mode_name(d.field)), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
+      ("grid-spacing", po::value<double>()->default_value(d.grid_spacing), "spacing (mm) of the coil's field table for --field grid")
+      ("response-kind", po::value<std::string>()->default_value(stats::response_kind_name(d.kind)), "amplitude (MEP) or threshold (|tau|, |rho|)")
+      ("no-response-value", po::value<double>()->default_value(d.no_response_value),
        "threshold data: responses at or above this (%MSO) are non-responders (CoG Eq. 4.18, artificial zeros)")
-      ("artificial-zeros", po::value<int>()->default_value(mapping::MapOptions{}.artificial_zeros),
+      ("artificial-zeros", po::value<int>()->default_value(d.artificial_zeros),
        "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value (threshold), thesis 4.5.3.1-2")
-      ("artificial-radius", po::value<double>()->default_value(mapping::MapOptions{}.artificial_radius),
+      ("artificial-radius", po::value<double>()->default_value(d.artificial_radius),
        "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")
-      ("device", po::value<std::string>()->default_value("auto"), "auto|cpu|opencl")
+      ("device", po::value<std::string>()->default_value(field::device_name(d.device)), "auto|cpu|opencl")
       ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
       ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
       ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
@@ -64,7 +52,7 @@ int run_map(const std::vector<std::string>& args) {
   if (vm.count("cortex") == vm.count("grid")) throw InputError("give exactly one of --cortex and --grid");
   OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil", "scalp"}), option_paths(vm, {"out", "summary"}));
   mapping::MapOptions o;
-  o.statistics = parse_statistics(vm["stat"].as<std::string>());
+  o.statistics = mapping::parse_statistics(vm["stat"].as<std::string>());
   o.quantity = mapping::parse_field_quantity(vm["quantity"].as<std::string>());
   o.field = mapping::parse_field_mode(vm["field"].as<std::string>());
   o.grid_spacing = vm["grid-spacing"].as<double>();
@@ -96,26 +84,19 @@ int run_map(const std::vector<std::string>& args) {
   mapping::StimulationRecords records = mapping::read_stimulation_records(vm["stimuli"].as<std::string>());
   coil::Coil coil = coil::load_coil(vm["coil"].as<std::string>());
 
-  mapping::MotorMap map = mapping::compute_motor_map(cortex, records, coil, o);
+  if (on_grid && o.statistics.size() * records.muscles.size() != 1)  // checked before computing
+    throw InputError("a NIfTI map holds one statistic of one muscle: choose one --stat and one response column");
+  const mapping::MapResult result = mapping::run_map(cortex, records, coil, o);
+  const mapping::MotorMap& map = result.map;
+  const std::vector<mapping::Hotspot>& hotspots = result.hotspots;
   for (const auto& w : map.warnings) std::cerr << "corticomap map: warning: " << w << "\n";
-  std::vector<mapping::Hotspot> hotspots = mapping::map_hotspots(map, cortex);
   if (on_grid) {
-    if (map.layers.size() != 1)
-      throw InputError("a NIfTI map holds one statistic of one muscle: choose one --stat and one response column");
     io::write_nifti(out_path, map.layers[0].values, {grid.min.x(), grid.min.y(), grid.min.z()},
                 {grid.spacing, grid.spacing, grid.spacing}, {grid.nx, grid.ny, grid.nz});
   } else {
     mapping::write_map_vtp(out_path, cortex, map);
   }
-  std::vector<std::pair<std::string, std::string>> extra = {
-      {"field", "\"" + mapping::field_mode_name(o.field) + "\""},
-      {"quantity", "\"" + mapping::field_quantity_name(o.quantity) + "\""},
-      {"response_kind", "\"" + stats::response_kind_name(o.kind) + "\""},
-      {"no_response_value", std::to_string(o.no_response_value)},
-      {"head_model", nlohmann::json(o.head_model).dump()}};
-  std::string summary = mapping::map_summary_json(map, hotspots, cortex.vertices.rows(),
-                                                  records.poses.size() + map.artificial.poses.size(), extra);
-  if (vm.count("summary")) write_output_text(vm["summary"].as<std::string>(), summary);
+  if (vm.count("summary")) write_output_text(vm["summary"].as<std::string>(), nlohmann::json(result).dump(2) + "\n");
   outputs.commit();
   for (size_t k = 0; k < map.layers.size(); ++k)
     std::cerr << "corticomap map: " << mapping::layer_name(map.layers[k]) << " hotspot vertex " << hotspots[k].vertex

@@ -15,14 +15,11 @@
 
 #include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/json_eigen.h"
 #include "headsurface/head_surface.h"
 #include "io/read_mesh.h"
-#include "planning/coil_collision.h"
-#include "planning/coil_target.h"
-#include "planning/path_planning.h"
 #include "planning/plan_trajectory.h"
-#include "planning/target_grid.h"
-#include "planning/trajectory_heuristic.h"
+#include "planning/planning_json.h"
 #include "robot/forward_kinematics.h"
 #include "robot/inverse_kinematics.h"
 #include "verbs.h"
@@ -37,14 +34,6 @@ Eigen::Vector3d vec3(const po::variables_map& vm, const std::string& option) {
   const auto v = option_numbers(vm, option, 3);
   return {v[0], v[1], v[2]};
 }
-
-json pose_json(const Pose& T) {
-  json rows = json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
-  return rows;
-}
-json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-json joints_json(const robot::Joints& q) { return {q[0], q[1], q[2], q[3], q[4], q[5]}; }
 
 // The run's files: every path option of the plan sub-verbs that is given (a shipped robot name is
 // no file and is skipped); --out ("-" or absent: stdout).
@@ -101,14 +90,11 @@ std::unique_ptr<headsurface::HeadSurface> load_head(const po::variables_map& vm)
   return std::make_unique<headsurface::HeadSurface>(io::read_mesh(path), path);
 }
 
-struct RobotSetup {
-  robot::Robot robot;
-  Pose image_to_robot = Pose::Identity(), tool = Pose::Identity();
-};
+using RobotSetup = planning::RobotPlacement;
 
 std::optional<RobotSetup> robot_option(const po::variables_map& vm) {
   if (!vm.count("robot")) return std::nullopt;
-  RobotSetup r{robot::Robot::load(vm["robot"].as<std::string>())};
+  RobotSetup r{robot::Robot::load(vm["robot"].as<std::string>()), Pose::Identity(), Pose::Identity()};
   if (vm.count("image-to-robot")) r.image_to_robot = read_pose_file(vm["image-to-robot"].as<std::string>());
   if (vm.count("tool")) r.tool = read_pose_file(vm["tool"].as<std::string>());
   return r;
@@ -117,22 +103,13 @@ std::optional<RobotSetup> robot_option(const po::variables_map& vm) {
 // IK of one coil pose: the solutions, or why there are none (joint limit, workspace).
 json solve_target(const RobotSetup& r, const Pose& image_pose, std::string* unreachable) {
   const Pose coil = r.image_to_robot * image_pose, flange = coil * rigid_inverse(r.tool);
-  json sols = json::array();
-  for (const auto& s : robot::inverse_kinematics(r.robot, flange))
-    sols.push_back({{"joints_deg", joints_json(s.q_deg)}, {"configuration", s.configuration}});
-  json j = {{"robot_coil_pose", pose_json(coil)}, {"flange_pose", pose_json(flange)}, {"solutions", sols}};
+  const json sols = robot::inverse_kinematics(r.robot, flange);
+  json j = {{"robot_coil_pose", coil}, {"flange_pose", flange}, {"solutions", sols}};
   if (sols.empty()) {
     *unreachable = robot::unreachable_reason(r.robot, flange);
     j["unreachable"] = *unreachable;
   }
   return j;
-}
-
-json target_json(const planning::CoilTarget& t) {
-  return {{"pose", pose_json(t.pose)},
-          {"surface_point", vec_json(t.surface_point)},
-          {"normal", vec_json(t.normal)},
-          {"yaw_reference", vec_json(t.yaw_reference)}};
 }
 
 }  // namespace
@@ -150,9 +127,9 @@ int run_plan_target(const std::vector<std::string>& args) {
   const auto robot = robot_option(vm);
   const planning::TargetSpec spec = spec_option(vm, "point");
   const planning::CoilTarget t = planning::coil_target(*head, spec, frame_option(vm));
-  json j = target_json(t);
+  json j = t;
   j["head"] = vm["head"].as<std::string>();
-  j["point"] = vec_json(spec.point);
+  j["point"] = spec.point;
   j["distance_mm"] = spec.distance_mm;
   j["yaw_deg"] = spec.yaw_deg;
   std::string why;
@@ -188,17 +165,12 @@ int run_plan_grid(const std::vector<std::string>& args) {
   g.x_plus = static_cast<int>(e[0]), g.x_minus = static_cast<int>(e[1]), g.y_plus = static_cast<int>(e[2]),
   g.y_minus = static_cast<int>(e[3]);
   const std::string proj = vm["projection"].as<std::string>();
-  if (proj == "ray") g.projection = planning::GridProjection::ray;
-  else if (proj == "closest") g.projection = planning::GridProjection::closest;
-  else throw InputError("--projection: expected ray or closest, got '" + proj + "'");
+  g.projection = planning::parse_grid_projection(proj);
   const auto grid = planning::target_grid(*head, spec_option(vm, "point"), g, frame_option(vm));
   json targets = json::array();
   int unreachable = 0;
   for (const auto& t : grid.targets) {
-    json j = target_json(t.target);
-    j["i"] = t.i;
-    j["j"] = t.j;
-    j["grid_point"] = vec_json(t.grid_point);
+    json j = t;
     std::string why;
     if (robot) j.update(solve_target(*robot, t.target.pose, &why));
     if (!why.empty()) {
@@ -207,7 +179,7 @@ int run_plan_grid(const std::vector<std::string>& args) {
     }
     targets.push_back(j);
   }
-  json out = {{"head", vm["head"].as<std::string>()}, {"base", target_json(grid.base)}, {"targets", targets},
+  json out = {{"head", vm["head"].as<std::string>()}, {"base", grid.base}, {"targets", targets},
               {"spacing_mm", s}, {"extent", e}, {"projection", proj}};
   if (robot) out["robot"] = robot->robot.name, out["unreachable_count"] = unreachable;
   emit(out, vm, outputs);
@@ -270,13 +242,11 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   if (vm.count("target-pose") && vm.count("target-point")) throw InputError("give --target-point or --target-pose, not both");
   if (vm.count("target-pose")) req.target = read_pose_file(vm["target-pose"].as<std::string>());
   else req.target = planning::coil_target(*head, spec_option(vm, "target-point"), frame).pose;
-  std::optional<planning::RobotPlacement> placement;
   if (robot) {
     if (!vm.count("start-joints") || vm.count("start-pose"))
       throw InputError("with --robot give --start-joints (the start pose follows by forward kinematics), not --start-pose");
     const auto q = option_numbers(vm, "start-joints", 6);
     for (int i = 0; i < 6; ++i) req.start_joints[i] = q[i];
-    placement = planning::RobotPlacement{robot->robot, robot->image_to_robot, robot->tool};
   } else {
     if (!vm.count("start-pose")) throw InputError("give the start: --start-pose FILE (or --robot NAME --start-joints q)");
     req.start = read_pose_file(vm["start-pose"].as<std::string>());
@@ -303,7 +273,7 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   req.solver = planning::parse_solver(vm["solver"].as<std::string>());
   req.relax = vm.count("relax") > 0;
   if (vm.count("two-step")) req.two_step_deg = vm["two-step"].as<double>();
-  const auto plan = planning::plan_trajectory(*head, req, placement ? &*placement : nullptr);
+  const auto plan = planning::plan_trajectory(*head, req, robot ? &*robot : nullptr);
   json out = planning::to_json(plan);
   out["head"] = vm["head"].as<std::string>();
   emit(out, vm, outputs);

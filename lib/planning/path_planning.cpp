@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/enum_names.h"
 #include "core/input_error.h"
 #include "planning/layered_path.h"
 #include "planning/orientation_change.h"
@@ -14,6 +15,17 @@
 #include "robot/inverse_kinematics.h"
 
 namespace cm::planning {
+
+namespace {
+const EnumNames<PathObjective> kObjectives = {{PathObjective::rjm, "rjm"}, {PathObjective::coc, "coc"}};
+const EnumNames<PathSolver> kSolvers = {
+    {PathSolver::optimal, "optimal"}, {PathSolver::dp, "dp"}, {PathSolver::graph, "graph"}, {PathSolver::greedy, "greedy"}};
+}  // namespace
+
+PathObjective parse_objective(const std::string& name) { return parse_enum(kObjectives, name, "objective"); }
+const char* objective_name(PathObjective o) { return enum_name(kObjectives, o); }
+PathSolver parse_solver(const std::string& name) { return parse_enum(kSolvers, name, "solver"); }
+const char* solver_name(PathSolver s) { return enum_name(kSolvers, s); }
 
 namespace {
 struct Vertex {
@@ -32,26 +44,6 @@ std::string pose_failure(const robot::Robot& robot, const PathRequest& req, size
   return ss.str();
 }
 }  // namespace
-
-const char* objective_name(PathObjective o) { return o == PathObjective::rjm ? "rjm" : "coc"; }
-PathObjective parse_objective(const std::string& name) {
-  if (name == "coc") return PathObjective::coc;
-  if (name == "rjm") return PathObjective::rjm;
-  throw InputError("objective: expected coc or rjm, got '" + name + "'");
-}
-const char* solver_name(PathSolver s) {
-  switch (s) {
-    case PathSolver::dp: return "dp";
-    case PathSolver::graph: return "graph";
-    case PathSolver::greedy: return "greedy";
-    default: return "optimal";
-  }
-}
-PathSolver parse_solver(const std::string& name) {
-  for (PathSolver s : {PathSolver::optimal, PathSolver::dp, PathSolver::graph, PathSolver::greedy})
-    if (name == solver_name(s)) return s;
-  throw InputError("solver: expected optimal, dp, graph or greedy, got '" + name + "'");
-}
 
 PlannedPath plan_path(const robot::Robot& robot, const PathRequest& req) {
   const size_t n = req.coil_poses.size();
@@ -232,6 +224,17 @@ PlannedPath plan_path_two_step(const robot::Robot& robot, PathRequest req, doubl
     throw InputError(ss.str());
   }
   return p;
+}
+
+RobotPath plan_robot_path(const robot::Robot& robot, const PathRequest& request, std::optional<double> two_step_deg) {
+  RobotPath r;
+  r.robot = robot.name, r.objective = request.objective, r.solver = request.solver, r.start_joints_deg = request.start_deg;
+  r.path = two_step_deg ? plan_path_two_step(robot, request, *two_step_deg) : plan_path(robot, request);
+  for (const PathPose& p : r.path.poses) {
+    r.flange_poses.push_back(robot::forward_kinematics(robot, p.q_deg));
+    r.coil_poses.push_back(r.flange_poses.back() * request.flange_to_coil);
+  }
+  return r;
 }
 
 }  // namespace cm::planning

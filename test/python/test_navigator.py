@@ -166,10 +166,10 @@ def test_session_import_localite_and_emg(tmp_path):
     assert "pulse 6" in p.stderr and "untracked" in p.stderr
     d = corticomap.mapping.read_stimuli(str(out))
     kept = [i for i in range(24) if i not in (3, 5, 10, 17)]
-    np.testing.assert_allclose(d["responses"], amps[kept], rtol=0.01)
-    np.testing.assert_allclose(d["poses"], [poses[i] @ F_LOCALITE for i in kept], atol=1e-9)
-    np.testing.assert_allclose(d["didt"], 83e6)
-    assert d["muscles"] == ["APB", "FDI"]
+    np.testing.assert_allclose(d.responses, amps[kept], rtol=0.01)
+    np.testing.assert_allclose(d.poses, [poses[i] @ F_LOCALITE for i in kept], atol=1e-9)
+    np.testing.assert_allclose(d.didt, 83e6)
+    assert d.muscles == ["APB", "FDI"]
     assert len(qc.read_text().splitlines()) == 25
 
 
@@ -230,9 +230,9 @@ def test_session_import_brainsight_responses_and_export_round_trip(tmp_path):
     )
     assert p.returncode == 0, p.stderr
     d = corticomap.mapping.read_stimuli(str(out))
-    assert d["muscles"] == ["FDI"]
-    np.testing.assert_allclose(d["responses"][:, 0], [e[1] for e in expect])
-    np.testing.assert_allclose(d["poses"], [e[0] for e in expect], atol=1e-12)
+    assert d.muscles == ["FDI"]
+    np.testing.assert_allclose(d.responses[:, 0], [e[1] for e in expect])
+    np.testing.assert_allclose(d.poses, [e[0] for e in expect], atol=1e-12)
     # export the records as targets and read them back exactly
     for fmt, name in (("localite", "targets.xml"), ("brainsight", "targets.txt")):
         tgt = tmp_path / name
@@ -243,7 +243,7 @@ def test_session_import_brainsight_responses_and_export_round_trip(tmp_path):
         )
         assert p.returncode == 0, p.stderr
         back = navigator.read(str(tgt))
-        np.testing.assert_array_equal(back.poses, d["poses"])
+        np.testing.assert_array_equal(back.poses, d.poses)
     plan = tmp_path / "plan.json"
     plan.write_text(json.dumps({"pose": P_SIMNIBS.tolist()}))
     tgt = tmp_path / "hotspot.xml"

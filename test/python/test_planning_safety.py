@@ -37,16 +37,16 @@ def heads():
 def test_worded_conventions(name, head, L):
     for site in ("Cz", "C3", "C4"):
         t = planning.target(head, L[site], yaw=0)
-        y = t["pose"][:3, 1]
+        y = t.pose[:3, 1]
         assert y[1] < -0.8, (site, y)  # the handle points posterior (RAS -y)
     # "handle 45 deg to the midline, backwards and laterally": +45 at C3 (left), -45 at C4 (right)
     for site, yaw, lateral in (("C3", 45, -1), ("C4", -45, 1)):
-        y = planning.target(head, L[site], yaw=yaw)["pose"][:3, 1]
+        y = planning.target(head, L[site], yaw=yaw).pose[:3, 1]
         assert y[1] < -0.3 and lateral * y[0] > 0.3, (site, y)
     # pitch +20: the handle end comes down, the front rim goes up (signed distances of the casing ends)
     t = planning.target(head, L["Cz"], distance=10)
     handle_end, front = np.array([0, 205, -5, 1.0]), np.array([0, -45, 0, 1.0])
-    for T0, T1 in ((t["pose"], planning.relax_pitch(t["pose"], 20)),):
+    for T0, T1 in ((t.pose, planning.relax_pitch(t.pose, 20)),):
         h0, h1 = head.signed_distance((np.stack([T0 @ handle_end, T1 @ handle_end]))[:, :3])
         f0, f1 = head.signed_distance((np.stack([T0 @ front, T1 @ front]))[:, :3])
         assert h1 < h0 - 20 and f1 > f0 + 5, (h0, h1, f0, f1)
@@ -54,7 +54,7 @@ def test_worded_conventions(name, head, L):
     Rx = np.eye(4)
     a = np.radians(20)
     Rx[1:3, 1:3] = [[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]]
-    assert np.allclose(planning.relax_pitch(t["pose"], 20), t["pose"] @ Rx, atol=1e-12)
+    assert np.allclose(planning.relax_pitch(t.pose, 20), t.pose @ Rx, atol=1e-12)
 
 
 def test_three_point_frame_equals_plan_target(tmp_path):
@@ -78,8 +78,8 @@ def test_plan_trajectory_workflow_cli_equals_python(tmp_path):
     head = HeadSurface(V, F)
     (tmp_path / "head.obj").write_text("".join(f"v {a} {b} {c}\n" for a, b, c in V) +
                                        "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in F))
-    s = planning.target(head, [-70, 10, 60], yaw=30)["pose"]
-    e = planning.target(head, [70, 20, 50], distance=2, yaw=-60)["pose"]
+    s = planning.target(head, [-70, 10, 60], yaw=30).pose
+    e = planning.target(head, [70, 20, 50], distance=2, yaw=-60).pose
     np.savetxt(tmp_path / "s.txt", s)
     np.savetxt(tmp_path / "e.txt", e)
     r = run("plan", "trajectory", "--head", tmp_path / "head.obj", "--start-pose", tmp_path / "s.txt",

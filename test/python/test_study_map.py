@@ -26,8 +26,8 @@ SESSIONS = [(f"s{k}", f"day{d}", 4526 + 37 * k, 10 * k + d) for k in (1, 2, 3) f
 
 
 def _mesh(path):
-    m = io.read_mesh(path)
-    return (m.vertices, m.faces) if hasattr(m, "vertices") else (m[0], m[1])
+    v, f, _ = io.read_mesh(path)
+    return v, f
 
 
 @pytest.fixture(scope="module")
@@ -39,9 +39,8 @@ def session_files(tmp_path_factory):
     files = []
     for subject, name, hotspot, seed in SESSIONS:
         r = mapping.simulate(cv, cf, sv, sf, coil, hotspot, n=30, seed=seed, noise=0.2)
-        r = r.to_dict() if hasattr(r, "to_dict") else r
         path = str(d / f"{subject}_{name}.csv")
-        mapping.write_stimuli(path, r["poses"], r["responses"], r["muscles"], list(r["didt"]))
+        mapping.write_stimuli(path, r.poses, r.responses, r.muscles, r.didt)
         files.append(path)
     return files
 

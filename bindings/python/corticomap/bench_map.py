@@ -39,8 +39,8 @@ def baseline_inputs(cortex, head, coil_path):
     coil = corticomap.Coil.load(coil_path)
     h = int(np.argmin(((v - np.array([-38.0, -22.0, 58.0])) ** 2).sum(1)))
     s = corticomap.mapping.simulate(v, f, hv, hf, coil, h, n=34)
-    X = corticomap.mapping.field_matrix(v, nrm, s["poses"], coil, field="grid")
-    return X, np.asarray(s["responses"]).ravel()
+    X = corticomap.mapping.field_matrix(v, nrm, s.poses, coil, field="grid")
+    return X, np.asarray(s.responses).ravel()
 
 
 def time_baseline(X, y):

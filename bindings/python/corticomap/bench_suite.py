@@ -57,8 +57,7 @@ def machine():
     except OSError:
         pass
     try:
-        b = _stats.run_benchmark([(1024, 8)], repeats=1)
-        b = b.to_dict() if hasattr(b, "to_dict") else b
+        b = _stats.run_benchmark([(1024, 8)], repeats=1).to_dict()
         device = b["opencl_device"] or "none"
     except Exception as e:  # the figures still mean something without the name
         device = f"unknown ({e})"

@@ -325,7 +325,7 @@ def _read_poses(path):
             ) from None
     first = next((ln for ln in text.splitlines() if ln.strip() and not ln.startswith("#")), "")
     if "pos_x" in first:
-        return np.array(mapping.read_stimuli(path)["poses"])
+        return np.array(mapping.read_stimuli(path).poses)
     try:
         m = np.loadtxt(path, ndmin=2)
     except ValueError as e:
@@ -517,8 +517,7 @@ def _study_group_map(sub, rest):
     if g["cortex_path"] is None:
         raise BadInput(f"{a.store}: the maps '{a.map}' have no cortex mesh recorded")
     _no_alias(a.out, [a.store, g["cortex_path"]])
-    mesh = io.read_mesh(g["cortex_path"])
-    vertices, faces = (mesh.vertices, mesh.faces) if hasattr(mesh, "vertices") else (mesh[0], mesh[1])
+    vertices, faces, _ = io.read_mesh(g["cortex_path"])
     io.write_vtp(a.out, vertices, faces, {f"{a.map}_{k}": g[k] for k in ("mean", "std", "hotspot_fraction")})
     hv = g["hotspot_vertex"]
     print(json.dumps({"map": a.map, "n_subjects": g["n_subjects"], "subjects": g["subjects"], "sessions": g["sessions"],
@@ -567,8 +566,7 @@ def _study_export(sub, rest):
                     sess["maps"] = maps
                     cortex = s.cortex(key) if sess["cortex"] else None
                     if arrays and cortex:
-                        mesh = io.read_mesh(cortex[0])
-                        v, f = (mesh.vertices, mesh.faces) if hasattr(mesh, "vertices") else (mesh[0], mesh[1])
+                        v, f, _ = io.read_mesh(cortex[0])
                         if all(np.asarray(x).shape[0] == len(v) for x in arrays.values()):
                             io.write_vtp(os.path.join(folder, "maps.vtp"), v, f, arrays)
                             sess["vtp"] = f"{subj['name']}/{sess['name']}/maps.vtp"
