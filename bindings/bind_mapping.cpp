@@ -3,6 +3,7 @@
 #include <variant>
 
 #include "convert.h"
+#include "field/head_model.h"
 #include "bench/map_benchmark.h"
 #include "field/field_request.h"
 #include "mapping/map_outputs.h"
@@ -67,7 +68,9 @@ void bind_mapping(py::module_& m) {
          const std::string& field, const std::string& response_kind, const std::string& device,
          const std::optional<std::vector<std::string>>& muscles, const Floats& didt,
          const std::optional<PointMatrix>& normals, double grid_spacing, bool field_summary, double no_response_value,
-         int artificial_zeros, double artificial_radius) {
+         int artificial_zeros, double artificial_radius, const std::string& head_model,
+         const std::optional<Eigen::Vector3d>& sphere_centre, std::optional<double> sphere_radius,
+         const std::optional<PointMatrix>& scalp) {
         const TriangleMesh cortex = cortex_mesh(vertices, faces, normals);
         const StimulationRecords rec =
             make_stimulation_records(poses, responses, muscles.value_or(std::vector<std::string>{}), didt.value_or(std::vector<double>{}));
@@ -83,6 +86,8 @@ void bind_mapping(py::module_& m) {
         o.field_summary = field_summary;
         o.no_response_value = no_response_value, o.artificial_zeros = artificial_zeros;
         o.artificial_radius = artificial_radius;
+        o.head_model = field::make_head_model(field::parse_head_model(head_model), sphere_centre, sphere_radius,
+                                              scalp ? &*scalp : nullptr);
         py::gil_scoped_release release;
         return run_map(cortex, rec, coil, o);
       },
@@ -93,9 +98,12 @@ void bind_mapping(py::module_& m) {
       py::arg("normals") = py::none(), py::arg("grid_spacing") = d.grid_spacing,
       py::arg("field_summary") = d.field_summary, py::arg("no_response_value") = d.no_response_value,
       py::arg("artificial_zeros") = d.artificial_zeros, py::arg("artificial_radius") = d.artificial_radius,
+      py::arg("head_model") = field::head_model_name(d.head_model.kind), py::arg("sphere_centre") = py::none(),
+      py::arg("sphere_radius") = py::none(), py::arg("scalp") = py::none(),
       "Maps of every muscle (response column) and statistic (a name, 'all' or a list) over the cortex (vertices "
       "(N, 3) mm, faces (F, 3)) from coil poses (n, 4, 4) ^M T_C and responses (n,) or (n, m); same names and "
-      "defaults as `corticomap map`. Returns a MapResult.");
+      "defaults as `corticomap map`; head_model 'sphere' (field 'exact') with sphere_centre + sphere_radius or scalp "
+      "vertices as in corticomap.efield. Returns a MapResult.");
   mp.def(
       "field_matrix",
       [](const PointMatrix& vertices, const PointMatrix& normals, const std::vector<Pose>& poses,

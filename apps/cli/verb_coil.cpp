@@ -3,6 +3,7 @@
 //   coil generate --kind KIND [parameters] --out FILE.json
 //   coil convert IN OUT [--stimulator K]            e.g. .tcd or .ccd -> .json, dipole .json -> .ccd,
 //                [--grid-spacing H --grid-box ...]  any coil -> SimNIBS A-field .nii.gz (sampled)
+//   coil import-measured --grid G --didt D --out C.nii.gz   measured E grid -> sampled coil
 // Parameter names and defaults are those of lib/coil/generators.h (and corticomap.coil.*).
 #include <algorithm>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "coil/coil_info.h"
 #include "coil/generators.h"
 #include "coil/load_coil.h"
+#include "coil/measured_grid.h"
 #include "core/input_error.h"
 #include "core/limits.h"
 #include "core/validate.h"
@@ -86,6 +88,28 @@ int run_convert(const std::vector<std::string>& args) {
     sampled.potential = p;
     c = sampled;
   }
+  coil::save_coil(out, c);
+  outputs.commit();
+  return 0;
+}
+
+int run_import_measured(const std::vector<std::string>& args) {
+  po::options_description opts("coil import-measured options");
+  opts.add_options()("grid", po::value<std::string>()->required(),
+                     "measured E in the coil frame: CSV x,y,z,Ex,Ey,Ez (mm, V/m) on a regular grid, or a NIfTI "
+                     "vector image (nx, ny, nz, 3) of E with its mm affine")(
+      "didt", po::value<double>()->required(), "dI/dt (A/s) at which the grid was measured")(
+      "name", po::value<std::string>(), "coil name (default: the grid file)")(
+      "out", po::value<std::string>()->required(), "output coil (.nii or .nii.gz: A = -E / dI/dt per ampere)");
+  po::variables_map vm;
+  if (parse_options(args, "corticomap coil import-measured --grid GRID.csv --didt D --out COIL.nii.gz [--name N]", opts,
+                    vm))
+    return 0;
+  OutputFiles outputs(option_paths(vm, {"grid"}), option_paths(vm, {"out"}));
+  const std::string out = vm["out"].as<std::string>();
+  if (!coil::is_nifti_path(out)) throw InputError("--out: a measured-grid coil is written as .nii or .nii.gz, got '" + out + "'");
+  coil::Coil c = coil::read_measured_grid(vm["grid"].as<std::string>(), vm["didt"].as<double>());
+  if (vm.count("name")) c.name = vm["name"].as<std::string>();
   coil::save_coil(out, c);
   outputs.commit();
   return 0;
@@ -181,10 +205,11 @@ int run_generate(const std::vector<std::string>& args) {
 
 int run_coil(const std::vector<std::string>& args) {
   static const char* usage =
-      "usage: corticomap coil <info|generate|convert> ...\n\n"
+      "usage: corticomap coil <info|generate|convert|import-measured> ...\n\n"
       "  info FILE [--json] [--stimulator K]   elements, wire length, bounding box (mm), dI/dt max\n"
       "  generate --kind KIND [...] --out F    parametric coil (concentric, spiral, figure8, angled-figure8)\n"
-      "  convert IN OUT [--stimulator K]       between .json, .ccd (dipoles), from .tcd, to and from .nii.gz (A field)\n";
+      "  convert IN OUT [--stimulator K]       between .json, .ccd (dipoles), from .tcd, to and from .nii.gz (A field)\n"
+      "  import-measured --grid G --didt D --out C.nii.gz   a measured E grid (CSV x,y,z,Ex,Ey,Ez or NIfTI) as a coil\n";
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << usage;
     return args.empty() ? 2 : 0;
@@ -193,7 +218,8 @@ int run_coil(const std::vector<std::string>& args) {
   if (args[0] == "info") return run_info(rest);
   if (args[0] == "generate") return run_generate(rest);
   if (args[0] == "convert") return run_convert(rest);
-  throw InputError("unknown coil sub-verb '" + args[0] + "' (expected info, generate or convert)");
+  if (args[0] == "import-measured") return run_import_measured(rest);
+  throw InputError("unknown coil sub-verb '" + args[0] + "' (expected info, generate, convert or import-measured)");
 }
 
 }  // namespace cm::cli
