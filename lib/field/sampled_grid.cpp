@@ -56,27 +56,12 @@ SampledGrid sample_coil_grid(const coil::Coil& coil, const GridSpec& spec, Quant
 }
 
 SampledGrid potential_grid(const coil::SampledPotential& p) {
-  SampledGrid g;
-  g.origin = p.origin;
-  g.spacing = p.spacing;
-  g.nx = p.nx;
-  g.ny = p.ny;
-  g.nz = p.nz;
-  g.tabulated = Quantity::A;
-  g.values = p.values;
-  return g;
+  return SampledGrid{p.origin, p.spacing, p.nx, p.ny, p.nz, Quantity::A, p.values, nullptr};
 }
 
 coil::SampledPotential sample_potential(const coil::Coil& coil, const GridSpec& spec, Device device) {
   SampledGrid g = sample_coil_grid(coil, spec, Quantity::A, device);
-  coil::SampledPotential p;
-  p.origin = g.origin;
-  p.spacing = g.spacing;
-  p.nx = g.nx;
-  p.ny = g.ny;
-  p.nz = g.nz;
-  p.values = std::move(g.values);
-  return p;
+  return coil::SampledPotential{g.origin, g.spacing, g.nx, g.ny, g.nz, std::move(g.values)};
 }
 
 namespace {

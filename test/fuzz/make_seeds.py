@@ -225,29 +225,36 @@ def seeds():
         + b"".join(struct.pack(">3i", *f) for f in F)
     )
 
-    # NIfTI-1: a 6x6x6 int16 image holding a 4x4x4 bright blob, with an sform.
-    def nifti():
+    # NIfTI-1 single-file header (little endian) with an sform: dim (8), datatype, bitpix, pixdim (8),
+    # xyzt_units, qform/sform codes, srow_x/y/z, description.
+    def nifti_header(dim, datatype, bitpix, pixdim, units, codes, srows, descrip=b""):
         h = bytearray(348)
         struct.pack_into("<i", h, 0, 348)
-        struct.pack_into("<8h", h, 40, 3, 6, 6, 6, 1, 1, 1, 1)  # dim
-        struct.pack_into("<h", h, 70, 4)  # datatype int16
-        struct.pack_into("<h", h, 72, 16)  # bitpix
-        struct.pack_into("<8f", h, 76, 1, 2, 2, 2, 1, 1, 1, 1)  # pixdim
+        struct.pack_into("<8h", h, 40, *dim)
+        struct.pack_into("<h", h, 70, datatype)
+        struct.pack_into("<h", h, 72, bitpix)
+        struct.pack_into("<8f", h, 76, *pixdim)
         struct.pack_into("<f", h, 108, 352)  # vox_offset
         struct.pack_into("<f", h, 112, 1)  # scl_slope
-        struct.pack_into("<B", h, 123, 10)  # xyzt_units: mm, s
-        struct.pack_into("<2h", h, 252, 1, 2)  # qform_code, sform_code
-        struct.pack_into("<4f", h, 280, 2, 0, 0, -4)  # srow_x
-        struct.pack_into("<4f", h, 296, 0, 2, 0, -4)
-        struct.pack_into("<4f", h, 312, 0, 0, 2, -4)
+        struct.pack_into("<B", h, 123, units)
+        h[148:148 + len(descrip)] = descrip
+        struct.pack_into("<2h", h, 252, *codes)
+        for r, row in enumerate(srows):
+            struct.pack_into("<4f", h, 280 + 16 * r, *row)
         h[344:348] = b"n+1\0"
+        return bytes(h) + b"\0\0\0\0"
+
+    # NIfTI-1: a 6x6x6 int16 image holding a 4x4x4 bright blob, with an sform.
+    def nifti():
+        h = nifti_header((3, 6, 6, 6, 1, 1, 1, 1), 4, 16, (1, 2, 2, 2, 1, 1, 1, 1), 10, (1, 2),
+                         ((2, 0, 0, -4), (0, 2, 0, -4), (0, 0, 2, -4)))
         img = [
             100 if 1 <= i <= 4 and 1 <= j <= 4 and 1 <= k <= 4 else 0
             for k in range(6)
             for j in range(6)
             for i in range(6)
         ]
-        return bytes(h) + b"\0\0\0\0" + struct.pack("<216h", *img)
+        return h + struct.pack("<216h", *img)
 
     s["nifti/seed-blob.nii"] = nifti()
     s["nifti/seed-blob.nii.gz"] = gzip.compress(nifti(), mtime=0)
@@ -255,23 +262,9 @@ def seeds():
     # SimNIBS A-field coil: a 3x3x2 float32 grid of 3 components (shape (3, 3, 2, 3)), 2 mm, with
     # dIdtmax and coilname in the description.
     def coil_nifti():
-        h = bytearray(348)
-        struct.pack_into("<i", h, 0, 348)
-        struct.pack_into("<8h", h, 40, 4, 3, 3, 2, 3, 1, 1, 1)  # dim
-        struct.pack_into("<h", h, 70, 16)  # datatype float32
-        struct.pack_into("<h", h, 72, 32)  # bitpix
-        struct.pack_into("<8f", h, 76, 1, 2, 2, 2, 1, 1, 1, 1)  # pixdim
-        struct.pack_into("<f", h, 108, 352)  # vox_offset
-        struct.pack_into("<f", h, 112, 1)  # scl_slope
-        struct.pack_into("<B", h, 123, 2)  # xyzt_units: mm
-        h[148:180] = b"dIdtmax=147.5;coilname=seed".ljust(32, b"\0")
-        struct.pack_into("<2h", h, 252, 0, 1)  # qform_code, sform_code
-        struct.pack_into("<4f", h, 280, 2, 0, 0, -2)  # srow_x
-        struct.pack_into("<4f", h, 296, 0, 2, 0, -2)
-        struct.pack_into("<4f", h, 312, 0, 0, 2, 0)
-        h[344:348] = b"n+1\0"
-        values = [1e-7 * (i % 7 - 3) for i in range(54)]
-        return bytes(h) + b"\0\0\0\0" + struct.pack("<54f", *values)
+        h = nifti_header((4, 3, 3, 2, 3, 1, 1, 1), 16, 32, (1, 2, 2, 2, 1, 1, 1, 1), 2, (0, 1),
+                         ((2, 0, 0, -2), (0, 2, 0, -2), (0, 0, 2, 0)), b"dIdtmax=147.5;coilname=seed")
+        return h + struct.pack("<54f", *[1e-7 * (i % 7 - 3) for i in range(54)])
 
     s["coil_nifti/seed-grid.nii"] = coil_nifti()
     s["coil_nifti/seed-grid.nii.gz"] = gzip.compress(coil_nifti(), mtime=0)
