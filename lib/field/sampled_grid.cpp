@@ -55,6 +55,15 @@ SampledGrid sample_coil_grid(const coil::Coil& coil, const GridSpec& spec, Quant
   return g;
 }
 
+SampledGrid potential_grid(const coil::SampledPotential& p) {
+  return SampledGrid{p.origin, p.spacing, p.nx, p.ny, p.nz, Quantity::A, p.values, nullptr};
+}
+
+coil::SampledPotential sample_potential(const coil::Coil& coil, const GridSpec& spec, Device device) {
+  SampledGrid g = sample_coil_grid(coil, spec, Quantity::A, device);
+  return coil::SampledPotential{g.origin, g.spacing, g.nx, g.ny, g.nz, std::move(g.values)};
+}
+
 namespace {
 
 PointMatrix grid_field_cpu(const SampledGrid& grid, const coil::Coil& coil, const PointsRef& points,
