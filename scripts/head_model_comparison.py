@@ -46,7 +46,7 @@ def main():
                 r[model] = corticomap.map(v, f, s.poses, s.responses, coil, stat="kendall", quantity=quantity,
                                           field="exact", device=device, **extra)
             ha, hs = r["air"].hotspots[0], r["sphere"].hotspots[0]
-            ta, ts = np.asarray(r["air"].layers[0].values), np.asarray(r["sphere"].layers[0].values)
+            ta, ts = (np.asarray(next(iter(r[m].maps.values()))) for m in ("air", "sphere"))
             print(f"| {name} | {quantity} | {np.linalg.norm(v[ha.vertex] - v[hs.vertex]):.1f} | "
                   f"{np.linalg.norm(v[ha.vertex] - v[h]):.1f} / {np.linalg.norm(v[hs.vertex] - v[h]):.1f} | "
                   f"{ha.value:.3f} / {hs.value:.3f} | {np.abs(ts - ta)[near].mean():.3f} |", flush=True)
