@@ -214,9 +214,18 @@ void bind_planning(py::module_& m) {
   p.def("required_frequency", &required_frequency_hz, py::arg("d_max_mm"), py::arg("v_max"), "Eq. (3.31), Hz.");
   p.def("moving_average_length", &moving_average_length, py::arg("f_hz"), py::arg("sigma_mm"), py::arg("v_crit"));
   p.def("moving_average_stop_distance", &moving_average_stop_distance_mm, py::arg("n"), py::arg("f_hz"), py::arg("v_crit"), py::arg("v_max"), "Eq. (3.34), mm.");
-  p.def("bench_plan", [](int repeats, bool include_eager) { return bench::to_json(bench::run_plan_benchmark(repeats, include_eager)); },
-        py::arg("repeats") = 5, py::arg("include_eager") = true, py::call_guard<py::gil_scoped_release>(),
-        "Timings of bench/plan_benchmark.h (ms).");
+  using PB = bench::PlanBenchmark;
+  fields(result_class<PB>(p, "PlanBenchmark",
+                          "path-optimisation timings (bench/plan_benchmark.h; ms, median of the repeats) for n poses, "
+                          "A pitches, M configurations; to_dict() adds [Matthaeus2008]'s figures"),
+         "n", &PB::n, "A", &PB::A, "M", &PB::M, "mean_layer_size", &PB::mean_layer_size, "edges", &PB::edges,
+         "coc_optimal_path_ms", &PB::coc_optimal_path_ms, "rjm_optimal_path_ms", &PB::rjm_optimal_path_ms,
+         "greedy_path_ms", &PB::greedy_path_ms, "coc_dp_eager_ms", &PB::coc_dp_eager_ms, "coc_graph_algorithm_ms",
+         &PB::coc_graph_algorithm_ms, "coc_edges_evaluated", &PB::coc_edges_evaluated, "coc_value_deg",
+         &PB::coc_value_deg, "rjm_value_deg", &PB::rjm_value_deg, "greedy_rjm_value_deg", &PB::greedy_rjm_value_deg,
+         "ik_solves_per_s", &PB::ik_solves_per_s, "compensation_updates_per_s", &PB::compensation_updates_per_s);
+  p.def("bench_plan", &bench::run_plan_benchmark, py::arg("repeats") = 5, py::arg("include_eager") = true,
+        py::call_guard<py::gil_scoped_release>(), "Timings of bench/plan_benchmark.h (ms) as a PlanBenchmark.");
 }
 
 }  // namespace cm::py_bindings

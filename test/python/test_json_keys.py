@@ -188,7 +188,7 @@ def test_plan_fk_ik(tmp_path):
 
 def test_bench_plan_keys():
     j = json.loads(run("bench", "plan", "--json", "--repeats", 1, "--no-eager"))
-    same(j, planning.bench_plan(1, False), skip_values=tuple(j))
+    same(j, planning.bench_plan(1, False).to_dict(), skip_values=tuple(j))
 
 
 def test_simulate_compensation_and_contact(tmp_path):

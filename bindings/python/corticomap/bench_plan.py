@@ -10,7 +10,7 @@ KEYS = ("coc_optimal_path_ms", "rjm_optimal_path_ms", "greedy_path_ms", "ik_solv
 
 def measure(repeats=5, include_eager=True):
     """The benchmark figures as a dict (times in ms)."""
-    return dict(_planning.bench_plan(repeats, include_eager))
+    return _planning.bench_plan(repeats, include_eager).to_dict()
 
 
 def run(json_output, *args):
