@@ -8,6 +8,7 @@
 #include "coil/coil_info.h"
 #include "coil/generators.h"
 #include "coil/load_coil.h"
+#include "coil/measured_grid.h"
 #include "convert.h"
 
 namespace cm::py_bindings {
@@ -90,9 +91,10 @@ void bind_coil(py::module_& m) {
             return coil::load_coil(path, t);
           },
           py::arg("path"), py::arg("stimulator") = py::none(),
-          "Loads .json (corticomap), .ccd or .tcd (SimNIBS); stimulator selects one .tcd stimulator.")
+          "Loads .json (corticomap), .ccd, .tcd or .nii[.gz] A field (SimNIBS); stimulator selects one .tcd "
+          "stimulator.")
       .def("save", [](const Coil& c, const std::string& path) { coil::save_coil(path, c); }, py::arg("path"),
-           "Saves as corticomap .json (or .ccd when the coil has only dipoles).")
+           "Saves as corticomap .json (or .ccd when the coil has only dipoles; a sampled coil as .nii[.gz]).")
       .def_static("from_elements", &from_elements, py::arg("segments") = py::none(), py::arg("rings") = py::none(),
                   py::arg("dipoles") = py::none(), py::arg("name") = "", py::arg("source") = "",
                   py::arg("didt_max") = py::none(),
@@ -171,6 +173,9 @@ void bind_coil(py::module_& m) {
   mod.def("angled_figure8", figure8, CM_FIGURE8_ARGS, py::arg("inclination") = fd.inclination, CM_NAMING,
           "figure-of-eight whose wing parts beyond the wing centres are inclined upwards by `inclination` degrees");
   mod.def("load", [](const std::string& path) { return coil::load_coil(path); }, py::arg("path"), "Coil.load(path)");
+  mod.def("import_measured", &coil::read_measured_grid, py::arg("path"), py::arg("didt"),
+          "A measured E grid (CSV x,y,z,Ex,Ey,Ez in mm and V/m, or a NIfTI E image) at dI/dt `didt` (A/s) as a "
+          "sampled coil (CLI `coil import-measured`; save it with Coil.save('x.nii.gz')).");
   m.attr("Coil") = cls;
 }
 

@@ -59,6 +59,9 @@ def test_measured_grid_equals_the_coil_sampled_on_that_grid(coils):
     Ed = corticomap.efield(measured, deep, device="cpu")
     n = np.linalg.norm(E0, axis=1)
     assert (np.linalg.norm(Ed - E0, axis=1) / np.maximum(n, 0.01 * n.max())).max() <= 0.02
+    # The Python reader is the CLI's.
+    py = corticomap.coil.import_measured(str(coils[3] / "grid.csv"), DIDT)
+    assert np.array_equal(corticomap.efield(py, P[:50], device="cpu"), Em[:50])
 
 
 def test_measured_grid_gives_the_coils_map(anatomy, coils):  # noqa: F811
