@@ -7,6 +7,8 @@
 #include <random>
 #include <tuple>
 
+#include "bench/cost_model.h"
+#include "bench/machine_limits.h"
 #include "field/coil_field.h"
 #include "field/sampled_grid.h"
 #include "opencl/opencl_runtime.h"
@@ -114,6 +116,8 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
     r["grid_points_per_s_" + name] =
         gp.rows() * calls_per_second([&] { grid_field(grid, ring, gp, I, req); }, o.min_seconds);
   }
+  // The device's limits and each path's share of its bound (bench/cost_model.h).
+  if (o.opencl && opencl::available()) add_cost_model_figures(r, measure_machine_limits());
   return r;
 }
 

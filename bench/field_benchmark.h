@@ -17,7 +17,8 @@ struct FieldBenchmarkOptions {
 
 // Keys: segment_points_per_s_{opencl,cpu}, ring_points_per_s_{opencl,cpu},
 // dipole_points_per_s_{opencl,cpu}, grid_points_per_s_{opencl,cpu}, plus n_segments, n_rings,
-// n_dipoles, n_points. Back ends that are not measured are absent.
+// n_dipoles, n_points; with OpenCL the cost model's machine_* limits and <path>_bound_per_s_opencl,
+// <path>_fraction_of_bound_opencl (bench/cost_model.h). Back ends that are not measured are absent.
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& options);
 
 }  // namespace cm::bench

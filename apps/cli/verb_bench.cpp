@@ -2,6 +2,7 @@
 //   field  field kernels (OpenCL, CPU)
 //   map    full-cortex tau maps (OpenCL, CPU; grid, exact)
 //   plan   trajectory optimisation (see verb_bench_plan.cpp)
+//   machine  the OpenCL device's limits and the cost model's bound per field path (bench/cost_model.h)
 // The NumPy baselines are Python's: `python -m corticomap.bench field|map|plan` prints these
 // figures (through the bindings) together with the baseline measured in the same run.
 #include <cmath>
@@ -10,10 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/cost_model.h"
 #include "bench/field_benchmark.h"
+#include "bench/machine_limits.h"
 #include "bench/map_benchmark.h"
 #include "core/data_dir.h"
 #include "core/input_error.h"
+#include "opencl/opencl_runtime.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -76,18 +80,41 @@ int bench_map(const std::vector<std::string>& args) {
   return 0;
 }
 
+int bench_machine(const std::vector<std::string>& args) {
+  namespace po = boost::program_options;
+  po::options_description opts("options");
+  opts.add_options()("json", po::bool_switch(), "print one JSON object instead of a table");
+  po::variables_map vm;
+  if (parse_options(args, "corticomap bench machine [--json]", opts, vm)) return 0;
+  if (!opencl::available()) throw InputError("bench machine: no OpenCL device (the limits are the device's)");
+  const bench::MachineLimits limits = bench::measure_machine_limits();
+  if (vm["json"].as<bool>()) {
+    print_figures(bench::cost_model_figures(limits), true, "machine");
+    return 0;
+  }
+  std::printf("device %s\n  triad %.3g GB/s, FMA %.3g GFLOP/s, sqrt+division %.3g pairs/s\n", limits.device.c_str(),
+              limits.triad_gb_s, limits.fma_gflop_s, limits.sqrt_div_per_s);
+  for (const bench::PathCost& c : bench::field_path_costs()) {
+    const bench::PathBound b = bench::path_bound(c, limits);
+    std::printf("  %-8s bound %10.4g per s (limited by %s; %s)\n", c.name.c_str(), b.per_s, b.limited_by.c_str(),
+                c.counted.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_bench(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << "usage: corticomap bench field|map|plan [options]   (bench <what> --help)\n";
+    std::cout << "usage: corticomap bench field|map|plan|machine [options]   (bench <what> --help)\n";
     return args.empty() ? 2 : 0;
   }
   std::vector<std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "field") return bench_field(rest);
   if (args[0] == "map") return bench_map(rest);
   if (args[0] == "plan") return run_bench_plan(rest);
-  throw InputError("unknown benchmark '" + args[0] + "' (expected field, map or plan)");
+  if (args[0] == "machine") return bench_machine(rest);
+  throw InputError("unknown benchmark '" + args[0] + "' (expected field, map, plan or machine)");
 }
 
 }  // namespace cm::cli

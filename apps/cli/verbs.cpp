@@ -29,7 +29,7 @@ const std::vector<Verb>& verbs() {
       {"plan", run_plan, "robot kinematics, coil targets, grids, trajectories, optimal paths: 'plan fk|ik|path|target|grid|trajectory'"},
       {"headmodel", run_headmodel, "virtual head surface from an MRI (--mri) or digitised scalp points (--points)"},
       {"register", run_register, "head-to-image registration: landmarks (Horn), ICP, 3 x RMS outlier deletion"},
-      {"bench", run_bench, "native throughput: 'bench field|map|plan' (NumPy baselines: python -m corticomap.bench)"},
+      {"bench", run_bench, "native throughput: 'bench field|map|plan|machine' (NumPy baselines: python -m corticomap.bench)"},
   };
   return table;
 }

@@ -21,7 +21,8 @@ def test_summary_matches_numpy():
 
 def test_timing_keys_and_case_keys():
     for k in ("tau_full_cortex_s_opencl_grid", "segment_points_per_s_numpy", "coc_optimal_path_ms", "peak_rss_mb",
-              "grid_tabulation_s", "ik_solves_per_s"):
+              "grid_tabulation_s", "ik_solves_per_s", "ring_fraction_of_bound_opencl", "machine_triad_gb_s",
+              "dipole_bound_per_s_opencl"):
         assert bench_suite.is_timing(k), k
     for k in ("n_segments", "n_vertices", "A", "M", "edges", "coc_value_deg", "mean_layer_size"):
         assert not bench_suite.is_timing(k), k
@@ -50,3 +51,28 @@ def test_short_run_of_the_planning_part():
         bench_suite.run_suite(repeats=0)
     with pytest.raises(ValueError, match="unknown benchmark part"):
         bench_suite.run_suite(parts=["feild"])
+
+
+# The cost model's counts as docs/benchmarks.md states them: flops, sqrt + divisions, bytes per element * point.
+DOCUMENTED_COSTS = {"dipole": (24, 2, 0), "ring": (230, 15, 0), "segment": (68, 2, 0), "grid": (130, 3, 152)}
+
+
+def test_machine_bounds_follow_the_documented_cost_model():
+    import json
+    import subprocess
+
+    from cli_support import corticomap_cli
+
+    r = subprocess.run([corticomap_cli("bench"), "bench", "machine", "--json"], capture_output=True, text=True,
+                       timeout=600)
+    if r.returncode == 2 and "no OpenCL device" in r.stderr:
+        pytest.skip("no OpenCL device")
+    assert r.returncode == 0, r.stderr
+    f = json.loads(r.stdout)
+    peak, pairs, bw = f["machine_fma_gflop_s"] * 1e9, f["machine_sqrt_div_per_s"], f["machine_triad_gb_s"] * 1e9
+    assert peak > 0 and pairs > 0 and bw > 0
+    for name, (flops, sqrt_div, nbytes) in DOCUMENTED_COSTS.items():
+        assert (f[f"{name}_flops"], f[f"{name}_sqrt_div"], f[f"{name}_bytes"]) == (flops, sqrt_div, nbytes)
+        # Roofline with three resources [Williams2009]: the slowest one bounds the rate.
+        bound = 1.0 / max(flops / peak, sqrt_div / (2 * pairs), nbytes / bw)
+        assert f[f"{name}_bound_per_s_opencl"] == pytest.approx(bound, rel=1e-12)
