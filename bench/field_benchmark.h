@@ -17,8 +17,11 @@ struct FieldBenchmarkOptions {
 
 // Keys: segment_points_per_s_{opencl,cpu}, ring_points_per_s_{opencl,cpu},
 // dipole_points_per_s_{opencl,cpu}, grid_points_per_s_{opencl,cpu}, plus n_segments, n_rings,
-// n_dipoles, n_points; with OpenCL the cost model's machine_* limits and <path>_bound_per_s_opencl,
-// <path>_fraction_of_bound_opencl (bench/cost_model.h). Back ends that are not measured are absent.
+// n_dipoles, n_points. Back ends that are not measured are absent. The spherical head model:
+// dipole_points_per_s_{opencl,cpu}_sphere and, on the same points (inside the benchmark sphere),
+// dipole_sphere_cost_{opencl,cpu} = air throughput / sphere throughput, the medians of 5
+// interleaved air/sphere repeats. With OpenCL the cost model's machine_* limits and
+// <path>_bound_per_s_opencl, <path>_fraction_of_bound_opencl (bench/cost_model.h).
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& options);
 
 }  // namespace cm::bench

@@ -70,13 +70,13 @@ def main():
     cv, cf, _ = corticomap.io.read_mesh(str(ROOT / "meshes" / "fsaverage5_pial_both.vtp"))
     coil = corticomap.Coil.load(str(ROOT / "coils" / "MagStim-70.json"))
     targets = {n: planning.target(head, L[n], yaw=y) for n, y in LANDMARKS}
-    near = {n: cv[np.linalg.norm(cv - targets[n]["surface_point"], axis=1) < 40] for n, _ in LANDMARKS}
+    near = {n: cv[np.linalg.norm(cv - targets[n].surface_point, axis=1) < 40] for n, _ in LANDMARKS}
 
     def field_max(points, T):
         E = corticomap.efield(coil, points, pose=T, didt=1e6, device="cpu")
         return points[np.argmax(np.linalg.norm(E, axis=1))]
 
-    planned_max = {n: field_max(near[n], targets[n]["pose"]) for n, _ in LANDMARKS}
+    planned_max = {n: field_max(near[n], targets[n].pose) for n, _ in LANDMARKS}
     rng = np.random.default_rng(a.seed)
     fids = {k: np.asarray(fid[k], float) for k in ("nasion", "lpa", "rpa")}
     R_T_H = np.eye(4)
@@ -84,19 +84,19 @@ def main():
     res = {n: {"centre": [], "angle": [], "field": []} for n, _ in LANDMARKS}
     for t in range(a.trials):
         s = cal.simulate(a.calibration_poses, seed=a.seed * 100003 + t)
-        est = cal.calibrate(s["A"], s["B"], s["C"], "qr36")
-        Z, Y, Ze, Ye = s["Z"], s["Y"], est["Z"], est["Y"]  # ^R T_T and ^E T_P (the coil frame in the flange)
+        est = cal.calibrate(s.A, s.B, s.C, "qr36")
+        Z, Y, Ze, Ye = s.Z, s.Y, est.Z, est.Y  # ^R T_T and ^E T_P (the coil frame in the flange)
         d = reg.simulate_digitization(hv, hf, fids, n=500, seed=a.seed * 7919 + t)
-        H_T_I = d["T_head_from_image"]
-        r = reg.register(hv, hf, d["points"], d["landmarks"]["head"], d["landmarks"]["image"])
-        H_T_I_est = np.linalg.inv(r["T"])
+        H_T_I = d.T_head_from_image
+        r = reg.register(hv, hf, d.points, d.landmarks.head, d.landmarks.image)
+        H_T_I_est = np.linalg.inv(r.icp.T)
         I_T_H = np.linalg.inv(H_T_I)
         T_T_H = np.linalg.inv(Z) @ R_T_H  # where the head marker is seen by the tracker
         for n, _ in LANDMARKS:
             reading = noisy(T_T_H, rng, *a.head_jitter)
-            flange = Ze @ reading @ H_T_I_est @ targets[n]["pose"] @ np.linalg.inv(Ye)
+            flange = Ze @ reading @ H_T_I_est @ targets[n].pose @ np.linalg.inv(Ye)
             actual = I_T_H @ np.linalg.inv(T_T_H) @ np.linalg.inv(Z) @ noisy(flange, rng, *a.robot_noise) @ Y
-            T0 = targets[n]["pose"]
+            T0 = targets[n].pose
             res[n]["centre"].append(float(np.linalg.norm(actual[:3, 3] - T0[:3, 3])))
             res[n]["angle"].append(float(angle_deg(T0[:3, :3].T @ actual[:3, :3])))
             res[n]["field"].append(float(np.linalg.norm(field_max(near[n], actual) - planned_max[n])))

@@ -11,6 +11,7 @@
 // a colliding edge gets weight +inf and the search is repeated (lazy collision checking) until the
 // path's every move is clear. The result is optimal among the paths whose vertices and moves are all
 // collision-free. When none exists the InputError names the pose and the colliding part.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,11 @@ namespace cm::planning {
 
 enum class PathObjective { rjm, coc };
 enum class PathSolver { optimal, dp, graph, greedy };  // optimal = lazy DP (exact, fastest)
+// "rjm", "coc" and "optimal", "dp", "graph", "greedy"; parse throws InputError listing the choices.
+PathObjective parse_objective(const std::string& name);
 const char* objective_name(PathObjective o);
-PathObjective parse_objective(const std::string& name);  // "coc" | "rjm", else InputError
+PathSolver parse_solver(const std::string& name);
 const char* solver_name(PathSolver s);
-PathSolver parse_solver(const std::string& name);  // "optimal" | "dp" | "graph" | "greedy", else InputError
 
 struct PathRequest {
   Joints start_deg = Joints::Zero();
@@ -70,5 +72,20 @@ PlannedPath plan_path(const robot::Robot& robot, const PathRequest& request);
 // [Matthaeus2008] Sec. 3.4.3.6: plan the tangential trajectory first and relax only when a pose is
 // unreachable or the value exceeds max_value_deg. Throws InputError when both fail, naming why.
 PlannedPath plan_path_two_step(const robot::Robot& robot, PathRequest request, double max_value_deg);
+
+// A planned path with its context, as `corticomap plan path` reports it: the robot, objective,
+// solver and start, and each pose's flange pose ^R T_E (FK) and coil pose ^R T_E ^E T_C.
+struct RobotPath {
+  std::string robot;
+  PathObjective objective = PathObjective::coc;
+  PathSolver solver = PathSolver::optimal;
+  Joints start_joints_deg = Joints::Zero();
+  PlannedPath path;
+  std::vector<Pose> flange_poses, coil_poses;  // one per path pose
+};
+
+// plan_path (or plan_path_two_step when two_step_deg is given) with the context above.
+RobotPath plan_robot_path(const robot::Robot& robot, const PathRequest& request,
+                          std::optional<double> two_step_deg = std::nullopt);
 
 }  // namespace cm::planning

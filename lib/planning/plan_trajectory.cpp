@@ -4,19 +4,13 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/json_eigen.h"
+#include "planning/planning_json.h"
 #include "robot/forward_kinematics.h"
 
 namespace cm::planning {
 
 namespace {
-nlohmann::json pose_json(const Pose& T) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
-  return rows;
-}
-nlohmann::json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json joints_json(const robot::Joints& q) { return {q[0], q[1], q[2], q[3], q[4], q[5]}; }
-
 void check_finite(const Pose& T, const char* what) {
   if (!T.allFinite()) throw InputError(std::string("plan trajectory: the ") + what + " pose is not finite");
 }
@@ -107,33 +101,19 @@ TrajectoryPlan plan_trajectory(const headsurface::HeadSurface& head, const Traje
 }
 
 nlohmann::json to_json(const TrajectoryPlan& plan) {
-  const auto& tr = plan.heuristic;
-  nlohmann::json poses = nlohmann::json::array();
-  for (const auto& p : plan.poses) {
-    nlohmann::json j = {{"index", p.index},
-                        {"segment", segment_name(p.segment)},
-                        {"pose", pose_json(p.pose)},
-                        {"head_distance_mm", p.head_distance_mm}};
-    if (p.arc_t >= 0) j["arc_t"] = p.arc_t, j["yaw_deg"] = p.yaw_deg;
+  nlohmann::json out = plan.heuristic;  // the trajectory's keys and poses (planning_json.h)
+  for (size_t i = 0; i < plan.poses.size(); ++i) {
+    const TrajectoryPose& p = plan.poses[i];
+    nlohmann::json& j = out["poses"][i];
+    j["head_distance_mm"] = p.head_distance_mm;
     if (p.casing_clearance_mm) j["casing_clearance_mm"] = *p.casing_clearance_mm, j["clearance_part"] = p.clearance_part;
-    if (p.joints_deg) j["joints_deg"] = joints_json(*p.joints_deg);
+    if (p.joints_deg) j["joints_deg"] = *p.joints_deg;
     if (p.robot_coil_pose) {
       j["configuration"] = p.configuration;
       j["pitch_deg"] = p.pitch_deg;
-      j["robot_coil_pose"] = pose_json(*p.robot_coil_pose);
+      j["robot_coil_pose"] = *p.robot_coil_pose;
     }
-    poses.push_back(j);
   }
-  nlohmann::json out = {{"head_centre", vec_json(tr.head_centre)},
-                        {"arc_deg", tr.arc_deg},
-                        {"lift_mm", tr.lift_mm},
-                        {"lift_skipped", tr.lift_skipped},
-                        {"n_a", tr.n_a},
-                        {"n_t", tr.n_t},
-                        {"start_yaw_deg", tr.start_yaw_deg},
-                        {"end_yaw_deg", tr.end_yaw_deg},
-                        {"arc_axis", vec_json(tr.arc_axis)},
-                        {"lower_turn_deg", tr.lower_turn_deg}};
   if (plan.path) {
     const auto& p = *plan.path;
     out["robot"] = plan.robot_name;
@@ -149,7 +129,6 @@ nlohmann::json to_json(const TrajectoryPlan& plan) {
                         {"motion_samples", p.motion_samples},
                         {"searches", p.searches}};
   }
-  out["poses"] = poses;
   return out;
 }
 

@@ -17,9 +17,9 @@ def test_read_stimuli_accepts_bom_quotes_and_crlf(tmp_path):
     (tmp_path / "s.csv").write_bytes(("\ufeff" + "\r\n".join([header] + plain[1:]) + "\r\n").encode())
     a = corticomap.mapping.read_stimuli(str(CORPUS / "common" / "stimuli.csv"))
     b = corticomap.mapping.read_stimuli(str(tmp_path / "s.csv"))
-    assert list(b["muscles"]) == ["APB"]
-    np.testing.assert_array_equal(a["poses"], b["poses"])
-    np.testing.assert_array_equal(a["responses"], b["responses"])
+    assert list(b.muscles) == ["APB"]
+    np.testing.assert_array_equal(a.poses, b.poses)
+    np.testing.assert_array_equal(a.responses, b.responses)
 
 
 def test_duplicated_csv_column_is_a_value_error_naming_it():

@@ -34,7 +34,7 @@ RATIOS = (
 def is_timing(key):
     """Whether a benchmark key is a measured figure (a time, a rate, a memory peak) rather than a property
     of the benchmark case (sizes, counts, path values), which is listed once."""
-    return key.endswith(("_s", "_ms", "_mb")) or "_per_s" in key or "_s_" in key or "_fraction_of_bound" in key
+    return key.endswith(("_s", "_ms", "_mb")) or "_per_s" in key or "_s_" in key or "_fraction_of_bound" in key or "_cost_" in key
 
 
 def summarise(values):
@@ -57,8 +57,7 @@ def machine():
     except OSError:
         pass
     try:
-        b = _stats.run_benchmark([(1024, 8)], repeats=1)
-        b = b.to_dict() if hasattr(b, "to_dict") else b
+        b = _stats.run_benchmark([(1024, 8)], repeats=1).to_dict()
         device = b["opencl_device"] or "none"
     except Exception as e:  # the figures still mean something without the name
         device = f"unknown ({e})"

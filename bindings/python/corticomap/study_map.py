@@ -38,10 +38,6 @@ MAP_OPTIONS = ("quantity", "field", "response_kind", "device", "grid_spacing")
 DEFAULT_STATS = ("kendall",)
 
 
-def _as_dict(result):
-    return result.to_dict() if hasattr(result, "to_dict") else result
-
-
 def map_session(cortex_path, stimuli_path, coil_path, stats, muscles=None, **options):
     """One session's maps (a pure function of its inputs; what a Dask worker runs).
     Returns {"maps": {name: float32 array}, "hotspots": [...], "seconds": wall time of the mapping}."""
@@ -50,17 +46,16 @@ def map_session(cortex_path, stimuli_path, coil_path, stats, muscles=None, **opt
     from . import mapping as _mapping
 
     t0 = time.perf_counter()
-    mesh = _io.read_mesh(cortex_path)
-    vertices, faces = (mesh.vertices, mesh.faces) if hasattr(mesh, "vertices") else (mesh[0], mesh[1])
-    stim = _as_dict(_mapping.read_stimuli(stimuli_path))
+    vertices, faces, _ = _io.read_mesh(cortex_path)
+    stim = _mapping.read_stimuli(stimuli_path)
     coil = _coil.load(coil_path)
-    r = _as_dict(_mapping.map(vertices, faces, stim["poses"], stim["responses"], coil, stat=list(stats),
-                              muscles=stim["muscles"], didt=stim.get("didt"), **options))
-    maps = {name: np.asarray(a) for name, a in r["maps"].items()}
+    r = _mapping.map(vertices, faces, stim.poses, stim.responses, coil, stat=list(stats), muscles=stim.muscles,
+                     didt=stim.didt, **options)
+    maps = {name: np.asarray(a) for name, a in r.maps.items()}
     if muscles is not None:
         keep = {f"{m}_{s}" for m in muscles for s in stats}
         maps = {k: v for k, v in maps.items() if k in keep}
-    hotspots = [dict(h) for h in r["hotspots"]]
+    hotspots = [h.to_dict() for h in r.hotspots]
     return {"maps": maps, "hotspots": hotspots, "seconds": time.perf_counter() - t0}
 
 
