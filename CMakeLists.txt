@@ -63,9 +63,12 @@ find_package(CGAL 5 REQUIRED)
 if(CM_BUILD_PYTHON AND NOT CM_FUZZ)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
   # pybind11 from PyPI (requirements.txt, installed into the interpreter's environment): >= 2.12 for numpy 2.
-  if(NOT pybind11_DIR)
-    execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE pybind11_DIR
-                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # The interpreter's pybind11 wins over a cached one: a build folder configured before the move to PyPI
+  # holds Debian's 2.10 in pybind11_DIR, which find_package would reject.
+  execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir OUTPUT_VARIABLE CM_PYBIND11_DIR
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE CM_PYBIND11_STATUS)
+  if(CM_PYBIND11_STATUS EQUAL 0 AND CM_PYBIND11_DIR)
+    set(pybind11_DIR "${CM_PYBIND11_DIR}" CACHE PATH "pybind11's CMake package (the interpreter's)" FORCE)
   endif()
   find_package(pybind11 2.12 CONFIG REQUIRED)
 endif()

@@ -92,7 +92,9 @@ TEST(FieldMatrix, EntriesEqualTheFieldModule) {
           Eigen::Vector3d e = E.row(v), n = s.cortex.normals.row(v);
           double expected = q == FieldQuantity::Magnitude ? e.norm() : q == FieldQuantity::Normal ? e.dot(n) : (e - e.dot(n) * n).norm();
           EXPECT_NEAR(X[i * V + v], expected, 1e-12 * e.norm());
-          if (with_sphere && q == FieldQuantity::Normal) EXPECT_LT(std::abs(X[i * V + v]), 0.05 * e.norm());
+          if (with_sphere && q == FieldQuantity::Normal) {
+            EXPECT_LT(std::abs(X[i * V + v]), 0.05 * e.norm());
+          }
         }
       }
     }
