@@ -13,6 +13,7 @@
 #include <vtkTransformPolyDataFilter.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 
 #include "core/ends_with.h"
@@ -31,17 +32,25 @@ bool ends_with(const std::string& s, const std::string& e) {
 
 // Voxel count and data size from the header, before VTK allocates the image: a header of
 // 30000^3 voxels is refused here, an uncompressed file shorter than its header says too.
+// A count for a message: declared sizes can exceed any integer type (the header's dimensions are
+// products of up to seven 16-bit values), so they are printed from the double, never cast.
+std::string count_text(double n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f", n);
+  return buf;
+}
+
 void check_declared_size(const std::string& path, const io::NiftiHeader& h, size_t max_voxels) {
   if (h.spatial_voxels() > double(max_voxels))
-    throw_input_error(path, 0, "NIfTI header declares " + std::to_string((long long)h.spatial_voxels()) +
+    throw_input_error(path, 0, "NIfTI header declares " + count_text(h.spatial_voxels()) +
                                    " voxels, more than the limit of " + std::to_string(max_voxels) +
                                    " (headmodel --max-voxels raises it)");
   if (ends_with(path, ".nii")) {
     std::ifstream f(path, std::ios::binary | std::ios::ate);
     const double size = double(f.tellg());
     if (size < h.data_bytes())
-      throw_input_error(path, 0, "NIfTI header declares " + std::to_string((long long)h.data_bytes()) +
-                                     " bytes of header and image, but the file has " + std::to_string((long long)size) +
+      throw_input_error(path, 0, "NIfTI header declares " + count_text(h.data_bytes()) +
+                                     " bytes of header and image, but the file has " + count_text(size) +
                                      " (truncated?)");
   }
 }

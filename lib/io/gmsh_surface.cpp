@@ -1,5 +1,6 @@
 #include "io/gmsh_surface.h"
 
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -99,6 +100,20 @@ class Reader {
     in_.read(static_cast<char*>(dst), static_cast<std::streamsize>(n));
     if (static_cast<size_t>(in_.gcount()) != n) fail("binary data ends early");
   }
+  // Refuses a binary block that declares more bytes than the file has left, before anything is
+  // allocated for it (a header with 2^31 tags per element asked for gigabytes; fuzzing found it).
+  void require_bytes_left(double n) {
+    const std::streampos here = in_.tellg();
+    in_.seekg(0, std::ios::end);
+    const double left = double(in_.tellg() - here);
+    in_.seekg(here);
+    if (n > left) {
+      char msg[128];
+      std::snprintf(msg, sizeof msg, "binary data ends early (a block declares %.0f bytes, the file has %.0f left)", n,
+                    left);
+      fail(msg);
+    }
+  }
   long count(const std::string& what) {
     const std::string s = line();
     char* end = nullptr;
@@ -179,6 +194,7 @@ class Reader {
         if (nn < 0) fail("$Elements: unknown element type " + std::to_string(type));
         if (count <= 0 || ntags < 0 || done + count > n) fail("$Elements: bad binary block header");
         const size_t per = 1 + size_t(ntags) + size_t(nn);
+        require_bytes_left(4.0 * double(per) * double(count));
         buf.resize(per * size_t(count));
         raw(buf.data(), 4 * buf.size());
         nodes.resize(size_t(nn));
