@@ -41,6 +41,7 @@ void bind_planning(py::module_& m);
 void bind_planning_head(py::module_& m);
 void bind_planning_safety(py::module_& m);
 void bind_stats(py::module_& m);
+void bind_regression(py::module_& m);  // after bind_stats: adds to corticomap.stats
 void bind_mapping(py::module_& m);
 void bind_registration(py::module_& m);
 void bind_headmodel(py::module_& m);

@@ -80,6 +80,7 @@ PYBIND11_MODULE(_corticomap, m) {
   b::bind_planning_head(m);
   b::bind_planning_safety(m);
   b::bind_stats(m);
+  b::bind_regression(m);
   b::bind_mapping(m);
   b::bind_registration(m);
   b::bind_headmodel(m);

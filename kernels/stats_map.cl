@@ -7,6 +7,7 @@
 #include "stats_pearson.h"
 #include "stats_ratio.h"
 #include "stats_nmi.h"
+#include "stats_regression.h"
 
 static inline float stats_signed(float s, int take_abs) { return take_abs ? fabs(s) : s; }
 
@@ -116,4 +117,26 @@ __kernel void stats_nmi(__global const float* X, int V, __global const int* bin_
   int v = get_global_id(0);
   if (v >= V) return;
   out[out_offset + v] = cm_nmi(X + v, V, bin_order, bin_start, ky, kx, hy, n);
+}
+
+/* Linear regression (kernels/stats_regression.h): one work-item per vertex; R^2 into
+   out[out_offset + v], slope and intercept into params[k * V + v]. The nonlinear models run in
+   kernels/stats_regression.cl. */
+__kernel void stats_regression_linear(__global const float* X, int V, __global const float* yc, float syy, float ymean,
+                                      float yscale, int n, __global float* out, int out_offset,
+                                      __global float* params) {
+  int v = get_global_id(0);
+  if (v >= V) return;
+  float p[2];
+  out[out_offset + v] = cm_regression_linear(X + v, V, yc, syy, ymean, yscale, n, p);
+  params[v] = p[0];
+  params[V + v] = p[1];
+}
+
+/* Bootstrap resample of a chunk: out[k * V + v] = X[pulses[k] * V + v], k < n. */
+__kernel void stats_gather_pulses(__global const float* X, int V, __global const int* pulses, int n,
+                                  __global float* out) {
+  int v = get_global_id(0);
+  if (v >= V) return;
+  for (int k = 0; k < n; ++k) out[(long)k * V + v] = X[(long)pulses[k] * V + v];
 }

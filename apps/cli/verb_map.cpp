@@ -23,7 +23,8 @@ std::vector<stats::Statistic> parse_statistics(const std::string& s) {
   std::stringstream in(s);
   std::string item;
   while (std::getline(in, item, ',')) out.push_back(stats::parse_statistic(item));
-  if (out.empty()) throw InputError("--stat: expected kendall, pearson, ratio, nmi, cog, all or a comma list");
+  if (out.empty())
+    throw InputError("--stat: expected kendall, pearson, ratio, nmi, cog, r2-linear, r2-exp, r2-sigmoid, all or a comma list");
   return out;
 }
 
@@ -37,7 +38,9 @@ int run_map(const std::vector<std::string>& args) {
       ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI (thesis 4.5.2.1)")
       ("stimuli", po::value<std::string>()->required(), "stimulation records CSV (pose columns, optional didt, one column per muscle)")
       ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
-      ("stat", po::value<std::string>()->default_value("kendall"), "kendall|pearson|ratio|nmi|cog|all or a comma list")
+      ("stat", po::value<std::string>()->default_value("kendall"),
+       "kendall|pearson|ratio|nmi|cog|r2-linear|r2-exp|r2-sigmoid, all (the first five) or a comma list; r2-*: R^2 of "
+       "per-vertex pyNIBS fits, with the fitted parameters as <muscle>_<stat>_<param> arrays")
       ("quantity", po::value<std::string>()->default_value("magnitude"), "field quantity: magnitude|normal|tangential")
       ("field", po::value<std::string>()->default_value("grid"), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
       ("grid-spacing", po::value<double>()->default_value(1.5), "spacing (mm) of the coil's field table for --field grid")
@@ -50,6 +53,14 @@ int run_map(const std::vector<std::string>& args) {
        "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")
       ("device", po::value<std::string>()->default_value("auto"), "auto|cpu|opencl")
       ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
+      ("permutations", po::value<int>()->default_value(mapping::MapOptions{}.permutations),
+       "N > 0: permute the responses N times; max-statistic FWE-corrected p map <muscle>_<stat>_pfwe (typical 1000)")
+      ("bootstrap", po::value<int>()->default_value(mapping::MapOptions{}.bootstrap),
+       "B > 0: resample the pulses B times; hotspot confidence region <muscle>_<stat>_region95 and its area/extent in the summary")
+      ("seed", po::value<std::uint64_t>()->default_value(mapping::MapOptions{}.seed), "seed of --permutations and --bootstrap")
+      ("confidence", po::value<double>()->default_value(mapping::MapOptions{}.confidence), "of the bootstrap hotspot region")
+      ("metric-fraction", po::value<double>()->default_value(mapping::MapOptions{}.metric_fraction),
+       "map metrics (summary): area, volume, CoG and regions of the part of the map >= this fraction of its maximum")
       ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
       ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
   po::variables_map vm;
@@ -72,6 +83,11 @@ int run_map(const std::vector<std::string>& args) {
   if (!std::isfinite(o.no_response_value)) throw InputError("--no-response-value must be a finite number");
   o.artificial_zeros = vm["artificial-zeros"].as<int>();
   o.artificial_radius = vm["artificial-radius"].as<double>();
+  o.permutations = vm["permutations"].as<int>();
+  o.bootstrap = vm["bootstrap"].as<int>();
+  o.seed = vm["seed"].as<std::uint64_t>();
+  o.confidence = vm["confidence"].as<double>();
+  o.metric_fraction = vm["metric-fraction"].as<double>();
   const std::string out_path = vm["out"].as<std::string>();
 
   TriangleMesh cortex;
@@ -108,7 +124,7 @@ int run_map(const std::vector<std::string>& args) {
       {"response_kind", "\"" + stats::response_kind_name(o.kind) + "\""},
       {"no_response_value", std::to_string(o.no_response_value)}};
   std::string summary = mapping::map_summary_json(map, hotspots, cortex.vertices.rows(),
-                                                  records.poses.size() + map.artificial.poses.size(), extra);
+                                                  records.poses.size() + map.artificial.poses.size(), extra, o.seed);
   if (vm.count("summary")) write_output_text(vm["summary"].as<std::string>(), summary);
   outputs.commit();
   for (size_t k = 0; k < map.layers.size(); ++k)

@@ -6,6 +6,7 @@
 #include "field/internal/packed_coil.h"
 #include "opencl/internal/kernel_args.h"
 #include "stats/internal/stats_device.h"
+#include "stats/regression.h"
 #include "stats/stats_cpu.h"
 
 namespace cm::mapping {
@@ -25,9 +26,29 @@ class CpuSource : public FieldMatrixSource {
         stats::statistic_map_cpu(s, y_[muscle], stats::pulse_major(X_.data(), cv_, in_.poses.size()), o_);
     std::copy(v.begin(), v.end(), values);
   }
+  void regression_map(stats::Statistic s, size_t muscle, double* r2, const std::vector<double*>& params) override {
+    const stats::RegressionMap m = stats::regression_map_cpu(stats::regression_model(s), y_[muscle],
+                                                             stats::pulse_major(X_.data(), cv_, in_.poses.size()));
+    std::copy(m.r2.begin(), m.r2.end(), r2);
+    for (size_t k = 0; k < params.size(); ++k) std::copy(m.parameters[k].begin(), m.parameters[k].end(), params[k]);
+  }
+  void resampled_map(stats::Statistic s, const stats::PreparedResponses& y, const std::vector<int>& pulses,
+                     double* values) override {
+    const size_t n = in_.poses.size();
+    const double* X = X_.data();
+    if (!pulses.empty()) {
+      gathered_.resize(cv_ * n);
+      for (size_t k = 0; k < n; ++k)
+        std::copy(X_.begin() + pulses[k] * cv_, X_.begin() + (pulses[k] + 1) * cv_, gathered_.begin() + k * cv_);
+      X = gathered_.data();
+    }
+    const std::vector<double> v = stats::statistic_map_cpu(s, y, stats::pulse_major(X, cv_, n), o_);
+    std::copy(v.begin(), v.end(), values);
+  }
   const double* field() override { return X_.data(); }
 
  private:
+  std::vector<double> gathered_;
   const FieldMatrixInput& in_;
   const std::vector<stats::PreparedResponses>& y_;
   stats::StatOptions o_;
@@ -56,17 +77,26 @@ struct CoilMatrixArgs {
   auto fields() const { return std::tie(coil, pulses); }
 };
 
+struct GatherArgs {
+  cl::Buffer X;
+  cl_int V;
+  cl::Buffer pulses;
+  cl_int n;
+  cl::Buffer out;
+  auto fields() const { return std::tie(X, V, pulses, n, out); }
+};
+
 class OpenCLSource : public FieldMatrixSource {
  public:
   OpenCLSource(const FieldMatrixInput& in, const std::vector<stats::PreparedResponses>& y, const stats::StatOptions& o,
                size_t chunk)
-      : grid_(in.grid), o_(o), n_(in.poses.size()) {
+      : grid_(in.grid), o_(o), n_(in.poses.size()), chunk_(chunk) {
     coil_ = field::upload_coil(*in.coil);
     poses_ = opencl::upload(field::pack_poses<float>(in.poses));
     didt_ = opencl::upload(std::vector<float>(in.didt.begin(), in.didt.end()));
     kind_ = static_cast<cl_int>(in.quantity);
     for (const auto& r : y) y_.push_back(stats::upload_responses(r));
-    X_ = opencl::device_buffer<float>(chunk * n_);
+    X_ = opencl::device_buffer<float>(chunk * n_ + stats::kRegressionPadding);
     map_ = opencl::device_buffer<float>(chunk, CL_MEM_WRITE_ONLY);
   }
   void compute(const PointsRef& vertices, const PointsRef& normals) override {
@@ -87,6 +117,28 @@ class OpenCLSource : public FieldMatrixSource {
     stats::statistic_map_opencl(s, y_[muscle], X_, cv_, map_, 0, o_);
     opencl::read_floats(map_, cv_, values, "reading a map");
   }
+  void regression_map(stats::Statistic s, size_t muscle, double* r2, const std::vector<double*>& params) override {
+    if (params_.get() == nullptr) params_ = opencl::device_buffer<float>(chunk_ * 4);
+    stats::regression_map_opencl(stats::regression_model(s), y_[muscle], X_, cv_, map_, 0, params_);
+    opencl::read_floats(map_, cv_, r2, "reading a map");
+    std::vector<double> p(cv_ * params.size());
+    opencl::read_floats(params_, p.size(), p.data(), "reading the fitted parameters");
+    for (size_t k = 0; k < params.size(); ++k) std::copy(p.begin() + k * cv_, p.begin() + (k + 1) * cv_, params[k]);
+  }
+  void resampled_map(stats::Statistic s, const stats::PreparedResponses& y, const std::vector<int>& pulses,
+                     double* values) override {
+    const stats::DeviceResponses dy = stats::upload_responses(y);
+    const cl::Buffer* X = &X_;
+    if (!pulses.empty()) {
+      if (gathered_.get() == nullptr) gathered_ = opencl::device_buffer<float>(chunk_ * n_ + stats::kRegressionPadding);
+      opencl::run("stats_map.cl", "stats_gather_pulses",
+                  GatherArgs{X_, static_cast<cl_int>(cv_), opencl::upload(pulses), static_cast<cl_int>(n_), gathered_},
+                  cv_);
+      X = &gathered_;
+    }
+    stats::statistic_map_opencl(s, dy, *X, cv_, map_, 0, o_);
+    opencl::read_floats(map_, cv_, values, "reading a map");
+  }
   const double* field() override {
     host_.resize(cv_ * n_);
     opencl::read_floats(X_, cv_ * n_, host_.data(), "reading the field");
@@ -96,9 +148,9 @@ class OpenCLSource : public FieldMatrixSource {
  private:
   const field::SampledGrid* grid_;
   stats::StatOptions o_;
-  size_t n_;
+  size_t n_, chunk_;
   field::DeviceCoil coil_;
-  cl::Buffer poses_, didt_, X_, map_;
+  cl::Buffer poses_, didt_, X_, map_, params_, gathered_;
   cl_int kind_ = 0;
   std::vector<stats::DeviceResponses> y_;
   std::vector<double> host_;

@@ -1,5 +1,8 @@
 #include "mapping/map_outputs.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "core/output_files.h"
@@ -14,9 +17,53 @@ std::vector<Hotspot> map_hotspots(const MotorMap& map, const TriangleMesh& corte
   return h;
 }
 
+std::vector<std::pair<std::string, std::vector<double>>> layer_arrays(const MapLayer& layer) {
+  const std::string name = layer_name(layer);
+  std::vector<std::pair<std::string, std::vector<double>>> a{{name, layer.values}};
+  for (size_t k = 0; k < layer.parameter_names.size(); ++k)
+    a.push_back({name + "_" + layer.parameter_names[k], layer.parameters[k]});
+  if (!layer.p_fwe.empty()) a.push_back({name + "_pfwe", layer.p_fwe});
+  if (!layer.region.mask.empty())
+    a.push_back({name + "_region" + std::to_string(static_cast<int>(std::lround(100 * layer.region.confidence))),
+                 layer.region.mask});
+  return a;
+}
+
+nlohmann::ordered_json layer_summary_json(const MapLayer& layer, const Hotspot& h, std::uint64_t seed) {
+  nlohmann::ordered_json e;
+  e["muscle"] = layer.muscle;
+  e["stat"] = stats::statistic_name(layer.statistic);
+  e["hotspot_vertex"] = h.vertex;
+  e["hotspot_mm"] = {h.position_mm.x(), h.position_mm.y(), h.position_mm.z()};
+  e["value"] = h.value;
+  e["n_max_regions"] = h.n_max_regions;
+  e["metrics"] = to_json(layer.metrics);
+  if (!layer.parameter_names.empty() && h.vertex >= 0) {
+    nlohmann::ordered_json p;
+    for (size_t k = 0; k < layer.parameter_names.size(); ++k) p[layer.parameter_names[k]] = layer.parameters[k][h.vertex];
+    e["parameters_at_hotspot"] = p;
+  }
+  if (!layer.null_maxima.empty()) {
+    nlohmann::ordered_json p;
+    p["n"] = layer.null_maxima.size();
+    p["seed"] = seed;
+    p["fwe_threshold_05"] = fwe_threshold(layer.null_maxima, 0.05);
+    p["hotspot_p_fwe"] = h.vertex >= 0 ? layer.p_fwe[h.vertex] : 1.0;
+    p["n_significant_05"] = std::count_if(layer.p_fwe.begin(), layer.p_fwe.end(), [](double q) { return q <= 0.05; });
+    e["permutations"] = p;
+  }
+  if (!layer.region.mask.empty()) {
+    nlohmann::ordered_json b = to_json(layer.region);
+    b["seed"] = seed;
+    e["bootstrap"] = b;
+  }
+  return e;
+}
+
 void write_map_vtp(const std::string& path, const TriangleMesh& cortex, const MotorMap& map) {
   io::PointArrays arrays;
-  for (const auto& layer : map.layers) arrays[layer_name(layer)] = layer.values;
+  for (const auto& layer : map.layers)
+    for (auto& [name, values] : layer_arrays(layer)) arrays[name] = values;
   if (!map.field_mean.empty()) {
     arrays["field_mean"] = map.field_mean;
     arrays["field_max"] = map.field_max;
@@ -25,20 +72,11 @@ void write_map_vtp(const std::string& path, const TriangleMesh& cortex, const Mo
 }
 
 std::string map_summary_json(const MotorMap& map, const std::vector<Hotspot>& hotspots, size_t n_vertices,
-                             size_t n_pulses, const std::vector<std::pair<std::string, std::string>>& extra) {
+                             size_t n_pulses, const std::vector<std::pair<std::string, std::string>>& extra,
+                             std::uint64_t seed) {
   nlohmann::ordered_json j;
   j["maps"] = nlohmann::json::array();
-  for (size_t k = 0; k < map.layers.size(); ++k) {
-    const Hotspot& h = hotspots[k];
-    nlohmann::ordered_json e;
-    e["muscle"] = map.layers[k].muscle;
-    e["stat"] = stats::statistic_name(map.layers[k].statistic);
-    e["hotspot_vertex"] = h.vertex;
-    e["hotspot_mm"] = {h.position_mm.x(), h.position_mm.y(), h.position_mm.z()};
-    e["value"] = h.value;
-    e["n_max_regions"] = h.n_max_regions;
-    j["maps"].push_back(e);
-  }
+  for (size_t k = 0; k < map.layers.size(); ++k) j["maps"].push_back(layer_summary_json(map.layers[k], hotspots[k], seed));
   j["timing_s"] = map.timing_s;
   if (map.grid_nodes > 0) j["grid"] = {{"nodes", map.grid_nodes}, {"spacing_mm", map.grid_spacing_mm}};
   j["device"] = map.device;

@@ -3,7 +3,10 @@
 #include <chrono>
 #include <memory>
 
+#include "core/input_error.h"
 #include "core/progress.h"
+#include "mapping/hotspot.h"
+#include "stats/regression.h"
 #include "field/sampled_grid.h"
 #include "mapping/internal/field_matrix_source.h"
 #include "opencl/opencl_runtime.h"
@@ -37,7 +40,47 @@ void summarise_field(const double* X, size_t V, int n, size_t offset, MotorMap& 
   }
 }
 
+void check_options(const MapOptions& o, int n) {
+  auto count = [](int v, const char* name) {
+    if (v < 0 || v > kMaxResamples)
+      throw InputError(std::string(name) + ": expected 0 (off) to " + std::to_string(kMaxResamples) + ", got " +
+                       std::to_string(v));
+  };
+  count(o.permutations, "permutations");
+  count(o.bootstrap, "bootstrap");
+  if (!(o.confidence > 0 && o.confidence < 1))
+    throw InputError("confidence: expected a value in (0, 1), got " + std::to_string(o.confidence));
+  if (!(o.metric_fraction > 0 && o.metric_fraction <= 1))
+    throw InputError("metric fraction: expected a value in (0, 1], got " + std::to_string(o.metric_fraction));
+  for (auto st : o.statistics)
+    if (stats::is_regression(st)) {
+      if (o.kind != stats::ResponseKind::Amplitude)
+        throw InputError(stats::statistic_name(st) + " fits MEP amplitudes (rising with the field): use --response-kind amplitude");
+      stats::check_regression_pulses(stats::regression_model(st), n, "stimulation records (" + stats::statistic_name(st) + ")");
+    }
+}
+
+// Running maxima over chunks: the largest value of a chunk's map and its vertex (first on ties).
+void running_best(const std::vector<double>& map, size_t v0, double& best, int& vertex) {
+  for (size_t v = 0; v < map.size(); ++v)
+    if (vertex < 0 || map[v] > best) {
+      best = map[v];
+      vertex = static_cast<int>(v0 + v);
+    }
+}
+
 }  // namespace
+
+// Metrics and the bootstrap region of every layer, from its hotspot.
+static void finish_layers(MotorMap& out, const TriangleMesh& cortex, const MapOptions& o) {
+  for (MapLayer& layer : out.layers) {
+    const bool best_max = stats::hotspot_is_maximum(layer.statistic);
+    const Hotspot h = find_hotspot(layer.values, cortex, best_max);
+    layer.metrics = map_metrics(layer.values, cortex, best_max, h.vertex, o.metric_fraction);
+    if (!layer.bootstrap_hotspots.empty())
+      layer.region = hotspot_region(cortex, h.vertex, layer.bootstrap_hotspots, o.confidence);
+  }
+}
 
 std::string layer_name(const MapLayer& layer) { return layer.muscle + "_" + stats::statistic_name(layer.statistic); }
 
@@ -55,6 +98,7 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   const size_t V = static_cast<size_t>(cortex.vertices.rows());
   const int n = static_cast<int>(records.poses.size());
   const int n_muscles = static_cast<int>(records.muscles.size());
+  check_options(o, n);
   const field::Device device = field::resolve_device(o.device);
   out.device = device == field::Device::OpenCL ? "opencl: " + opencl::device_name() : "cpu";
 
@@ -66,7 +110,17 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
       out.warnings.push_back("responses of " + records.muscles[m] + " are constant: its maps are all zeros");
   }
   for (int m = 0; m < n_muscles; ++m)
-    for (auto st : o.statistics) out.layers.push_back({records.muscles[m], st, std::vector<double>(V, 0.0)});
+    for (auto st : o.statistics) {
+      MapLayer layer;
+      layer.muscle = records.muscles[m];
+      layer.statistic = st;
+      layer.values.assign(V, 0.0);
+      if (stats::is_regression(st)) {
+        layer.parameter_names = stats::regression_parameter_names(stats::regression_model(st));
+        layer.parameters.assign(layer.parameter_names.size(), std::vector<double>(V, 0.0));
+      }
+      out.layers.push_back(std::move(layer));
+    }
   if (o.field_summary) {
     out.field_mean.assign(V, 0.0);
     out.field_max.assign(V, 0.0);
@@ -90,9 +144,18 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
       }
   const std::vector<stats::Statistic> fstats = field_statistics(o.statistics);
   if (fstats.empty() && !o.field_summary) {
+    finish_layers(out, cortex, o);
     out.timing_s["total"] = seconds_since(t_start);
     return out;
   }
+  // Resamples, the same for every muscle and statistic; per layer the running maxima over chunks.
+  const auto perms = permutation_samples(n, o.permutations, o.seed);
+  const auto boots = bootstrap_samples(n, o.bootstrap, o.seed);
+  std::vector<std::vector<double>> null_max(out.layers.size(), std::vector<double>(perms.size(), 0.0)),
+      boot_best(out.layers.size(), std::vector<double>(boots.size(), 0.0));
+  std::vector<std::vector<int>> null_vertex(out.layers.size(), std::vector<int>(perms.size(), -1)),
+      boot_vertex(out.layers.size(), std::vector<int>(boots.size(), -1));
+  double resampling_s = 0;
 
   Progress progress("mapping " + std::to_string(V) + " vertices x " + std::to_string(n) + " pulses", double(V));
   FieldMatrixInput in;
@@ -120,14 +183,52 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
     const size_t cv = std::min(chunk, V - v0);
     source->compute(cortex.vertices.middleRows(v0, cv), cortex.normals.middleRows(v0, cv));
     for (int m = 0; m < n_muscles; ++m)
-      for (size_t s = 0; s < n_stats; ++s)
-        if (o.statistics[s] != stats::Statistic::CoG)
-          source->statistic_map(o.statistics[s], m, out.layers[m * n_stats + s].values.data() + v0);
+      for (size_t s = 0; s < n_stats; ++s) {
+        MapLayer& layer = out.layers[m * n_stats + s];
+        if (stats::is_regression(o.statistics[s])) {
+          std::vector<double*> params;
+          for (auto& p : layer.parameters) params.push_back(p.data() + v0);
+          source->regression_map(o.statistics[s], m, layer.values.data() + v0, params);
+        } else if (o.statistics[s] != stats::Statistic::CoG) {
+          source->statistic_map(o.statistics[s], m, layer.values.data() + v0);
+        }
+      }
+    const auto t_resample = Clock::now();
+    std::vector<double> buffer(cv);
+    for (int m = 0; m < n_muscles; ++m) {
+      const std::vector<double>& y = prepared[m].y;
+      for (size_t r = 0; r < perms.size() + boots.size(); ++r) {
+        const bool boot = r >= perms.size();
+        const std::vector<int>& idx = boot ? boots[r - perms.size()] : perms[r];
+        std::vector<double> yr(n);
+        for (int i = 0; i < n; ++i) yr[i] = y[idx[i]];
+        const stats::PreparedResponses pr = stats::prepare_responses(yr, "resampled responses");
+        for (size_t s = 0; s < n_stats; ++s) {
+          if (o.statistics[s] == stats::Statistic::CoG) continue;
+          source->resampled_map(o.statistics[s], pr, boot ? idx : std::vector<int>{}, buffer.data());
+          const size_t l = m * n_stats + s;
+          if (boot) running_best(buffer, v0, boot_best[l][r - perms.size()], boot_vertex[l][r - perms.size()]);
+          else running_best(buffer, v0, null_max[l][r], null_vertex[l][r]);
+        }
+      }
+    }
+    resampling_s += seconds_since(t_resample);
     if (o.field_summary) summarise_field(source->field(), cv, n, v0, out);
     progress.update(double(v0 + cv));
   }
   progress.finish();
-  out.timing_s["field_and_statistics"] = seconds_since(t_map);
+  out.timing_s["field_and_statistics"] = seconds_since(t_map) - resampling_s;
+  if (!perms.empty() || !boots.empty()) out.timing_s["resampling"] = resampling_s;
+  for (size_t l = 0; l < out.layers.size(); ++l) {
+    if (out.layers[l].statistic == stats::Statistic::CoG) continue;
+    if (!perms.empty()) {
+      out.layers[l].null_maxima = null_max[l];
+      std::sort(out.layers[l].null_maxima.begin(), out.layers[l].null_maxima.end());
+      out.layers[l].p_fwe = fwe_p_values(out.layers[l].values, out.layers[l].null_maxima);
+    }
+    out.layers[l].bootstrap_hotspots = boot_vertex[l];
+  }
+  finish_layers(out, cortex, o);
   out.timing_s["total"] = seconds_since(t_start);
   return out;
 }

@@ -4,6 +4,7 @@
 // responses y_i of each muscle (Eq. 4.1). Vertices are processed in chunks so memory stays
 // bounded for any mesh and pulse count; on OpenCL the field matrix of a chunk never leaves the
 // device. Progress on stderr for long runs.
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "core/triangle_mesh.h"
 #include "mapping/artificial_zeros.h"
 #include "mapping/field_matrix.h"
+#include "mapping/map_metrics.h"
+#include "mapping/map_uncertainty.h"
 #include "mapping/stimulation_records.h"
 #include "stats/statistic.h"
 
@@ -32,12 +35,31 @@ struct MapOptions {
   int artificial_zeros = 0;          // sites added far from the stimulated region (artificial_zeros.h)
   double artificial_radius = 60.0;   // mm, geodesic distance of their ring
   size_t max_chunk_entries = 1 << 24;  // vertices x pulses per chunk (64 MB of floats)
+  // Resampling (map_uncertainty.h), for the statistics that read the field (not CoG); 0 = off.
+  int permutations = 0;       // responses permuted this many times: max-statistic FWE p map
+  int bootstrap = 0;          // pulses resampled with replacement this many times: hotspot region
+  std::uint64_t seed = 1;     // of both; results are deterministic for a seed
+  double confidence = 0.95;   // of the bootstrap hotspot region
+  double metric_fraction = 0.5;  // map metrics (map_metrics.h): the part of the map >= this x max
 };
+
+// Largest --permutations / --bootstrap accepted (each is one full map).
+constexpr int kMaxResamples = 100000;
 
 struct MapLayer {
   std::string muscle;
   stats::Statistic statistic;
   std::vector<double> values;  // one per vertex
+  // Regression statistics (stats/regression.h): the fitted parameters, [parameter][vertex].
+  std::vector<std::string> parameter_names;
+  std::vector<std::vector<double>> parameters;
+  // With permutations: the maximum of the map over all vertices under each permutation of the
+  // responses (sorted ascending), and the per-vertex FWE-corrected p value (1 + #{max >= value}) / (N + 1).
+  std::vector<double> null_maxima, p_fwe;
+  // With bootstrap: the hotspot vertex of each resampled map, and the confidence region.
+  std::vector<int> bootstrap_hotspots;
+  HotspotRegion region;
+  MapMetrics metrics;  // of values (map_metrics.h)
 };
 
 struct MotorMap {
@@ -52,7 +74,9 @@ struct MotorMap {
 };
 
 // With options.artificial_zeros > 0 the records are extended by artificial_zeros.h first (the
-// pulse count everywhere, e.g. the summary's n_pulses, then includes them).
+// pulse count everywhere, e.g. the summary's n_pulses, then includes them). Throws cm::InputError
+// for resample counts outside 0..kMaxResamples, a confidence outside (0, 1), a metric fraction
+// outside (0, 1], regression statistics with threshold data or too few pulses for the model.
 MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords& records, const coil::Coil& coil,
                            const MapOptions& options);
 

@@ -11,6 +11,9 @@ std::string statistic_name(Statistic s) {
     case Statistic::Ratio: return "ratio";
     case Statistic::NMI: return "nmi";
     case Statistic::CoG: return "cog";
+    case Statistic::R2Linear: return "r2-linear";
+    case Statistic::R2Exp: return "r2-exp";
+    case Statistic::R2Sigmoid: return "r2-sigmoid";
   }
   return "?";
 }
@@ -19,10 +22,21 @@ std::vector<Statistic> all_statistics() {
   return {Statistic::Kendall, Statistic::Pearson, Statistic::Ratio, Statistic::NMI, Statistic::CoG};
 }
 
+std::vector<Statistic> known_statistics() {
+  std::vector<Statistic> s = all_statistics();
+  s.insert(s.end(), {Statistic::R2Linear, Statistic::R2Exp, Statistic::R2Sigmoid});
+  return s;
+}
+
+bool is_regression(Statistic s) {
+  return s == Statistic::R2Linear || s == Statistic::R2Exp || s == Statistic::R2Sigmoid;
+}
+
 Statistic parse_statistic(const std::string& name) {
-  for (Statistic s : all_statistics())
+  for (Statistic s : known_statistics())
     if (statistic_name(s) == name) return s;
-  throw InputError("unknown statistic '" + name + "' (expected kendall, pearson, ratio, nmi or cog)");
+  throw InputError("unknown statistic '" + name +
+                   "' (expected kendall, pearson, ratio, nmi, cog, r2-linear, r2-exp or r2-sigmoid)");
 }
 
 std::string response_kind_name(ResponseKind k) { return k == ResponseKind::Amplitude ? "amplitude" : "threshold"; }

@@ -7,8 +7,9 @@
 namespace cm::stats {
 
 // kendall: tau-b (§4.3.1), pearson: rho (4.4), ratio: eta (4.14), nmi: normalised mutual
-// information (4.5-4.8), cog: centre of gravity (4.15).
-enum class Statistic { Kendall, Pearson, Ratio, NMI, CoG };
+// information (4.5-4.8), cog: centre of gravity (4.15); r2-linear, r2-exp, r2-sigmoid: R^2 of a
+// per-vertex least-squares fit of the pyNIBS models (stats/regression.h, [Numssen2021]).
+enum class Statistic { Kendall, Pearson, Ratio, NMI, CoG, R2Linear, R2Exp, R2Sigmoid };
 
 // amplitude: MEP sizes, expected to increase with the field at the representation site.
 // threshold: stimulator output needed for a 1 mV MEP, expected to decrease with it. What each
@@ -25,11 +26,17 @@ struct StatOptions {
   KendallMethod kendall = KendallMethod::Auto;
 };
 
-// "kendall", "pearson", "ratio", "nmi", "cog"; parse throws cm::InputError naming the choices.
+// "kendall", "pearson", "ratio", "nmi", "cog", "r2-linear", "r2-exp", "r2-sigmoid"; parse throws
+// cm::InputError naming the choices.
 std::string statistic_name(Statistic s);
 Statistic parse_statistic(const std::string& name);
-// All five, in the order above (what "--stat all" maps).
+// The five of [Matthaeus2008], in the order above (what "--stat all" maps; the regression maps
+// are chosen by name, they cost far more).
 std::vector<Statistic> all_statistics();
+// All eight.
+std::vector<Statistic> known_statistics();
+// True for r2-linear, r2-exp, r2-sigmoid (their layers also carry the fitted parameters).
+bool is_regression(Statistic s);
 
 // "amplitude", "threshold".
 std::string response_kind_name(ResponseKind k);

@@ -7,6 +7,7 @@
 #include "stats/kendall_tau_b.h"
 #include "stats/normalized_mutual_information.h"
 #include "stats/pearson.h"
+#include "stats/regression.h"
 
 namespace cm::stats {
 
@@ -32,6 +33,12 @@ double statistic_value(Statistic s, const double* x, std::ptrdiff_t stride, cons
     }
     case Statistic::Ratio: return correlation_ratio(x, stride, y);
     case Statistic::NMI: return normalized_mutual_information(x, stride, y);
+    case Statistic::R2Linear:
+    case Statistic::R2Exp:
+    case Statistic::R2Sigmoid: {
+      double params[4];
+      return regression_value(regression_model(s), x, stride, y, params);
+    }
     case Statistic::CoG: break;
   }
   throw std::invalid_argument("statistic_value: cog uses coil centres, not the field (see centre_of_gravity.h)");
@@ -44,6 +51,7 @@ std::vector<double> statistic_map_cpu(Statistic s, const PreparedResponses& y, c
   if (X.n_pulses != static_cast<size_t>(y.n))
     throw std::invalid_argument("statistic_map_cpu: field matrix has " + std::to_string(X.n_pulses) +
                                 " pulses, responses " + std::to_string(y.n));
+  if (is_regression(s)) check_regression_pulses(regression_model(s), y.n, "responses");
   std::vector<double> out(X.n_vertices, 0.0);
   if (y.constant) return out;
   const long long nv = static_cast<long long>(X.n_vertices);

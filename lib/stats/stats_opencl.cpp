@@ -6,6 +6,7 @@
 #include "opencl/internal/kernel_args.h"
 #include "stats/internal/stats_device.h"
 #include "stats/kendall_tau_b.h"
+#include "stats/regression.h"
 #include "stats_kendall.h"
 
 namespace cm::stats {
@@ -88,6 +89,13 @@ DeviceResponses upload_responses(const PreparedResponses& y) {
   d.syy = static_cast<float>(y.syy);
   d.hy = static_cast<float>(y.hy);
   d.bins = y.bins;
+  d.ymean = static_cast<float>(y.mean * y.scale);
+  d.yscale = static_cast<float>(y.scale);
+  if (!y.centred.empty()) {
+    const auto [lo, hi] = std::minmax_element(y.centred.begin(), y.centred.end());
+    d.tmin = static_cast<float>(*lo);
+    d.tmax = static_cast<float>(*hi);
+  }
   return d;
 }
 
@@ -95,7 +103,16 @@ void statistic_map_opencl(Statistic s, const DeviceResponses& y, const cl::Buffe
                           const cl::Buffer& out, size_t out_offset, const StatOptions& o) {
   if (s == Statistic::CoG)
     throw std::invalid_argument("statistic_map_opencl: cog uses coil centres, not the field (see centre_of_gravity.h)");
+  if (is_regression(s)) check_regression_pulses(regression_model(s), y.n, "responses");
   if (n_vertices == 0) return;
+  if (is_regression(s)) {
+    // The map only: the parameters go to a scratch buffer (the mapping engine asks for them).
+    const size_t np = regression_parameter_names(regression_model(s)).size();
+    const cl::Buffer params = opencl::device_buffer<float>(n_vertices * np);
+    regression_map_opencl(regression_model(s), y, X, n_vertices, out, out_offset, params);
+    opencl::check(opencl::runtime().queue.finish(), "regression map");
+    return;
+  }
   auto& rt = opencl::runtime();
   if (y.constant) {
     opencl::check(rt.queue.enqueueFillBuffer(out, 0.0f, sizeof(float) * out_offset, sizeof(float) * n_vertices),
@@ -138,7 +155,7 @@ void statistic_map_opencl(Statistic s, const DeviceResponses& y, const cl::Buffe
       opencl::run(file, "stats_nmi", NmiArgs{X, V, y.bin_order, y.bin_start, y.bins, y.bins, y.hy, y.n, out, off},
                   n_vertices);
       return;
-    case Statistic::CoG: break;
+    default: break;
   }
 }
 

@@ -10,6 +10,8 @@ centre_of_gravity = _stats.centre_of_gravity
 centre_of_gravity_point = _stats.centre_of_gravity_point
 sturges_bins = _stats.sturges_bins
 run_benchmark = _stats.run_benchmark
+regression = _stats.regression
+RegressionMap = _stats.RegressionMap
 
 __all__ = ["kendall_tau_b", "pearson", "correlation_ratio", "nmi", "centre_of_gravity",
-           "centre_of_gravity_point", "sturges_bins", "run_benchmark"]
+           "centre_of_gravity_point", "sturges_bins", "run_benchmark", "regression", "RegressionMap"]

@@ -21,6 +21,12 @@ class FieldMatrixSource {
   virtual void compute(const PointsRef& vertices, const PointsRef& normals) = 0;
   // The map of s (not CoG) for responses[muscle] over the last chunk: one value per vertex into values.
   virtual void statistic_map(stats::Statistic s, size_t muscle, double* values) = 0;
+  // A regression statistic's map (R^2 into r2) and its fitted parameters (params[k][v]) over the last chunk.
+  virtual void regression_map(stats::Statistic s, size_t muscle, double* r2, const std::vector<double*>& params) = 0;
+  // The map of s over the last chunk for other responses y (same pulse count; a permutation), and
+  // with non-empty `pulses` the field column pulses[k] in place of column k (a bootstrap resample).
+  virtual void resampled_map(stats::Statistic s, const stats::PreparedResponses& y, const std::vector<int>& pulses,
+                             double* values) = 0;
   // The last chunk's X, pulse-major (n_pulses x chunk vertices), as double.
   virtual const double* field() = 0;
 };

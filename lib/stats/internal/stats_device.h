@@ -18,6 +18,8 @@ struct DeviceResponses {
   cl_long n2 = 0;
   cl_float mean = 0, syy = 0, hy = 0;
   cl_int bins = 0;
+  // Regression (kernels/stats_regression.h): mean(y), the scale s, the range of centred.
+  cl_float ymean = 0, yscale = 1, tmin = 0, tmax = 0;
 };
 
 DeviceResponses upload_responses(const PreparedResponses& y);
@@ -28,5 +30,11 @@ DeviceResponses upload_responses(const PreparedResponses& y);
 // std::invalid_argument for CoG.
 void statistic_map_opencl(Statistic s, const DeviceResponses& y, const cl::Buffer& X, size_t n_vertices,
                           const cl::Buffer& out, size_t out_offset = 0, const StatOptions& o = {});
+
+// Regression map (stats/regression.h) over X: R^2 into out[out_offset + v], the parameters in
+// original units into params[k * n_vertices + v] (k < number of parameters). Only enqueues.
+enum class RegressionModel;
+void regression_map_opencl(RegressionModel m, const DeviceResponses& y, const cl::Buffer& X, size_t n_vertices,
+                           const cl::Buffer& out, size_t out_offset, const cl::Buffer& params);
 
 }  // namespace cm::stats

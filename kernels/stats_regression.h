@@ -1,0 +1,247 @@
+/* Per-vertex regression of the responses on the field, the models of pyNIBS [Numssen2021]:
+     linear    y = intercept + slope x
+     exp       y = y0 + exp(r (x - x0))                       (pyNIBS "exp")
+     sigmoid4  y = y0 + (amp - y0) / (1 + exp(-r (x - x0)))   (pyNIBS "sigmoid4")
+   fitted by least squares, and the coefficient of determination R^2 = 1 - SS_res / SS_tot of the
+   best fit. The fit runs in normalised coordinates, u = (x - lo) / (hi - lo) in [0, 1] with the
+   vertex's field range [lo, hi], and t = (y - mean y) / s (the per-muscle centred, scaled
+   responses yc of PreparedResponses, in [-1, 1]); R^2 is invariant to both. Normalised models and
+   their box bounds (what the fit, its tests and the SciPy reference use):
+     exp       t = b0 + a exp(c u),                c in [0, 20], a in [0, 4], b0 in [-2, 2]
+     sigmoid4  t = b0 + (b1 - b0) / (1 + exp(-c (u - u0))),
+                                                   u0 in [0, 1], c in [0, 100], b1, b0 in [-2, 2]
+   (x0 of the sigmoid lies within the vertex's field range; r >= 0: the MEP rises with the field.)
+   Linear has the closed form. The others: bounded Levenberg-Marquardt from several starts
+   (CM_REG_STARTS), CM_REG_ITERATIONS steps each, one model evaluation per step: solve
+   (J'J + lambda diag(J'J)) d = -J'r with the parameters at an active bound held fixed, clamp the
+   step into the box, accept it when the cost falls (lambda / 3), else lambda * 4. The best start
+   wins. Parameters are returned in the original units (x in the field unit, y in the response unit):
+     linear    p = (slope, intercept)
+     exp       p = (x0, r, y0)       (r = 0, x0 = lo when the fit is a constant: a = 0 or c = 0)
+     sigmoid4  p = (x0, r, amp, y0)
+   A constant field at the vertex (!(hi > lo)) gives R^2 = 0 and zero parameters.
+   The nonlinear fit is branch-free (masks and ?: selections, a fixed number of steps), so the
+   OpenCL kernel kernels/stats_regression.cl runs it with CM_LANES 16: 16 vertices per work-item,
+   one per float16 lane (PoCL does not vectorise it otherwise: 40x slower). Samples are read with
+   CM_REG_X(x, k, stride): x[k * stride] on scalars, the 16 neighbouring vertices in lanes. */
+#ifndef CM_STATS_REGRESSION_H
+#define CM_STATS_REGRESSION_H
+
+#include "stats_common.h"
+
+#define CM_REG_LINEAR 0
+#define CM_REG_EXP 1
+#define CM_REG_SIGMOID4 2
+#define CM_REG_MAX_PARAMS 4
+#define CM_REG_STARTS 3
+#define CM_REG_ITERATIONS 40
+
+
+#ifdef CM_LANES
+#define CM_REG_X(x, k, stride) vload16(0, (x) + (long)(k) * (stride))
+#else
+#define CM_REG_X(x, k, stride) ((x)[(k) * (stride)])
+#endif
+
+static inline int cm_reg_n_params(int model) { return model == CM_REG_LINEAR ? 2 : model == CM_REG_EXP ? 3 : 4; }
+
+/* Box bounds of the normalised parameters (see above). */
+static inline void cm_reg_bounds(int model, CM_SCALAR* lo, CM_SCALAR* hi) {
+  if (model == CM_REG_EXP) {
+    lo[0] = 0, hi[0] = 20; /* c */
+    lo[1] = 0, hi[1] = 4;  /* a */
+    lo[2] = -2, hi[2] = 2; /* b0 */
+  } else {
+    lo[0] = 0, hi[0] = 1;   /* u0 */
+    lo[1] = 0, hi[1] = 100; /* c */
+    lo[2] = -2, hi[2] = 2;  /* b1 */
+    lo[3] = -2, hi[3] = 2;  /* b0 */
+  }
+}
+
+/* Start k of a model, from the range [tmin, tmax] of t (inside the bounds). */
+static inline void cm_reg_start(int model, int k, CM_SCALAR tmin, CM_SCALAR tmax, CM_SCALAR* p) {
+  if (model == CM_REG_EXP) {
+    const CM_SCALAR c = k == 0 ? 1 : k == 1 ? 4 : 10;
+    const CM_SCALAR a = (tmax - tmin) / (exp(c) - 1);
+    p[0] = c;
+    p[1] = a;
+    p[2] = tmin - a;
+  } else {
+    p[0] = k == 0 ? 0.5f : k == 1 ? 0.25f : 0.75f;
+    p[1] = 10;
+    p[2] = tmax;
+    p[3] = tmin;
+  }
+}
+
+/* Cost sum r^2 (r = f - t), J'J (row-major np x np) and J'r at p over the samples; exp and sigmoid4. */
+static inline CM_REAL cm_reg_eval(int model, CM_GLOBAL const CM_SCALAR* x, CM_LONG stride, CM_REAL lo, CM_REAL inv_range,
+                                  CM_GLOBAL const CM_SCALAR* t, int n, const CM_REAL* p, CM_REAL* A, CM_REAL* g) {
+  const int np = cm_reg_n_params(model);
+  for (int i = 0; i < np * np; ++i) A[i] = CM_C(0);
+  for (int i = 0; i < np; ++i) g[i] = CM_C(0);
+  CM_REAL cost = CM_C(0);
+  for (int k = 0; k < n; ++k) {
+    const CM_REAL u = (CM_REG_X(x, k, stride) - lo) * inv_range;
+    CM_REAL j[CM_REG_MAX_PARAMS];
+    CM_REAL f;
+    if (model == CM_REG_EXP) {
+      const CM_REAL e = exp(p[0] * u);
+      f = p[2] + p[1] * e;
+      j[0] = p[1] * u * e;
+      j[1] = e;
+      j[2] = CM_C(1);
+    } else {
+      const CM_REAL d = u - p[0];
+      const CM_REAL s = CM_C(1) / (CM_C(1) + exp(-p[1] * d));
+      const CM_REAL D = p[2] - p[3];
+      const CM_REAL ds = D * s * (CM_C(1) - s);
+      f = p[3] + D * s;
+      j[0] = -p[1] * ds;
+      j[1] = d * ds;
+      j[2] = s;
+      j[3] = CM_C(1) - s;
+    }
+    const CM_REAL r = f - t[k];
+    cost += r * r;
+    for (int a = 0; a < np; ++a) {
+      g[a] += j[a] * r;
+      for (int b = 0; b <= a; ++b) A[a * np + b] += j[a] * j[b];
+    }
+  }
+  for (int a = 0; a < np; ++a)
+    for (int b = a + 1; b < np; ++b) A[a * np + b] = A[b * np + a];
+  return cost;
+}
+
+/* Solves M d = rhs for the symmetric positive definite np x np M (Cholesky, in place). */
+static inline void cm_reg_solve(CM_REAL* M, const CM_REAL* rhs, int np, CM_REAL* d) {
+  for (int j = 0; j < np; ++j) {
+    CM_REAL s = M[j * np + j];
+    for (int k = 0; k < j; ++k) s -= M[j * np + k] * M[j * np + k];
+    const CM_REAL l = sqrt(s > CM_C(1e-30) ? s : CM_C(1e-30));
+    M[j * np + j] = l;
+    for (int i = j + 1; i < np; ++i) {
+      CM_REAL v = M[i * np + j];
+      for (int k = 0; k < j; ++k) v -= M[i * np + k] * M[j * np + k];
+      M[i * np + j] = v / l;
+    }
+  }
+  for (int i = 0; i < np; ++i) {
+    CM_REAL v = rhs[i];
+    for (int k = 0; k < i; ++k) v -= M[i * np + k] * d[k];
+    d[i] = v / M[i * np + i];
+  }
+  for (int i = np - 1; i >= 0; --i) {
+    CM_REAL v = d[i];
+    for (int k = i + 1; k < np; ++k) v -= M[k * np + i] * d[k];
+    d[i] = v / M[i * np + i];
+  }
+}
+
+/* Nonlinear models (exp, sigmoid4) at one vertex (or one per lane): returns R^2, writes the
+   parameters in original units to out[0 .. np). t, syy: centred scaled responses and sum t^2 (> 0);
+   ymean, yscale: mean(y) and the scale s; tmin, tmax: the range of t. */
+static inline CM_REAL cm_regression_nonlinear(int model, CM_GLOBAL const CM_SCALAR* x, CM_LONG stride,
+                                              CM_GLOBAL const CM_SCALAR* t, CM_SCALAR syy, CM_SCALAR ymean,
+                                              CM_SCALAR yscale, CM_SCALAR tmin, CM_SCALAR tmax, int n, CM_REAL* out) {
+  const int np = cm_reg_n_params(model);
+  CM_REAL lo = CM_REG_X(x, 0, stride), hi = lo;
+  for (int k = 1; k < n; ++k) {
+    const CM_REAL v = CM_REG_X(x, k, stride);
+    lo = v < lo ? v : lo;
+    hi = v > hi ? v : hi;
+  }
+  const CM_MASK ok = hi > lo;
+  const CM_REAL range = ok ? hi - lo : CM_C(1), inv_range = ok ? CM_C(1) / range : CM_C(0);
+  CM_SCALAR blo[CM_REG_MAX_PARAMS], bhi[CM_REG_MAX_PARAMS];
+  cm_reg_bounds(model, blo, bhi);
+  CM_REAL best[CM_REG_MAX_PARAMS];
+  CM_REAL best_cost = CM_C(syy); /* the constant fit t = 0 */
+  for (int i = 0; i < CM_REG_MAX_PARAMS; ++i) best[i] = CM_C(0);
+  for (int s = 0; s < CM_REG_STARTS; ++s) {
+    CM_REAL p[CM_REG_MAX_PARAMS], pt[CM_REG_MAX_PARAMS], A[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS],
+        g[CM_REG_MAX_PARAMS], At[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], gt[CM_REG_MAX_PARAMS],
+        M[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], rhs[CM_REG_MAX_PARAMS], d[CM_REG_MAX_PARAMS];
+    CM_MASK held[CM_REG_MAX_PARAMS];
+    CM_SCALAR p0[CM_REG_MAX_PARAMS];
+    cm_reg_start(model, s, tmin, tmax, p0);
+    for (int i = 0; i < np; ++i) p[i] = CM_C(p0[i] < blo[i] ? blo[i] : p0[i] > bhi[i] ? bhi[i] : p0[i]);
+    CM_REAL cost = cm_reg_eval(model, x, stride, lo, inv_range, t, n, p, A, g);
+    CM_REAL lambda = CM_C(1e-2);
+    for (int it = 0; it < CM_REG_ITERATIONS; ++it) {
+      /* A parameter at a bound that the descent direction -g pushes outward is held fixed. */
+      for (int a = 0; a < np; ++a) held[a] = (p[a] <= blo[a] && g[a] > CM_C(0)) || (p[a] >= bhi[a] && g[a] < CM_C(0));
+      for (int a = 0; a < np; ++a) {
+        for (int b = 0; b < np; ++b) M[a * np + b] = (held[a] || held[b]) ? CM_C(0) : A[a * np + b];
+        M[a * np + a] = held[a] ? CM_C(1) : A[a * np + a] * (CM_C(1) + lambda) + CM_C(1e-9);
+        rhs[a] = held[a] ? CM_C(0) : -g[a];
+      }
+      cm_reg_solve(M, rhs, np, d);
+      for (int i = 0; i < np; ++i) {
+        const CM_REAL v = p[i] + d[i];
+        pt[i] = v < CM_C(blo[i]) ? CM_C(blo[i]) : v > CM_C(bhi[i]) ? CM_C(bhi[i]) : v;
+      }
+      const CM_REAL ct = cm_reg_eval(model, x, stride, lo, inv_range, t, n, pt, At, gt);
+      const CM_MASK better = ct < cost;
+      for (int i = 0; i < np; ++i) {
+        p[i] = better ? pt[i] : p[i];
+        g[i] = better ? gt[i] : g[i];
+      }
+      for (int i = 0; i < np * np; ++i) A[i] = better ? At[i] : A[i];
+      cost = better ? ct : cost;
+      lambda = better ? fmax(lambda * CM_C(0.3333333333333333), CM_C(1e-7)) : fmin(lambda * CM_C(4), CM_C(1e7));
+    }
+    const CM_MASK better = cost < best_cost;
+    best_cost = better ? cost : best_cost;
+    for (int i = 0; i < np; ++i) best[i] = better ? p[i] : best[i];
+  }
+  if (model == CM_REG_EXP) {
+    const CM_REAL c = best[0], a = best[1];
+    const CM_MASK flat = !(c > CM_C(0)) || !(a > CM_C(0));
+    const CM_REAL safe_c = flat ? CM_C(1) : c, safe_a = flat ? CM_C(1) : a;
+    out[0] = flat ? lo : lo - range * log(CM_C(yscale) * safe_a) / safe_c; /* x0 */
+    out[1] = flat ? CM_C(0) : c * inv_range;                                /* r */
+    out[2] = CM_C(ymean) + CM_C(yscale) * (flat ? best[2] + a : best[2]);   /* y0 */
+  } else {
+    out[0] = lo + range * best[0];
+    out[1] = best[1] * inv_range;
+    out[2] = CM_C(ymean) + CM_C(yscale) * best[2];
+    out[3] = CM_C(ymean) + CM_C(yscale) * best[3];
+  }
+  for (int i = 0; i < np; ++i) out[i] = ok ? out[i] : CM_C(0);
+  const CM_REAL r2 = CM_C(1) - best_cost / CM_C(syy);
+  return ok && r2 > CM_C(0) ? r2 : CM_C(0);
+}
+
+#ifndef CM_LANES
+/* Linear model, closed form: R^2 = rho^2; out = (slope, intercept). Constant x: 0. */
+static inline CM_REAL cm_regression_linear(CM_GLOBAL const CM_REAL* x, CM_LONG stride, CM_GLOBAL const CM_REAL* t,
+                                           CM_REAL syy, CM_REAL ymean, CM_REAL yscale, int n, CM_REAL* out) {
+  CM_REAL lo, hi;
+  cm_stats_range(x, stride, n, &lo, &hi);
+  out[0] = CM_C(0);
+  out[1] = CM_C(0);
+  if (!(hi > lo) || !(syy > CM_C(0))) return CM_C(0);
+  const CM_REAL inv_range = CM_C(1) / (hi - lo);
+  CM_REAL su = CM_C(0);
+  for (int k = 0; k < n; ++k) su += (x[k * stride] - lo) * inv_range;
+  const CM_REAL um = su / (CM_REAL)n;
+  CM_REAL suu = CM_C(0), sut = CM_C(0);
+  for (int k = 0; k < n; ++k) {
+    const CM_REAL d = (x[k * stride] - lo) * inv_range - um;
+    suu += d * d;
+    sut += d * t[k];
+  }
+  if (!(suu > CM_C(0))) return CM_C(0);
+  const CM_REAL m = sut / suu; /* t has mean 0: the normalised intercept is -m um */
+  const CM_REAL slope = m * yscale * inv_range;
+  out[0] = slope;
+  out[1] = ymean - yscale * m * um - slope * lo;
+  const CM_REAL r2 = sut * sut / (suu * syy);
+  return r2 < CM_C(1) ? r2 : CM_C(1);
+}
+#endif
+
+#endif

@@ -1,0 +1,53 @@
+#pragma once
+// How sure a map is (issue 14): permutation FWE significance and the bootstrap hotspot region.
+// - Permutations (max statistic, [Nichols2002]): the responses are permuted N times, the map is
+//   recomputed on the unchanged field matrix and its maximum over all vertices kept; the FWE-corrected
+//   p value of vertex v is (1 + #{permutations with max >= S_v}) / (N + 1), exact under
+//   exchangeability of the pulses (no relation between field and responses).
+// - Bootstrap: the pulses (field column and response together) are resampled with replacement B
+//   times and the hotspot (best vertex) of each resampled map kept. With h the hotspot of the data
+//   and d_b the distance (mm) of replicate b's hotspot from h, the region of confidence c is the
+//   set of vertices within r_c of h, r_c the ceil(c B)-th smallest d_b: the bootstrap distribution
+//   of d_b stands in for the distribution of the hotspot's localisation error.
+// Resamples are deterministic for a seed (mt19937_64, Fisher-Yates with r() % (i + 1)).
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/triangle_mesh.h"
+
+namespace cm::mapping {
+
+// count permutations of 0..n-1 / count samples of n indices drawn with replacement.
+std::vector<std::vector<int>> permutation_samples(int n, int count, std::uint64_t seed);
+std::vector<std::vector<int>> bootstrap_samples(int n, int count, std::uint64_t seed);
+
+// (1 + #{null_maxima >= value}) / (N + 1) per value; null_maxima sorted ascending.
+std::vector<double> fwe_p_values(const std::vector<double>& values, const std::vector<double>& null_maxima);
+// The smallest null maximum m with p_fwe(m') <= alpha for every m' > m: the ceil((1 - alpha)(N + 1))-th
+// smallest (the largest when that exceeds N). Values above it are significant at alpha.
+double fwe_threshold(const std::vector<double>& null_maxima, double alpha = 0.05);
+
+struct HotspotRegion {
+  double confidence = 0.95;
+  int n_bootstrap = 0;
+  int hotspot_vertex = -1;
+  double radius_mm = 0;     // r_c
+  double area_mm2 = 0;      // sum of the region's vertex areas (a third of each adjacent face)
+  double extent_mm = 0;     // largest distance between two region vertices (2 r_c above kExactExtentVertices)
+  double hotspot_frequency = 0;  // share of replicates whose hotspot is h itself
+  int n_distinct_hotspots = 0;
+  std::vector<double> mask;  // per vertex: 1 inside the region, 0 outside
+};
+// {"confidence", "n_bootstrap", "radius_mm", "area_mm2", "extent_mm", "n_vertices", ...} (no mask).
+nlohmann::json to_json(const HotspotRegion& r);
+
+constexpr size_t kExactExtentVertices = 20000;
+HotspotRegion hotspot_region(const TriangleMesh& mesh, int hotspot_vertex, const std::vector<int>& bootstrap_hotspots,
+                             double confidence);
+
+// Per vertex: a third of the area (mm^2) of each face it belongs to.
+std::vector<double> vertex_areas(const TriangleMesh& mesh);
+
+}  // namespace cm::mapping
