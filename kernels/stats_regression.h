@@ -12,7 +12,8 @@
                                                    u0 in [0, 1], c in [0, 100], b1, b0 in [-2, 2]
    (x0 of the sigmoid lies within the vertex's field range; r >= 0: the MEP rises with the field.)
    Linear has the closed form. The others: bounded Levenberg-Marquardt from several starts
-   (CM_REG_STARTS), CM_REG_ITERATIONS steps each, one model evaluation per step: solve
+   (CM_REG_STARTS fixed ones, and for sigmoid4 the best step function over CM_REG_SPLITS
+   thresholds), CM_REG_ITERATIONS steps each, one model evaluation per step: solve
    (J'J + lambda diag(J'J)) d = -J'r with the parameters at an active bound held fixed, clamp the
    step into the box, accept it when the cost falls (lambda / 3), else lambda * 4. The best start
    wins. Parameters are returned in the original units (x in the field unit, y in the response unit):
@@ -34,7 +35,8 @@
 #define CM_REG_SIGMOID4 2
 #define CM_REG_MAX_PARAMS 4
 #define CM_REG_STARTS 3
-#define CM_REG_ITERATIONS 40
+#define CM_REG_ITERATIONS 25
+#define CM_REG_SPLITS 32
 
 
 #ifdef CM_LANES
@@ -160,14 +162,46 @@ static inline CM_REAL cm_regression_nonlinear(int model, CM_GLOBAL const CM_SCAL
   CM_REAL best[CM_REG_MAX_PARAMS];
   CM_REAL best_cost = CM_C(syy); /* the constant fit t = 0 */
   for (int i = 0; i < CM_REG_MAX_PARAMS; ++i) best[i] = CM_C(0);
-  for (int s = 0; s < CM_REG_STARTS; ++s) {
+  /* sigmoid4, one more start: the best two-level step t = b0 (u < q), b1 (u >= q) over the
+     thresholds q = (j + 1/2) / CM_REG_SPLITS, at slope c = 50. Noise vertices' best fits are
+     often such steps, which the fixed starts miss (docs/statistics.md, Regression). */
+  CM_REAL split_u0 = CM_C(0.5), split_b0 = CM_C(tmin), split_b1 = CM_C(tmax);
+  if (model == CM_REG_SIGMOID4) {
+    CM_REAL split_cost = CM_C(syy) * CM_C(2);
+    for (int j = 0; j < CM_REG_SPLITS; ++j) {
+      const CM_SCALAR q = ((CM_SCALAR)j + (CM_SCALAR)0.5) / (CM_SCALAR)CM_REG_SPLITS;
+      CM_REAL nb = CM_C(0), sb = CM_C(0), st = CM_C(0);
+      for (int k = 0; k < n; ++k) {
+        const CM_MASK below = (CM_REG_X(x, k, stride) - lo) * inv_range < CM_C(q);
+        nb += below ? CM_C(1) : CM_C(0);
+        sb += below ? CM_C(t[k]) : CM_C(0);
+        st += CM_C(t[k]);
+      }
+      const CM_REAL na = CM_C(n) - nb, sa = st - sb;
+      const CM_REAL mb = nb > CM_C(0) ? sb / fmax(nb, CM_C(1)) : CM_C(0), ma = na > CM_C(0) ? sa / fmax(na, CM_C(1)) : CM_C(0);
+      const CM_REAL cost = CM_C(syy) - mb * sb - ma * sa;
+      const CM_MASK better = cost < split_cost;
+      split_cost = better ? cost : split_cost;
+      split_u0 = better ? CM_C(q) : split_u0;
+      split_b0 = better ? mb : split_b0;
+      split_b1 = better ? ma : split_b1;
+    }
+  }
+  const int n_starts = model == CM_REG_SIGMOID4 ? CM_REG_STARTS + 1 : CM_REG_STARTS;
+  for (int s = 0; s < n_starts; ++s) {
     CM_REAL p[CM_REG_MAX_PARAMS], pt[CM_REG_MAX_PARAMS], A[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS],
         g[CM_REG_MAX_PARAMS], At[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], gt[CM_REG_MAX_PARAMS],
         M[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], rhs[CM_REG_MAX_PARAMS], d[CM_REG_MAX_PARAMS];
     CM_MASK held[CM_REG_MAX_PARAMS];
     CM_SCALAR p0[CM_REG_MAX_PARAMS];
-    cm_reg_start(model, s, tmin, tmax, p0);
+    cm_reg_start(model, s < CM_REG_STARTS ? s : 0, tmin, tmax, p0);
     for (int i = 0; i < np; ++i) p[i] = CM_C(p0[i] < blo[i] ? blo[i] : p0[i] > bhi[i] ? bhi[i] : p0[i]);
+    if (s == CM_REG_STARTS) {
+      p[0] = split_u0;
+      p[1] = CM_C(50);
+      p[2] = fmin(fmax(split_b1, CM_C(-2)), CM_C(2));
+      p[3] = fmin(fmax(split_b0, CM_C(-2)), CM_C(2));
+    }
     CM_REAL cost = cm_reg_eval(model, x, stride, lo, inv_range, t, n, p, A, g);
     CM_REAL lambda = CM_C(1e-2);
     for (int it = 0; it < CM_REG_ITERATIONS; ++it) {

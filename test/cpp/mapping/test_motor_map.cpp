@@ -2,7 +2,11 @@
 // exact maps, chunking invariance, hotspot regions, constant responses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
+
+#include "core/input_error.h"
 
 #include "field/coil_field.h"
 #include "mapping/hotspot.h"
@@ -190,4 +194,149 @@ TEST(Hotspot, CountsSeparateRegionsWithinFivePercent) {
   Hotspot c = find_hotspot(dist, m, false);
   EXPECT_EQ(c.vertex, 5);
   EXPECT_EQ(c.n_max_regions, 1);
+}
+
+// --- Permutations, bootstrap, metrics (map_uncertainty.h, map_metrics.h) ---
+
+namespace {
+
+StimulationRecords reordered(const StimulationRecords& r, const std::vector<int>& idx, bool responses_only) {
+  StimulationRecords o = r;
+  for (size_t k = 0; k < idx.size(); ++k) {
+    o.responses.row(k) = r.responses.row(idx[k]);
+    if (!responses_only) {
+      o.poses[k] = r.poses[idx[k]];
+      o.didt[k] = r.didt[idx[k]];
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+TEST(MapUncertainty, PermutationNullMaximaAndPValuesEqualABruteForce) {
+  Session s = make_session(12, 8);
+  MapOptions o = options(field::Device::Cpu, FieldMode::Exact, {stats::Statistic::Kendall, stats::Statistic::Pearson});
+  o.permutations = 25;
+  o.seed = 4;
+  MotorMap m = compute_motor_map(s.cortex, s.records, s.coil, o);
+  const auto perms = permutation_samples(12, 25, 4);
+  for (size_t l = 0; l < m.layers.size(); ++l) {
+    std::vector<double> maxima;
+    for (const auto& p : perms) {
+      MotorMap pm = compute_motor_map(s.cortex, reordered(s.records, p, true), s.coil,
+                                      options(field::Device::Cpu, FieldMode::Exact, {m.layers[l].statistic}));
+      maxima.push_back(*std::max_element(pm.layers[0].values.begin(), pm.layers[0].values.end()));
+    }
+    std::sort(maxima.begin(), maxima.end());
+    EXPECT_EQ(m.layers[l].null_maxima, maxima);
+    for (size_t v = 0; v < m.layers[l].values.size(); ++v) {
+      const double at_least = std::count_if(maxima.begin(), maxima.end(), [&](double x) { return x >= m.layers[l].values[v]; });
+      ASSERT_DOUBLE_EQ(m.layers[l].p_fwe[v], (1 + at_least) / 26.0);
+    }
+  }
+  // Chunks keep running maxima: the same null distribution.
+  o.max_chunk_entries = 12 * 37;
+  MotorMap chunked = compute_motor_map(s.cortex, s.records, s.coil, o);
+  EXPECT_EQ(chunked.layers[0].null_maxima, m.layers[0].null_maxima);
+  EXPECT_EQ(permutation_samples(12, 25, 4), perms);
+  EXPECT_NE(permutation_samples(12, 25, 5), perms);
+}
+
+TEST(MapUncertainty, BootstrapHotspotsAreTheHotspotsOfResampledSessions) {
+  Session s = make_session(14, 9);
+  MapOptions o = options(field::Device::Cpu, FieldMode::Exact);
+  o.bootstrap = 12;
+  o.seed = 2;
+  o.max_chunk_entries = 14 * 50;
+  MotorMap m = compute_motor_map(s.cortex, s.records, s.coil, o);
+  const auto boots = bootstrap_samples(14, 12, 2);
+  ASSERT_EQ(m.layers[0].bootstrap_hotspots.size(), 12u);
+  for (size_t b = 0; b < boots.size(); ++b) {
+    for (int i : boots[b]) ASSERT_TRUE(i >= 0 && i < 14);
+    MotorMap bm = compute_motor_map(s.cortex, reordered(s.records, boots[b], false), s.coil,
+                                    options(field::Device::Cpu, FieldMode::Exact));
+    EXPECT_EQ(m.layers[0].bootstrap_hotspots[b], find_hotspot(bm.layers[0].values, s.cortex, true).vertex) << b;
+  }
+  const HotspotRegion& r = m.layers[0].region;
+  EXPECT_EQ(r.n_bootstrap, 12);
+  // Radius: the ceil(0.95 * 12) = 12th smallest distance of a replicate hotspot from the hotspot.
+  const int h = find_hotspot(m.layers[0].values, s.cortex, true).vertex;
+  std::vector<double> d;
+  for (int v : m.layers[0].bootstrap_hotspots) d.push_back((s.cortex.vertices.row(v) - s.cortex.vertices.row(h)).norm());
+  EXPECT_DOUBLE_EQ(r.radius_mm, *std::max_element(d.begin(), d.end()));
+  EXPECT_EQ(r.mask[h], 1.0);
+}
+
+TEST(MapUncertainty, OpenClResamplingAgreesWithCpu) {
+  if (!opencl::available()) GTEST_SKIP() << "no OpenCL platform";
+  Session s = make_session(20, 10);
+  MapOptions o = options(field::Device::Cpu, FieldMode::Exact, {stats::Statistic::Pearson});
+  o.permutations = 20;
+  o.bootstrap = 8;
+  MotorMap c = compute_motor_map(s.cortex, s.records, s.coil, o);
+  o.device = field::Device::OpenCL;
+  MotorMap g = compute_motor_map(s.cortex, s.records, s.coil, o);
+  // Float field and float sums: rho within 1e-4 (measured 1.6e-5).
+  ASSERT_EQ(g.layers[0].null_maxima.size(), 20u);
+  for (size_t k = 0; k < c.layers[0].null_maxima.size(); ++k)
+    EXPECT_NEAR(g.layers[0].null_maxima[k], c.layers[0].null_maxima[k], 1e-4);
+  EXPECT_EQ(g.layers[0].bootstrap_hotspots, c.layers[0].bootstrap_hotspots);
+}
+
+TEST(MapUncertainty, RegionAndMetricsOnAHandMadeMap) {
+  // Two triangles in the plane z = 0: (0,0) (1,0) (0,1) (1,1); areas 0.5 each.
+  TriangleMesh mesh;
+  mesh.vertices.resize(4, 3);
+  mesh.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0;
+  mesh.faces.resize(2, 3);
+  mesh.faces << 0, 1, 2, 1, 3, 2;
+  const std::vector<double> area = vertex_areas(mesh);
+  EXPECT_NEAR(area[0], 0.5 / 3, 1e-15);
+  EXPECT_NEAR(area[1], 1.0 / 3, 1e-15);
+  const std::vector<double> values{1.0, 0.6, 0.2, 0.8};
+  MapMetrics mm = map_metrics(values, mesh, true, 0, 0.5);
+  // S = {0, 1, 3}: area 1/6 + 1/3 + 1/6; volume sum a g.
+  EXPECT_NEAR(mm.area_mm2, 2.0 / 3, 1e-15);
+  EXPECT_NEAR(mm.volume, 1.0 / 6 + 0.6 / 3 + 0.8 / 6, 1e-15);
+  const double w = 1.0 / 6 + 0.6 / 3 + 0.8 / 6;
+  EXPECT_NEAR(mm.cog_mm.x(), (0.6 / 3 + 0.8 / 6) / w, 1e-15);
+  EXPECT_NEAR(mm.cog_mm.y(), (0.8 / 6) / w, 1e-15);
+  EXPECT_EQ(mm.n_regions, 1);  // 0-1 and 1-3 are edges
+  EXPECT_NEAR(mm.hotspot_to_cog_mm, mm.cog_mm.norm(), 1e-15);
+  EXPECT_EQ(map_metrics(std::vector<double>(4, 0.0), mesh, true, 0).area_mm2, 0.0);
+  // CoG maps: goodness 1 - value.
+  EXPECT_NEAR(map_metrics({0.0, 0.4, 0.8, 0.2}, mesh, false, 0, 0.5).area_mm2, 2.0 / 3, 1e-15);
+
+  HotspotRegion r = hotspot_region(mesh, 0, {0, 0, 1, 3, 0, 1, 0, 0, 0, 0}, 0.8);
+  EXPECT_DOUBLE_EQ(r.radius_mm, 1.0);  // 8th of sorted distances 0 x7, 1, 1, sqrt 2
+  EXPECT_EQ(r.mask, (std::vector<double>{1, 1, 1, 0}));
+  EXPECT_NEAR(r.area_mm2, 0.5 / 3 + 1.0 / 3 + 1.0 / 3, 1e-15);
+  EXPECT_NEAR(r.extent_mm, std::sqrt(2.0), 1e-15);
+  EXPECT_DOUBLE_EQ(r.hotspot_frequency, 0.7);
+  EXPECT_EQ(r.n_distinct_hotspots, 3);
+
+  EXPECT_DOUBLE_EQ(fwe_threshold({1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19}, 0.05), 19);
+  const std::vector<double> p = fwe_p_values({0.5, 2, 20}, {1, 2, 3});
+  EXPECT_EQ(p, (std::vector<double>{1.0, 0.75, 0.25}));
+}
+
+TEST(MapUncertainty, BadCountsAreInputErrors) {
+  Session s = make_session(10, 11);
+  MapOptions o = options(field::Device::Cpu, FieldMode::Exact);
+  o.permutations = -1;
+  EXPECT_THROW(compute_motor_map(s.cortex, s.records, s.coil, o), InputError);
+  o.permutations = kMaxResamples + 1;
+  EXPECT_THROW(compute_motor_map(s.cortex, s.records, s.coil, o), InputError);
+  o.permutations = 0;
+  o.bootstrap = -3;
+  EXPECT_THROW(compute_motor_map(s.cortex, s.records, s.coil, o), InputError);
+  o.bootstrap = 0;
+  o.confidence = 1.0;
+  EXPECT_THROW(compute_motor_map(s.cortex, s.records, s.coil, o), InputError);
+  o.confidence = 0.95;
+  o.statistics = {stats::Statistic::R2Sigmoid};  // 10 pulses < 8? no: 10 >= 8 works; 7 does not
+  EXPECT_NO_THROW(compute_motor_map(s.cortex, s.records, s.coil, o));
+  o.kind = stats::ResponseKind::Threshold;
+  EXPECT_THROW(compute_motor_map(s.cortex, s.records, s.coil, o), InputError);
 }
