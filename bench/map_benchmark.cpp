@@ -90,6 +90,19 @@ std::map<std::string, double> run_map_benchmark(const MapBenchmarkOptions& o) {
     r["n1000_vertices"] = static_cast<double>(region.vertices.rows());
     for (auto& [name, d] : devices) r["tau_n1000_s_" + name] = time_map(region, rec1000, coil, d, FieldMode::Grid, r);
   }
+  if (o.uncertainty && opencl::available()) {
+    MappingSimulation s100 = sim;
+    s100.n_pulses = 100;
+    const StimulationRecords rec100 = simulate_mapping(cortex, head, coil, s100);
+    MapOptions mo;
+    mo.device = field::Device::OpenCL;
+    mo.statistics = {stats::Statistic::R2Sigmoid};
+    r["r2_sigmoid_full_cortex_s"] = compute_motor_map(cortex, rec100, coil, mo).timing_s["field_and_statistics"];
+    MapOptions po;
+    po.device = field::Device::OpenCL;
+    po.permutations = 1000;
+    r["permutations_1000_full_cortex_s"] = compute_motor_map(cortex, rec, coil, po).timing_s["resampling"];
+  }
   r["peak_rss_mb"] = peak_rss_mb();
   return r;
 }

@@ -57,7 +57,8 @@ void bind_mapping(py::module_& m) {
          const coil::Coil& coil, const std::vector<std::string>& stats, const std::string& quantity,
          const std::string& field, const std::string& response_kind, const std::string& device,
          std::vector<std::string> muscles, std::vector<double> didt, const py::object& normals, double grid_spacing,
-         bool field_summary, double no_response_value, int artificial_zeros, double artificial_radius) {
+         bool field_summary, double no_response_value, int artificial_zeros, double artificial_radius,
+         int permutations, int bootstrap, std::uint64_t seed, double confidence, double metric_fraction) {
         TriangleMesh cortex = mesh_from_arrays(vertices, faces, normals);
         auto P = poses_from_numpy(poses);
         Eigen::MatrixXd Y;
@@ -85,6 +86,11 @@ void bind_mapping(py::module_& m) {
         o.no_response_value = no_response_value;
         o.artificial_zeros = artificial_zeros;
         o.artificial_radius = artificial_radius;
+        o.permutations = permutations;
+        o.bootstrap = bootstrap;
+        o.seed = seed;
+        o.confidence = confidence;
+        o.metric_fraction = metric_fraction;
         mapping::MotorMap result;
         std::vector<mapping::Hotspot> hs;
         {
@@ -95,15 +101,10 @@ void bind_mapping(py::module_& m) {
         py::dict maps, timing;
         py::list hotspots;
         for (size_t k = 0; k < result.layers.size(); ++k) {
-          maps[py::str(mapping::layer_name(result.layers[k]))] = to_numpy(result.layers[k].values);
-          py::dict h;
-          h["muscle"] = result.layers[k].muscle;
-          h["stat"] = stats::statistic_name(result.layers[k].statistic);
-          h["hotspot_vertex"] = hs[k].vertex;
-          h["hotspot_mm"] = std::vector<double>{hs[k].position_mm.x(), hs[k].position_mm.y(), hs[k].position_mm.z()};
-          h["value"] = hs[k].value;
-          h["n_max_regions"] = hs[k].n_max_regions;
-          hotspots.append(h);
+          for (const auto& [name, values] : mapping::layer_arrays(result.layers[k])) maps[py::str(name)] = to_numpy(values);
+          // The summary JSON's "maps" entry (map_outputs.h).
+          hotspots.append(py::module_::import("json").attr("loads")(
+              mapping::layer_summary_json(result.layers[k], hs[k], seed).dump()));
         }
         for (const auto& [k, v] : result.timing_s) timing[py::str(k)] = v;
         py::dict out;
@@ -137,7 +138,10 @@ void bind_mapping(py::module_& m) {
       py::arg("normals") = py::none(), py::arg("grid_spacing") = 1.5, py::arg("field_summary") = false,
       py::arg("no_response_value") = mapping::MapOptions{}.no_response_value,
       py::arg("artificial_zeros") = mapping::MapOptions{}.artificial_zeros,
-      py::arg("artificial_radius") = mapping::MapOptions{}.artificial_radius);
+      py::arg("artificial_radius") = mapping::MapOptions{}.artificial_radius,
+      py::arg("permutations") = mapping::MapOptions{}.permutations, py::arg("bootstrap") = mapping::MapOptions{}.bootstrap,
+      py::arg("seed") = mapping::MapOptions{}.seed, py::arg("confidence") = mapping::MapOptions{}.confidence,
+      py::arg("metric_fraction") = mapping::MapOptions{}.metric_fraction);
   mp.def(
       "field_matrix",
       [](const Array& vertices, const Array& normals, const Array& poses, const coil::Coil& coil,

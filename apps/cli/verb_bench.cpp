@@ -1,6 +1,6 @@
 // corticomap bench <what>: the native throughput figures on this machine (lib -> bench/).
 //   field  field kernels (OpenCL, CPU)
-//   map    full-cortex tau maps (OpenCL, CPU; grid, exact)
+//   map    full-cortex tau maps (OpenCL, CPU; grid, exact), r2-sigmoid and 1000 permutations
 //   plan   trajectory optimisation (see verb_bench_plan.cpp)
 // The NumPy baselines are Python's: `python -m corticomap.bench field|map|plan` prints these
 // figures (through the bindings) together with the baseline measured in the same run.
@@ -62,9 +62,10 @@ int bench_map(const std::vector<std::string>& args) {
       ("coil", po::value<std::string>()->default_value(data_path("coils/MagStim-70.json")), "figure-of-eight coil")
       ("no-cpu", po::bool_switch(), "skip the CPU reference")
       ("no-n1000", po::bool_switch(), "skip the n = 1000 case")
+      ("no-uncertainty", po::bool_switch(), "skip the r2-sigmoid (327,684 x 100) and 1000-permutation (tau, 327,684 x 34) cases")
       ("json", po::bool_switch(), "print one JSON object instead of a table");
   po::variables_map vm;
-  if (parse_options(args, "corticomap bench map [--cortex M] [--head H] [--coil C] [--no-cpu] [--no-n1000] [--json]", opts, vm))
+  if (parse_options(args, "corticomap bench map [--cortex M] [--head H] [--coil C] [--no-cpu] [--no-n1000] [--no-uncertainty] [--json]", opts, vm))
     return 0;
   bench::MapBenchmarkOptions o;
   o.cortex = vm["cortex"].as<std::string>();
@@ -72,6 +73,7 @@ int bench_map(const std::vector<std::string>& args) {
   o.coil = vm["coil"].as<std::string>();
   o.cpu = !vm["no-cpu"].as<bool>();
   o.large_n = !vm["no-n1000"].as<bool>();
+  o.uncertainty = !vm["no-uncertainty"].as<bool>();
   print_figures(bench::run_map_benchmark(o), vm["json"].as<bool>(), "map");
   return 0;
 }

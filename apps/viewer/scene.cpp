@@ -4,6 +4,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkContourFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkMatrix4x4.h>
@@ -212,6 +213,26 @@ Scene build_scene(const ViewData& data, const ViewOptions& o) {
   s.hotspot->GetProperty()->SetColor(0.05, 0.05, 0.05);
   s.renderer->AddActor(s.hotspot);
 
+  s.region_poly = vtkSmartPointer<vtkPolyData>::New();
+  s.region_poly->SetPoints(s.cortex_poly->GetPoints());
+  s.region_poly->SetPolys(s.cortex_poly->GetPolys());
+  auto mask = vtkSmartPointer<vtkDoubleArray>::New();
+  mask->SetNumberOfValues(s.cortex_poly->GetNumberOfPoints());
+  mask->Fill(0.0);
+  s.region_poly->GetPointData()->SetScalars(mask);
+  auto contour = vtkSmartPointer<vtkContourFilter>::New();
+  contour->SetInputData(s.region_poly);
+  contour->SetValue(0, 0.5);
+  auto region_tube = vtkSmartPointer<vtkTubeFilter>::New();
+  region_tube->SetInputConnection(contour->GetOutputPort());
+  region_tube->SetRadius(0.3);
+  region_tube->SetNumberOfSides(6);
+  s.region = actor_for(region_tube->GetOutputPort());
+  s.region->GetMapper()->ScalarVisibilityOff();
+  s.region->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  s.region->VisibilityOff();
+  s.renderer->AddActor(s.region);
+
   if (data.head) {
     s.head = actor_for(nullptr, io::polydata_from_mesh(*data.head));
     s.head->GetProperty()->SetColor(0.93, 0.80, 0.70);
@@ -296,6 +317,20 @@ void show_array(Scene& s, int array) {
   const Eigen::Vector3d c = s.data->cortex.vertices.row(v).transpose();  // centred: never over the vertex
   ring->SetCenter(c.data());
   ring->SetNormal(n.data());
+
+  // The bootstrap region of this map, if the file has one.
+  const std::string prefix = name + "_region";
+  auto region = std::find_if(s.data->arrays.begin(), s.data->arrays.end(), [&](const auto& kv) {
+    return kv.first.size() > prefix.size() && kv.first.compare(0, prefix.size(), prefix) == 0 &&
+           kv.first.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+  });
+  s.region->SetVisibility(region != s.data->arrays.end());
+  if (region != s.data->arrays.end()) {
+    auto* mask = vtkDoubleArray::SafeDownCast(s.region_poly->GetPointData()->GetScalars());
+    for (size_t i = 0; i < region->second.size(); ++i) mask->SetValue(static_cast<vtkIdType>(i), region->second[i]);
+    mask->Modified();
+    s.region_poly->Modified();
+  }
 
   update_spheres(s);
   if (s.data->records && !s.state.site_given) s.state.site = strongest_site(*s.data->records, current_muscle_column(s));

@@ -37,6 +37,10 @@ struct Scene {
   vtkSmartPointer<vtkRenderer> renderer;
   vtkSmartPointer<vtkPolyData> cortex_poly, sphere_poly;
   vtkSmartPointer<vtkActor> cortex, head, sites, spheres, hotspot, coil;  // null when absent
+  // The bootstrap hotspot region of the shown map (array "<map>_region<c>" of corticomap map
+  // --bootstrap) as a contour on the cortex; hidden when the map has none.
+  vtkSmartPointer<vtkPolyData> region_poly;
+  vtkSmartPointer<vtkActor> region;
   vtkSmartPointer<vtkLookupTable> map_lut, response_lut;
   vtkSmartPointer<vtkScalarBarActor> map_bar, response_bar;
   vtkSmartPointer<vtkTextActor> title;

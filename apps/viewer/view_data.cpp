@@ -36,7 +36,7 @@ ArrayName parse_array_name(const std::string& name) {
   const auto cut = name.rfind('_');
   if (cut == std::string::npos || cut == 0) return out;
   const std::string stat = name.substr(cut + 1);
-  for (auto s : stats::all_statistics()) {
+  for (auto s : stats::known_statistics()) {
     if (stats::statistic_name(s) == stat) {
       out.muscle = name.substr(0, cut);
       out.stat = stat;

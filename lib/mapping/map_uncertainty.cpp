@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
-#include <set>
+#include <map>
 
 namespace cm::mapping {
 
@@ -70,7 +70,12 @@ HotspotRegion hotspot_region(const TriangleMesh& mesh, int h, const std::vector<
   const size_t k = static_cast<size_t>(std::ceil(confidence * static_cast<double>(d.size()) - 1e-9));
   r.radius_mm = d[std::min(d.size(), std::max<size_t>(k, 1)) - 1];
   r.hotspot_frequency = static_cast<double>(std::count(hotspots.begin(), hotspots.end(), h)) / hotspots.size();
-  r.n_distinct_hotspots = static_cast<int>(std::set<int>(hotspots.begin(), hotspots.end()).size());
+  std::map<int, int> counts;
+  for (int b : hotspots) ++counts[b];
+  r.n_distinct_hotspots = static_cast<int>(counts.size());
+  r.hotspot_counts.assign(counts.begin(), counts.end());
+  std::stable_sort(r.hotspot_counts.begin(), r.hotspot_counts.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
   const std::vector<double> area = vertex_areas(mesh);
   std::vector<int> inside;
   for (Eigen::Index v = 0; v < V; ++v)
@@ -101,6 +106,8 @@ nlohmann::json to_json(const HotspotRegion& r) {
   j["n_vertices"] = static_cast<long>(std::count(r.mask.begin(), r.mask.end(), 1.0));
   j["hotspot_frequency"] = r.hotspot_frequency;
   j["n_distinct_hotspots"] = r.n_distinct_hotspots;
+  j["hotspot_counts"] = nlohmann::json::array();
+  for (const auto& [v, c] : r.hotspot_counts) j["hotspot_counts"].push_back({v, c});
   return j;
 }
 

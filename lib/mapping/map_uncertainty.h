@@ -38,9 +38,11 @@ struct HotspotRegion {
   double extent_mm = 0;     // largest distance between two region vertices (2 r_c above kExactExtentVertices)
   double hotspot_frequency = 0;  // share of replicates whose hotspot is h itself
   int n_distinct_hotspots = 0;
+  std::vector<std::pair<int, int>> hotspot_counts;  // (vertex, replicates), most frequent first
   std::vector<double> mask;  // per vertex: 1 inside the region, 0 outside
 };
-// {"confidence", "n_bootstrap", "radius_mm", "area_mm2", "extent_mm", "n_vertices", ...} (no mask).
+// {"confidence", "n_bootstrap", "radius_mm", "area_mm2", "extent_mm", "n_vertices", ...,
+//  "hotspot_counts": [[vertex, replicates], ...]} (no mask).
 nlohmann::json to_json(const HotspotRegion& r);
 
 constexpr size_t kExactExtentVertices = 20000;

@@ -30,6 +30,21 @@ def numpy_tau_b(X, y, chunk=32768):
     return out
 
 
+def scipy_sigmoid_fit(x, y):
+    """R^2 of sigmoid4 by scipy.optimize.least_squares (trf, 2-point Jacobian, as a per-element loop
+    like pyNIBS' regress_data would run it) from the three fixed starts of kernels/stats_regression.h."""
+    from scipy.optimize import least_squares
+    lo, hi = x.min(), x.max()
+    u = (x - lo) / (hi - lo)
+    t = (y - y.mean()) / np.abs(y - y.mean()).max()
+    best = float((t * t).sum())
+    for u0 in (0.5, 0.25, 0.75):
+        r = least_squares(lambda p: p[3] + (p[2] - p[3]) / (1 + np.exp(-p[1] * (u - p[0]))) - t,
+                          [u0, 10.0, t.max(), t.min()], bounds=([0, 0, -2, -2], [1, 100, 2, 2]), method="trf")
+        best = min(best, 2 * r.cost)
+    return 1 - best / float((t * t).sum())
+
+
 def baseline(cortex, head, coil_path):
     import corticomap
     v, f, nrm = corticomap.io.read_mesh(cortex)
@@ -40,7 +55,20 @@ def baseline(cortex, head, coil_path):
     X = corticomap.mapping.field_matrix(v, nrm, s["poses"], coil, field="grid")
     t = time.perf_counter()
     numpy_tau_b(X, s["responses"])
-    return {"tau_full_cortex_s_numpy_baseline": time.perf_counter() - t}
+    result = {"tau_full_cortex_s_numpy_baseline": time.perf_counter() - t}
+    try:
+        import scipy  # noqa: F401
+    except ImportError:
+        return result
+    # The r2-sigmoid baseline: 100 pulses (the native case's session), 20 vertices around the hotspot.
+    s100 = corticomap.mapping.simulate(v, f, hv, hf, coil, h, n=100)
+    sample = np.argsort(((v - v[h]) ** 2).sum(1))[:20]
+    X100 = corticomap.mapping.field_matrix(v[sample], nrm[sample], s100["poses"], coil, field="grid")
+    t = time.perf_counter()
+    for x in X100:
+        scipy_sigmoid_fit(x, s100["responses"])
+    result["r2_sigmoid_scipy_per_vertex_ms"] = (time.perf_counter() - t) / len(X100) * 1e3
+    return result
 
 
 def run(as_json, argv=()):
@@ -58,5 +86,8 @@ def run(as_json, argv=()):
         if "tau_full_cortex_s_opencl_grid" in result:
             result["speedup_opencl_grid_vs_numpy"] = (result["tau_full_cortex_s_numpy_baseline"]
                                                       / result["tau_full_cortex_s_opencl_grid"])
+        if "r2_sigmoid_full_cortex_s" in result and "r2_sigmoid_scipy_per_vertex_ms" in result:
+            scipy_full = result["r2_sigmoid_scipy_per_vertex_ms"] * 1e-3 * result["n_vertices"]
+            result["speedup_r2_sigmoid_vs_scipy"] = scipy_full / result["r2_sigmoid_full_cortex_s"]
     print(json.dumps(result) if as_json else "\n".join(f"{k:36s} {v:14.4g}" for k, v in sorted(result.items())))
     return 0

@@ -3,9 +3,11 @@
 map(vertices, faces, poses, responses, coil, stat="kendall", quantity="magnitude", field="grid",
     response_kind="amplitude", device="auto", muscles=None, didt=None, normals=None,
     grid_spacing=1.5, field_summary=False, no_response_value=111, artificial_zeros=0,
-    artificial_radius=60) -> dict with
-  maps:      {"<muscle>_<stat>": (n_vertices,) array}
-  hotspots:  [{"muscle", "stat", "hotspot_vertex", "hotspot_mm", "value", "n_max_regions"}]
+    artificial_radius=60, permutations=0, bootstrap=0, seed=1, confidence=0.95, metric_fraction=0.5) -> dict with
+  maps:      {"<muscle>_<stat>": (n_vertices,) array, and per layer "<muscle>_<stat>_<parameter>" (r2-* fits),
+             "<muscle>_<stat>_pfwe" (permutations), "<muscle>_<stat>_region95" (bootstrap mask)}
+  hotspots:  [the summary JSON's "maps" entries: {"muscle", "stat", "hotspot_vertex", "hotspot_mm", "value",
+             "n_max_regions", "metrics", and "parameters_at_hotspot", "permutations", "bootstrap" when computed}]
   timing_s (seconds), grid (nodes, spacing_mm; field="grid"), warnings, device (and field_mean / field_max with field_summary)
   artificial_zeros: {"count", "radius_mm", "value", "poses"} (thesis 4.5.3.1-2: sites far from the
              stimulated region with response 0, or no_response_value for threshold data)
@@ -32,7 +34,8 @@ def field_matrix(vertices, normals, poses, coil, didt=None, quantity="magnitude"
 def map(vertices, faces, poses, responses, coil, stat="kendall", quantity="magnitude", field="grid",  # noqa: A001
         response_kind="amplitude", device="auto", muscles=None, didt=None, normals=None, grid_spacing=1.5,
         field_summary=False, **options):
-    """options: no_response_value, artificial_zeros, artificial_radius (defaults from the C++ MapOptions)."""
+    """options: no_response_value, artificial_zeros, artificial_radius, permutations, bootstrap, seed, confidence,
+    metric_fraction (defaults from the C++ MapOptions; docs/mapping.md)."""
     stats = [stat] if isinstance(stat, str) else list(stat)
     return _mapping.map(np.asarray(vertices, dtype=float), np.asarray(faces),
                         np.asarray(poses, dtype=float), np.asarray(responses, dtype=float), coil, stats, quantity,
