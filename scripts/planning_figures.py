@@ -53,10 +53,10 @@ def conventions():
     a.scatter(top[:, 0], top[:, 1], s=0.3, c="0.8")
     for name, yaw, colour in (("Cz", 0, "k"), ("C3", 45, "tab:blue"), ("C4", -45, "tab:red")):
         t = planning.target(head, L[name], yaw=yaw)
-        box, hand = outline(t["pose"])
+        box, hand = outline(t.pose)
         a.plot(box[:, 0], box[:, 1], colour)
         a.fill(hand[:, 0], hand[:, 1], colour, alpha=0.4)
-        p = t["pose"][:3, 3]
+        p = t.pose[:3, 3]
         a.annotate(f"{name}: yaw {yaw:+d}°", p[:2] + [0, 8], ha="center", color=colour)
     a.annotate("anterior (nose)", (0, 95), ha="center")
     a.annotate("left", (-95, -110), ha="center")
@@ -73,7 +73,7 @@ def conventions():
     b.scatter(side[:, 1], side[:, 2], s=0.5, c="0.7")
     t = planning.target(head, L["Cz"], distance=10)
     for deg, colour in ((0, "k"), (20, "tab:green"), (-20, "tab:purple")):
-        T = planning.relax_pitch(t["pose"], deg)
+        T = planning.relax_pitch(t.pose, deg)
         for z in (0.0, -20.0):
             box, hand = outline(T, z)
             b.plot(box[:, 1], box[:, 2], colour, lw=0.8)

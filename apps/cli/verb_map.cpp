@@ -1,6 +1,7 @@
-// corticomap map: motor-cortex maps from coil poses and muscle responses (thesis ch. 4).
+// corticomap map: motor-cortex maps from coil poses and muscle responses ([Matthaeus2008] ch. 4).
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "coil/load_coil.h"
@@ -12,66 +13,57 @@
 #include "mapping/map_outputs.h"
 #include "mapping/motor_map.h"
 #include "mapping/regular_grid_cortex.h"
+#include "head_model_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
-namespace {
-
-std::vector<stats::Statistic> parse_statistics(const std::string& s) {
-  if (s == "all") return stats::all_statistics();
-  std::vector<stats::Statistic> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(stats::parse_statistic(item));
-  if (out.empty())
-    throw InputError("--stat: expected kendall, pearson, ratio, nmi, cog, r2-linear, r2-exp, r2-sigmoid, all or a comma list");
-  return out;
-}
-
-}  // namespace
 
 int run_map(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
+  const mapping::MapOptions d;
   opts.add_options()
       ("cortex", po::value<std::string>(), "cortex surface (.vtp .vtk .stl .ply .obj .gii[.gz], FreeSurfer lh.pial)")
-      ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI (thesis 4.5.2.1)")
+      ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI ([Matthaeus2008] 4.5.2.1)")
       ("stimuli", po::value<std::string>()->required(), "stimulation records CSV (pose columns, optional didt, one column per muscle)")
       ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
-      ("stat", po::value<std::string>()->default_value("kendall"),
+      ("stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])), 
        "kendall|pearson|ratio|nmi|cog|r2-linear|r2-exp|r2-sigmoid, all (the first five) or a comma list; r2-*: R^2 of "
        "per-vertex pyNIBS fits, with the fitted parameters as <muscle>_<stat>_<param> arrays")
-      ("quantity", po::value<std::string>()->default_value("magnitude"), "field quantity: magnitude|normal|tangential")
-      ("field", po::value<std::string>()->default_value("grid"), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
-      ("grid-spacing", po::value<double>()->default_value(1.5), "spacing (mm) of the coil's field table for --field grid")
-      ("response-kind", po::value<std::string>()->default_value("amplitude"), "amplitude (MEP) or threshold (|tau|, |rho|)")
-      ("no-response-value", po::value<double>()->default_value(mapping::MapOptions{}.no_response_value),
+      ("quantity", po::value<std::string>()->default_value(mapping::field_quantity_name(d.quantity)), "field quantity: magnitude|normal|tangential")
+      ("field", po::value<std::string>()->default_value(mapping::field_mode_name(d.field)), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
+      ("grid-spacing", po::value<double>()->default_value(d.grid_spacing), "spacing (mm) of the coil's field table for --field grid")
+      ("response-kind", po::value<std::string>()->default_value(stats::response_kind_name(d.kind)), "amplitude (MEP) or threshold (|tau|, |rho|)")
+      ("no-response-value", po::value<double>()->default_value(d.no_response_value),
        "threshold data: responses at or above this (%MSO) are non-responders (CoG Eq. 4.18, artificial zeros)")
-      ("artificial-zeros", po::value<int>()->default_value(mapping::MapOptions{}.artificial_zeros),
-       "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value (threshold), thesis 4.5.3.1-2")
-      ("artificial-radius", po::value<double>()->default_value(mapping::MapOptions{}.artificial_radius),
+      ("artificial-zeros", po::value<int>()->default_value(d.artificial_zeros),
+       "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value (threshold), [Matthaeus2008] 4.5.3.1-2")
+      ("artificial-radius", po::value<double>()->default_value(d.artificial_radius),
        "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")
-      ("device", po::value<std::string>()->default_value("auto"), "auto|cpu|opencl")
+      ("device", po::value<std::string>()->default_value(field::device_name(d.device)), "auto|cpu|opencl")
       ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
-      ("permutations", po::value<int>()->default_value(mapping::MapOptions{}.permutations),
+      ("permutations", po::value<int>()->default_value(d.permutations),
        "N > 0: permute the responses N times; max-statistic FWE-corrected p map <muscle>_<stat>_pfwe (typical 1000)")
-      ("bootstrap", po::value<int>()->default_value(mapping::MapOptions{}.bootstrap),
+      ("bootstrap", po::value<int>()->default_value(d.bootstrap),
        "B > 0: resample the pulses B times; hotspot confidence region <muscle>_<stat>_region95 and its area/extent in the summary")
-      ("seed", po::value<std::uint64_t>()->default_value(mapping::MapOptions{}.seed), "seed of --permutations and --bootstrap")
-      ("confidence", po::value<double>()->default_value(mapping::MapOptions{}.confidence), "of the bootstrap hotspot region")
-      ("metric-fraction", po::value<double>()->default_value(mapping::MapOptions{}.metric_fraction),
+      ("seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of --permutations and --bootstrap")
+      ("confidence", po::value<double>()->default_value(d.confidence), "of the bootstrap hotspot region")
+      ("metric-fraction", po::value<double>()->default_value(d.metric_fraction),
        "map metrics (summary): area, volume, CoG and regions of the part of the map >= this fraction of its maximum")
       ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
       ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
+  add_head_model_options(opts);
   po::variables_map vm;
   if (parse_options(args, "corticomap map (--cortex MESH | --grid SPEC) --stimuli STIM.csv --coil COIL [--stat kendall] "
                           "[--quantity magnitude] [--field grid] [--response-kind amplitude] [--device auto] "
+                          "[--permutations N] [--bootstrap B] [--seed S] "
+                          "[--head-model sphere --field exact (--scalp MESH | --sphere-centre x,y,z --sphere-radius R)] "
                           "--out MAP.vtp [--summary S.json]", opts, vm))
     return 0;
   if (vm.count("cortex") == vm.count("grid")) throw InputError("give exactly one of --cortex and --grid");
-  OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil"}), option_paths(vm, {"out", "summary"}));
+  OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil", "scalp"}), option_paths(vm, {"out", "summary"}));
   mapping::MapOptions o;
-  o.statistics = parse_statistics(vm["stat"].as<std::string>());
+  o.statistics = mapping::parse_statistics(vm["stat"].as<std::string>());
   o.quantity = mapping::parse_field_quantity(vm["quantity"].as<std::string>());
   o.field = mapping::parse_field_mode(vm["field"].as<std::string>());
   o.grid_spacing = vm["grid-spacing"].as<double>();
@@ -83,6 +75,7 @@ int run_map(const std::vector<std::string>& args) {
   if (!std::isfinite(o.no_response_value)) throw InputError("--no-response-value must be a finite number");
   o.artificial_zeros = vm["artificial-zeros"].as<int>();
   o.artificial_radius = vm["artificial-radius"].as<double>();
+  o.head_model = head_model_from_options(vm);
   o.permutations = vm["permutations"].as<int>();
   o.bootstrap = vm["bootstrap"].as<int>();
   o.seed = vm["seed"].as<std::uint64_t>();
@@ -107,25 +100,19 @@ int run_map(const std::vector<std::string>& args) {
   mapping::StimulationRecords records = mapping::read_stimulation_records(vm["stimuli"].as<std::string>());
   coil::Coil coil = coil::load_coil(vm["coil"].as<std::string>());
 
-  mapping::MotorMap map = mapping::compute_motor_map(cortex, records, coil, o);
+  if (on_grid && o.statistics.size() * records.muscles.size() != 1)  // checked before computing
+    throw InputError("a NIfTI map holds one statistic of one muscle: choose one --stat and one response column");
+  const mapping::MapResult result = mapping::run_map(cortex, records, coil, o);
+  const mapping::MotorMap& map = result.map;
+  const std::vector<mapping::Hotspot>& hotspots = result.hotspots;
   for (const auto& w : map.warnings) std::cerr << "corticomap map: warning: " << w << "\n";
-  std::vector<mapping::Hotspot> hotspots = mapping::map_hotspots(map, cortex);
   if (on_grid) {
-    if (map.layers.size() != 1)
-      throw InputError("a NIfTI map holds one statistic of one muscle: choose one --stat and one response column");
     io::write_nifti(out_path, map.layers[0].values, {grid.min.x(), grid.min.y(), grid.min.z()},
                 {grid.spacing, grid.spacing, grid.spacing}, {grid.nx, grid.ny, grid.nz});
   } else {
     mapping::write_map_vtp(out_path, cortex, map);
   }
-  std::vector<std::pair<std::string, std::string>> extra = {
-      {"field", "\"" + mapping::field_mode_name(o.field) + "\""},
-      {"quantity", "\"" + mapping::field_quantity_name(o.quantity) + "\""},
-      {"response_kind", "\"" + stats::response_kind_name(o.kind) + "\""},
-      {"no_response_value", std::to_string(o.no_response_value)}};
-  std::string summary = mapping::map_summary_json(map, hotspots, cortex.vertices.rows(),
-                                                  records.poses.size() + map.artificial.poses.size(), extra, o.seed);
-  if (vm.count("summary")) write_output_text(vm["summary"].as<std::string>(), summary);
+  if (vm.count("summary")) write_output_text(vm["summary"].as<std::string>(), nlohmann::json(result).dump(2) + "\n");
   outputs.commit();
   for (size_t k = 0; k < map.layers.size(); ++k)
     std::cerr << "corticomap map: " << mapping::layer_name(map.layers[k]) << " hotspot vertex " << hotspots[k].vertex

@@ -1,4 +1,4 @@
-// corticomap plan target|grid|trajectory: coil targets on a head surface (thesis Sec. 3.4.1), target
+// corticomap plan target|grid|trajectory: coil targets on a head surface ([Matthaeus2008] Sec. 3.4.1), target
 // grids (Sec. 5.1.1 method 3), the lift-arc-lower trajectory heuristic (Sec. 3.4.2) with a casing
 // collision check, and with --robot the joint solutions (IK, Sec. 3.2.3) or the optimal joint path
 // (Sec. 3.4.3). Registered in verb_plan.cpp's sub-verb table. JSON out: poses as 4x4 row-major (mm),
@@ -15,14 +15,11 @@
 
 #include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/json_eigen.h"
 #include "headsurface/head_surface.h"
 #include "io/read_mesh.h"
-#include "planning/coil_collision.h"
-#include "planning/coil_target.h"
-#include "planning/path_planning.h"
 #include "planning/plan_trajectory.h"
-#include "planning/target_grid.h"
-#include "planning/trajectory_heuristic.h"
+#include "planning/planning_json.h"
 #include "robot/forward_kinematics.h"
 #include "robot/inverse_kinematics.h"
 #include "verbs.h"
@@ -38,14 +35,6 @@ Eigen::Vector3d vec3(const po::variables_map& vm, const std::string& option) {
   return {v[0], v[1], v[2]};
 }
 
-json pose_json(const Pose& T) {
-  json rows = json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
-  return rows;
-}
-json vec_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-json joints_json(const robot::Joints& q) { return {q[0], q[1], q[2], q[3], q[4], q[5]}; }
-
 // The run's files: every path option of the plan sub-verbs that is given (a shipped robot name is
 // no file and is skipped); --out ("-" or absent: stdout).
 std::vector<NamedPath> plan_inputs(const po::variables_map& vm) {
@@ -60,19 +49,22 @@ void emit(const json& j, const po::variables_map& vm, OutputFiles& outputs) {
 }
 
 void add_head_options(po::options_description& o) {
+  const planning::TargetFrame f;
+  auto text = [](const Eigen::Vector3d& v) { return numbers_text({v.x(), v.y(), v.z()}); };
   o.add_options()("head", po::value<std::string>()->required(), "closed head surface mesh (image coordinates, mm)")(
-      "anterior", po::value<std::string>()->default_value("0,1,0"), "coronal-plane normal N in image coordinates")(
-      "superior", po::value<std::string>()->default_value("0,0,1"), "used where N is normal to the surface")(
-      "normal-radius", po::value<double>()->default_value(10), "neighbourhood radius of the surface normal (mm)")(
+      "anterior", po::value<std::string>()->default_value(text(f.anterior)), "coronal-plane normal N in image coordinates")(
+      "superior", po::value<std::string>()->default_value(text(f.superior)), "used where N is normal to the surface")(
+      "normal-radius", po::value<double>()->default_value(f.normal_radius_mm), "neighbourhood radius of the surface normal (mm)")(
       "out", po::value<std::string>(), "write the JSON here (default: stdout)");
 }
 
 void add_target_options(po::options_description& o, const std::string& prefix) {
+  const planning::TargetSpec d;
   o.add_options()((prefix + "point").c_str(), po::value<std::string>(), "marked point x,y,z (image, mm)")(
-      "distance", po::value<double>()->default_value(0), "coil distance d_C from the scalp (mm)")(
-      "yaw", po::value<double>()->default_value(0), "yaw gamma (deg; 0: handle along the projected anterior direction)")(
-      "shift-x", po::value<double>()->default_value(0), "shift along the coil x axis (mm)")(
-      "shift-y", po::value<double>()->default_value(0), "shift along the coil y axis (mm)");
+      "distance", po::value<double>()->default_value(d.distance_mm), "coil distance d_C from the scalp (mm)")(
+      "yaw", po::value<double>()->default_value(d.yaw_deg), "yaw gamma (deg; 0: handle along the projected anterior direction)")(
+      "shift-x", po::value<double>()->default_value(d.shift_x_mm), "shift along the coil x axis (mm)")(
+      "shift-y", po::value<double>()->default_value(d.shift_y_mm), "shift along the coil y axis (mm)");
 }
 
 void add_robot_options(po::options_description& o) {
@@ -101,14 +93,11 @@ std::unique_ptr<headsurface::HeadSurface> load_head(const po::variables_map& vm)
   return std::make_unique<headsurface::HeadSurface>(io::read_mesh(path), path);
 }
 
-struct RobotSetup {
-  robot::Robot robot;
-  Pose image_to_robot = Pose::Identity(), tool = Pose::Identity();
-};
+using RobotSetup = planning::RobotPlacement;
 
 std::optional<RobotSetup> robot_option(const po::variables_map& vm) {
   if (!vm.count("robot")) return std::nullopt;
-  RobotSetup r{robot::Robot::load(vm["robot"].as<std::string>())};
+  RobotSetup r{robot::Robot::load(vm["robot"].as<std::string>()), Pose::Identity(), Pose::Identity()};
   if (vm.count("image-to-robot")) r.image_to_robot = read_pose_file(vm["image-to-robot"].as<std::string>());
   if (vm.count("tool")) r.tool = read_pose_file(vm["tool"].as<std::string>());
   return r;
@@ -117,22 +106,13 @@ std::optional<RobotSetup> robot_option(const po::variables_map& vm) {
 // IK of one coil pose: the solutions, or why there are none (joint limit, workspace).
 json solve_target(const RobotSetup& r, const Pose& image_pose, std::string* unreachable) {
   const Pose coil = r.image_to_robot * image_pose, flange = coil * rigid_inverse(r.tool);
-  json sols = json::array();
-  for (const auto& s : robot::inverse_kinematics(r.robot, flange))
-    sols.push_back({{"joints_deg", joints_json(s.q_deg)}, {"configuration", s.configuration}});
-  json j = {{"robot_coil_pose", pose_json(coil)}, {"flange_pose", pose_json(flange)}, {"solutions", sols}};
+  const json sols = robot::inverse_kinematics(r.robot, flange);
+  json j = {{"robot_coil_pose", coil}, {"flange_pose", flange}, {"solutions", sols}};
   if (sols.empty()) {
     *unreachable = robot::unreachable_reason(r.robot, flange);
     j["unreachable"] = *unreachable;
   }
   return j;
-}
-
-json target_json(const planning::CoilTarget& t) {
-  return {{"pose", pose_json(t.pose)},
-          {"surface_point", vec_json(t.surface_point)},
-          {"normal", vec_json(t.normal)},
-          {"yaw_reference", vec_json(t.yaw_reference)}};
 }
 
 }  // namespace
@@ -150,9 +130,9 @@ int run_plan_target(const std::vector<std::string>& args) {
   const auto robot = robot_option(vm);
   const planning::TargetSpec spec = spec_option(vm, "point");
   const planning::CoilTarget t = planning::coil_target(*head, spec, frame_option(vm));
-  json j = target_json(t);
+  json j = t;
   j["head"] = vm["head"].as<std::string>();
-  j["point"] = vec_json(spec.point);
+  j["point"] = spec.point;
   j["distance_mm"] = spec.distance_mm;
   j["yaw_deg"] = spec.yaw_deg;
   std::string why;
@@ -170,9 +150,12 @@ int run_plan_grid(const std::vector<std::string>& args) {
   add_head_options(o);
   add_target_options(o, "");
   add_robot_options(o);
-  o.add_options()("spacing", po::value<std::string>()->default_value("10,10"), "grid spacing s_x,s_y (mm)")(
+  const planning::GridSpec gd;
+  o.add_options()("spacing", po::value<std::string>()->default_value(numbers_text({gd.spacing_x_mm, gd.spacing_y_mm})),
+                  "grid spacing s_x,s_y (mm)")(
       "extent", po::value<std::string>()->default_value("1,1,1,1"), "numbers of columns/rows x+,x-,y+,y-")(
-      "projection", po::value<std::string>()->default_value("ray"), "ray (along the base z axis) or closest");
+      "projection", po::value<std::string>()->default_value(planning::grid_projection_name(gd.projection)),
+      "ray (along the base z axis) or closest");
   po::variables_map vm;
   if (parse_options(args, "corticomap plan grid --head MESH --point x,y,z [--spacing sx,sy] [--extent x+,x-,y+,y-]", o, vm))
     return 0;
@@ -188,17 +171,12 @@ int run_plan_grid(const std::vector<std::string>& args) {
   g.x_plus = static_cast<int>(e[0]), g.x_minus = static_cast<int>(e[1]), g.y_plus = static_cast<int>(e[2]),
   g.y_minus = static_cast<int>(e[3]);
   const std::string proj = vm["projection"].as<std::string>();
-  if (proj == "ray") g.projection = planning::GridProjection::ray;
-  else if (proj == "closest") g.projection = planning::GridProjection::closest;
-  else throw InputError("--projection: expected ray or closest, got '" + proj + "'");
+  g.projection = planning::parse_grid_projection(proj);
   const auto grid = planning::target_grid(*head, spec_option(vm, "point"), g, frame_option(vm));
   json targets = json::array();
   int unreachable = 0;
   for (const auto& t : grid.targets) {
-    json j = target_json(t.target);
-    j["i"] = t.i;
-    j["j"] = t.j;
-    j["grid_point"] = vec_json(t.grid_point);
+    json j = t;
     std::string why;
     if (robot) j.update(solve_target(*robot, t.target.pose, &why));
     if (!why.empty()) {
@@ -207,7 +185,7 @@ int run_plan_grid(const std::vector<std::string>& args) {
     }
     targets.push_back(j);
   }
-  json out = {{"head", vm["head"].as<std::string>()}, {"base", target_json(grid.base)}, {"targets", targets},
+  json out = {{"head", vm["head"].as<std::string>()}, {"base", grid.base}, {"targets", targets},
               {"spacing_mm", s}, {"extent", e}, {"projection", proj}};
   if (robot) out["robot"] = robot->robot.name, out["unreachable_count"] = unreachable;
   emit(out, vm, outputs);
@@ -217,13 +195,6 @@ int run_plan_grid(const std::vector<std::string>& args) {
 int run_plan_trajectory(const std::vector<std::string>& args) {
   const planning::TrajectoryRequest D;  // defaults
   const planning::CoilCasing& C = D.collision.casing;
-  auto csv = [](std::initializer_list<double> v) {
-    std::ostringstream ss;
-    ss.precision(12);
-    bool first = true;
-    for (double x : v) ss << (first ? "" : ",") << x, first = false;
-    return ss.str();
-  };
   po::options_description o("options");
   add_head_options(o);
   add_target_options(o, "target-");
@@ -232,22 +203,22 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
       "start-pose", po::value<std::string>(), "start coil pose ^I T_C^s (4x4 file); without --robot")(
       "start-joints", po::value<std::string>(), "start joints q1..q6 (deg); with --robot (start pose by FK)")(
       "centre", po::value<std::string>(), "head centre m (image, mm; default the surface's area centroid)")(
-      "lift", po::value<std::string>()->default_value(csv({D.heuristic.lift_min_mm, D.heuristic.lift_per_deg, D.heuristic.lift_max_mm})),
+      "lift", po::value<std::string>()->default_value(numbers_text({D.heuristic.lift_min_mm, D.heuristic.lift_per_deg, D.heuristic.lift_max_mm})),
       "d = min(max, min + per_deg * phi): min,per_deg,max")(
-      "arc-poses", po::value<std::string>()->default_value(csv({D.heuristic.arc_deg_per_pose, double(D.heuristic.arc_poses_max)})),
+      "arc-poses", po::value<std::string>()->default_value(numbers_text({D.heuristic.arc_deg_per_pose, double(D.heuristic.arc_poses_max)})),
       "n_a = clamp(ceil(phi / deg), 1, max): deg,max")(
-      "lower-poses", po::value<std::string>()->default_value(csv({D.heuristic.lower_deg_per_pose, double(D.heuristic.lower_poses_max)})),
+      "lower-poses", po::value<std::string>()->default_value(numbers_text({D.heuristic.lower_deg_per_pose, double(D.heuristic.lower_poses_max)})),
       "n_t = clamp(1 + floor(phi / deg), 1, max): deg,max")(
       "skip-lift-beyond", po::value<double>()->default_value(D.heuristic.skip_lift_beyond_mm),
       "no lift when the start is farther from the head (mm)")(
-      "casing", po::value<std::string>()->default_value(csv({C.x_min, C.x_max, C.y_min, C.y_max, C.z_min, C.z_max})),
+      "casing", po::value<std::string>()->default_value(numbers_text({C.x_min, C.x_max, C.y_min, C.y_max, C.z_min, C.z_max})),
       "coil casing box x_min,x_max,y_min,y_max,z_min,z_max (coil frame, mm)")(
-      "handle", po::value<std::string>()->default_value(csv({C.handle_length_mm, C.handle_x_min, C.handle_x_max, C.handle_z_min, C.handle_z_max})),
+      "handle", po::value<std::string>()->default_value(numbers_text({C.handle_length_mm, C.handle_x_min, C.handle_x_max, C.handle_z_min, C.handle_z_max})),
       "coil handle box behind y_max: length,x_min,x_max,z_min,z_max (coil frame, mm; length 0: no handle)")(
       "casing-spacing", po::value<double>()->default_value(C.sample_spacing_mm), "casing sample spacing (mm)")(
       "contact-tolerance", po::value<double>()->default_value(C.contact_tolerance_mm),
       "casing depth inside the head still counted as contact (mm)")(
-      "max-step", po::value<std::string>()->default_value(csv({D.collision.max_step_mm, D.collision.max_step_deg})),
+      "max-step", po::value<std::string>()->default_value(numbers_text({D.collision.max_step_mm, D.collision.max_step_deg})),
       "with --robot: motion sampling, most mm / deg any coil point moves between checked samples")(
       "no-link-check", "with --robot: do not check the robot links (capsules of robots/*.json link_radii_mm)")(
       "no-collision-check", "skip every collision check (casing, handle, links, moves)")(
@@ -270,13 +241,11 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   if (vm.count("target-pose") && vm.count("target-point")) throw InputError("give --target-point or --target-pose, not both");
   if (vm.count("target-pose")) req.target = read_pose_file(vm["target-pose"].as<std::string>());
   else req.target = planning::coil_target(*head, spec_option(vm, "target-point"), frame).pose;
-  std::optional<planning::RobotPlacement> placement;
   if (robot) {
     if (!vm.count("start-joints") || vm.count("start-pose"))
       throw InputError("with --robot give --start-joints (the start pose follows by forward kinematics), not --start-pose");
     const auto q = option_numbers(vm, "start-joints", 6);
     for (int i = 0; i < 6; ++i) req.start_joints[i] = q[i];
-    placement = planning::RobotPlacement{robot->robot, robot->image_to_robot, robot->tool};
   } else {
     if (!vm.count("start-pose")) throw InputError("give the start: --start-pose FILE (or --robot NAME --start-joints q)");
     req.start = read_pose_file(vm["start-pose"].as<std::string>());
@@ -303,7 +272,7 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   req.solver = planning::parse_solver(vm["solver"].as<std::string>());
   req.relax = vm.count("relax") > 0;
   if (vm.count("two-step")) req.two_step_deg = vm["two-step"].as<double>();
-  const auto plan = planning::plan_trajectory(*head, req, placement ? &*placement : nullptr);
+  const auto plan = planning::plan_trajectory(*head, req, robot ? &*robot : nullptr);
   json out = planning::to_json(plan);
   out["head"] = vm["head"].as<std::string>();
   emit(out, vm, outputs);

@@ -1,4 +1,4 @@
-// corticomap register: head-to-image registration (thesis §3.3.3): landmark transform (Horn) as
+// corticomap register: head-to-image registration ([Matthaeus2008] §3.3.3): landmark transform (Horn) as
 // start, ICP of the digitised points to the surface, 3 x RMS outlier deletion until none is left.
 #include <chrono>
 #include <iostream>
@@ -12,15 +12,6 @@
 #include "verbs.h"
 
 namespace cm::cli {
-namespace {
-
-nlohmann::json matrix_json(const Eigen::Matrix4d& T) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) j.push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
-  return j;
-}
-
-}  // namespace
 
 int run_register(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
@@ -57,6 +48,7 @@ int run_register(const std::vector<std::string>& args) {
   registration::LandmarkTransform start;
   try {
     start = registration::landmark_transform(lm.head, lm.image);
+    start.names = lm.names;
   } catch (const InputError& e) {
     throw_input_error(lm_path, 0, e.what());
   }
@@ -64,23 +56,7 @@ int run_register(const std::vector<std::string>& args) {
   const registration::IcpResult r = registration::icp(tree, points, start.T, o);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::json j;
-  j["T_image_from_head"] = matrix_json(r.T);
-  j["landmark_transform"] = matrix_json(start.T);
-  j["landmark_fre_rms_mm"] = start.fre_rms;
-  for (size_t i = 0; i < lm.names.size(); ++i) j["landmark_residuals_mm"][lm.names[i]] = start.residuals(Eigen::Index(i));
-  j["points"] = points.rows();
-  j["inliers"] = points.rows() - r.outliers;
-  j["outliers"] = r.outliers;
-  j["outlier_indices"] = nlohmann::json::array();
-  for (size_t i = 0; i < r.inlier.size(); ++i)
-    if (!r.inlier[i]) j["outlier_indices"].push_back(i);
-  j["inlier_rms_mm"] = r.rms;
-  j["inlier_mean_mm"] = r.mean;
-  j["inlier_max_mm"] = r.max;
-  j["iterations"] = r.iterations;
-  j["rounds"] = r.rounds;
-  j["seconds"] = seconds;
+  nlohmann::json j = registration::HeadRegistration{start, r};
   if (vm.count("targets")) {
     const registration::NamedPointPairs t = registration::read_named_point_pairs(vm["targets"].as<std::string>());
     const Eigen::VectorXd e = registration::target_errors(r.T, t.head, t.image);
@@ -92,7 +68,7 @@ int run_register(const std::vector<std::string>& args) {
   outputs.commit();
   std::cerr << "corticomap register: landmark FRE " << start.fre_rms << " mm; ICP " << r.iterations
             << " iterations in " << r.rounds << " runs, " << r.outliers << " outliers deleted; inlier RMS " << r.rms
-            << " mm, max " << r.max << " mm\n";
+            << " mm, max " << r.max << " mm; " << seconds << " s\n";
   return 0;
 }
 

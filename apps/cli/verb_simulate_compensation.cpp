@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -13,21 +14,12 @@
 #include "core/input_error.h"
 #include "planning/compensation_simulation.h"
 #include "planning/force_sensor.h"
-#include "robot/forward_kinematics.h"
 #include "verbs.h"
 
 namespace cm::cli {
 
 namespace {
 namespace po = boost::program_options;
-
-std::string csv(std::initializer_list<double> v) {
-  std::ostringstream ss;
-  ss.precision(12);
-  bool first = true;
-  for (double x : v) ss << (first ? "" : ",") << x, first = false;
-  return ss.str();
-}
 
 void emit(const nlohmann::json& j, const po::variables_map& vm) {
   const std::string text = j.dump(2) + "\n";
@@ -53,7 +45,7 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
       "t0", po::value<double>()->default_value(H.t0_s), "motion start (s)")(
       "duration", po::value<double>()->default_value(D.duration_s), "simulated time (s)")(
       "rate", po::value<double>()->default_value(D.tracker_rate_hz), "tracker rate (Hz)")(
-      "jitter", po::value<std::string>()->default_value(csv({D.tracker_jitter_mm, D.tracker_jitter_deg})),
+      "jitter", po::value<std::string>()->default_value(numbers_text({D.tracker_jitter_mm, D.tracker_jitter_deg})),
       "tracker jitter sigma mm,deg")(
       "tracker-latency", po::value<double>()->default_value(D.tracker_latency_s), "tracker latency (s)")(
       "dropout", po::value<double>()->default_value(D.dropout_probability), "probability that a reading is lost")(
@@ -62,14 +54,14 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
       "predict", "use the constant-velocity Kalman predictor instead of the ring-buffer mean")(
       "horizon", po::value<double>()->default_value(D.prediction_horizon_s),
       "prediction horizon (s; < 0: the reading's age + command latency + the last move's duration)")(
-      "predictor-acceleration", po::value<std::string>()->default_value(csv({D.predictor.accel_sigma_mm_s2, D.predictor.accel_sigma_deg_s2})),
+      "predictor-acceleration", po::value<std::string>()->default_value(numbers_text({D.predictor.accel_sigma_mm_s2, D.predictor.accel_sigma_deg_s2})),
       "Kalman white-acceleration sigmas of the head: mm/s^2,deg/s^2")(
       "speed", po::value<double>()->default_value(100 * D.speed_fraction), "robot speed (% of maximum)")(
       "acceleration", po::value<double>()->default_value(100 * D.acceleration_fraction), "robot acceleration (% of maximum)")(
       "command-latency", po::value<double>()->default_value(D.command_latency_s), "command to motion start (s)")(
       "max-step", po::value<double>()->default_value(D.max_step_deg[0]), "per-update joint limit (deg)")(
       "max-joint-speed-fraction", po::value<double>()->default_value(L.joint_speed_fraction),
-      "safety cap on the joint speed fraction (thesis: 0.03 near the head)")(
+      "safety cap on the joint speed fraction ([Matthaeus2008]: 0.03 near the head)")(
       "max-coil-speed", po::value<double>()->default_value(L.max_coil_speed_mm_s), "safety: coil speed limit (mm/s)")(
       "max-marker-loss", po::value<double>()->default_value(L.max_marker_loss_s), "safety: e-stop after this loss (s)")(
       "max-head-speed", po::value<double>()->default_value(L.max_head_speed_mm_s), "safety: e-stop above (mm/s; 0 off)")(
@@ -86,28 +78,18 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
                     o, vm))
     return 0;
   const robot::Robot robot = robot::Robot::load(vm["robot"].as<std::string>());
-  planning::CompensationScenario sc;
-  try {
-    sc = planning::thesis_step_scenario(robot);
-  } catch (const std::logic_error&) {
-    throw InputError("--robot: the example set-up (thesis_step_scenario) is only reachable by adept-viper-s850");
-  }
   planning::HeadMotionScript head;
   head.kind = planning::parse_head_motion_kind(vm["motion"].as<std::string>());
-  head.start = sc.head.start;
   head.amplitude_mm = vm["amplitude"].as<double>();
   head.speed_mm_s = vm["head-speed"].as<double>();
   head.period_s = vm["period"].as<double>();
   head.rotation_deg = vm["rotation"].as<double>();
   head.t0_s = vm["t0"].as<double>();
   head.seed = vm["seed"].as<unsigned long long>();
+  std::optional<Eigen::Vector3d> direction;  // default: away from the coil, as in [Matthaeus2008]'s experiment
   if (vm.count("direction")) {
     const auto d = option_numbers(vm, "direction", 3);
-    head.direction = {d[0], d[1], d[2]};
-  } else {  // away from the coil, as in the thesis' experiment
-    const Pose coil = rigid_inverse(sc.frames.robot_from_tracker) * robot::forward_kinematics(robot, sc.start_deg) *
-                      rigid_inverse(sc.frames.coil_from_flange);
-    head.direction = head.start.topRightCorner<3, 1>() - coil.topRightCorner<3, 1>();
+    direction = Eigen::Vector3d(d[0], d[1], d[2]);
   }
   planning::LoopSettings S;
   S.duration_s = vm["duration"].as<double>();
@@ -146,7 +128,7 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
   }
   S.sample_rate_hz = vm["sample-rate"].as<double>();
   S.seed = vm["seed"].as<unsigned long long>();
-  const auto r = planning::simulate_compensation_loop(robot, sc.frames, sc.start_deg, head, S);
+  const auto r = planning::simulate_example_loop(robot, head, direction, S);
   nlohmann::json out = planning::to_json(r, !vm.count("no-samples"));
   out["motion"] = planning::head_motion_kind_name(head.kind);
   out["robot"] = robot.name;

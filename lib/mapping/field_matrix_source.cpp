@@ -76,6 +76,12 @@ struct CoilMatrixArgs {
   PulseArgs pulses;
   auto fields() const { return std::tie(coil, pulses); }
 };
+struct SphereMatrixArgs {
+  field::DeviceCoil coil;
+  cl::Buffer centres;  // the sphere centre in each pulse's coil frame
+  PulseArgs pulses;
+  auto fields() const { return std::tie(coil, centres, pulses); }
+};
 
 struct GatherArgs {
   cl::Buffer X;
@@ -92,6 +98,11 @@ class OpenCLSource : public FieldMatrixSource {
                size_t chunk)
       : grid_(in.grid), o_(o), n_(in.poses.size()), chunk_(chunk) {
     coil_ = field::upload_coil(*in.coil);
+    sphere_ = !in.spheres.empty();
+    if (sphere_) {
+      const std::vector<double> c = field::sphere_centres_in_coil(in.spheres, in.poses);
+      centres_ = opencl::upload(std::vector<float>(c.begin(), c.end()));
+    }
     poses_ = opencl::upload(field::pack_poses<float>(in.poses));
     didt_ = opencl::upload(std::vector<float>(in.didt.begin(), in.didt.end()));
     kind_ = static_cast<cl_int>(in.quantity);
@@ -110,7 +121,12 @@ class OpenCLSource : public FieldMatrixSource {
       opencl::run("field_matrix.cl", "field_matrix_fixup", CoilMatrixArgs{coil_, pulses}, cv_);
     } else {
       const size_t lanes = 16;  // CM_LANES of kernels/field_matrix_exact.cl: vertices per work-item
-      opencl::run("field_matrix_exact.cl", "field_matrix_exact", CoilMatrixArgs{coil_, pulses}, (cv_ + lanes - 1) / lanes);
+      if (sphere_)
+        opencl::run("field_matrix_exact.cl", "field_matrix_exact_sphere", SphereMatrixArgs{coil_, centres_, pulses},
+                    (cv_ + lanes - 1) / lanes);
+      else
+        opencl::run("field_matrix_exact.cl", "field_matrix_exact", CoilMatrixArgs{coil_, pulses},
+                    (cv_ + lanes - 1) / lanes);
     }
   }
   void statistic_map(stats::Statistic s, size_t muscle, double* values) override {
@@ -150,7 +166,8 @@ class OpenCLSource : public FieldMatrixSource {
   stats::StatOptions o_;
   size_t n_, chunk_;
   field::DeviceCoil coil_;
-  cl::Buffer poses_, didt_, X_, map_, params_, gathered_;
+  cl::Buffer poses_, didt_, X_, map_, centres_, params_, gathered_;
+  bool sphere_ = false;
   cl_int kind_ = 0;
   std::vector<stats::DeviceResponses> y_;
   std::vector<double> host_;

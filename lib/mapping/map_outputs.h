@@ -1,13 +1,18 @@
 #pragma once
-// What a mapping run writes: the cortex with one point-data array per map ("<muscle>_<stat>",
-// plus field_mean / field_max when asked), and a summary JSON:
+// What a mapping run gives and writes: the map with one hotspot per layer (MapResult), the
+// cortex with one point-data array per map ("<muscle>_<stat>", plus field_mean / field_max when
+// asked), and the summary JSON, MapResult's one to_json (CLI --summary, Python to_dict()):
 //   {"maps": [{"muscle": "APB", "stat": "kendall", "hotspot_vertex": 123,
-//              "hotspot_mm": [x, y, z], "value": 0.81, "n_max_regions": 1}, ...],
-//    "timing_s": {...}, "device": "...", "n_vertices": N, "n_pulses": n, ...}
+//              "hotspot_mm": [x, y, z], "value": 0.81, "n_max_regions": 1, "metrics": {...},
+//              "parameters_at_hotspot": {...} (r2-*), "permutations": {...}, "bootstrap": {...}}, ...],
+//    "timing_s": {...}, "device": "...", "n_vertices": N, "n_pulses": n, "warnings": [...],
+//    "field": "grid", "quantity": "magnitude", "response_kind": "amplitude", "no_response_value": 111,
+//    "head_model": {"kind": "air", ...},
+//    "artificial_zeros": {"count", "radius_mm", "value", "sphere_centre_mm", "sphere_radius_mm",
+//                         "positions_mm"}}; n_pulses counts the artificial zero sites.
 #include <cstdint>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "core/triangle_mesh.h"
@@ -16,24 +21,36 @@
 
 namespace cm::mapping {
 
+struct MapResult {
+  MotorMap map;
+  std::vector<Hotspot> hotspots;  // one per layer, in layer order
+  size_t n_vertices = 0, n_pulses = 0;
+  MapOptions options;             // what the run used
+};
+
+// compute_motor_map + one hotspot per layer.
+MapResult run_map(const TriangleMesh& cortex, const StimulationRecords& records, const coil::Coil& coil,
+                  const MapOptions& options);
+
+// One hotspot per layer, in layer order (muscle and stat filled in).
+std::vector<Hotspot> map_hotspots(const MotorMap& map, const TriangleMesh& cortex);
+
 // Every per-vertex array of a layer, named for the .vtp and Python: "<muscle>_<stat>" (the map),
 // "<muscle>_<stat>_<parameter>" (regression fits), "<muscle>_<stat>_pfwe" (permutations),
 // "<muscle>_<stat>_region95" (bootstrap region mask, 1 inside; the number is the confidence in %).
 std::vector<std::pair<std::string, std::vector<double>>> layer_arrays(const MapLayer& layer);
 
-// The summary entry of one layer: muscle, stat, hotspot_vertex, hotspot_mm, value, n_max_regions,
-// metrics; with a regression "parameters_at_hotspot"; with permutations "permutations" (n,
-// fwe_threshold_05, hotspot_p_fwe); with bootstrap "bootstrap" (the HotspotRegion).
-nlohmann::ordered_json layer_summary_json(const MapLayer& layer, const Hotspot& hotspot, std::uint64_t seed);
-
-// One hotspot per layer, in layer order.
-std::vector<Hotspot> map_hotspots(const MotorMap& map, const TriangleMesh& cortex);
+// The summary entry of one layer: the hotspot's keys, "metrics"; with a regression
+// "parameters_at_hotspot"; with permutations "permutations" (n, seed, fwe_threshold_05,
+// hotspot_p_fwe, n_significant_05); with bootstrap "bootstrap" (the HotspotRegion and seed).
+nlohmann::json layer_summary_json(const MapLayer& layer, const Hotspot& hotspot, std::uint64_t seed);
 
 void write_map_vtp(const std::string& path, const TriangleMesh& cortex, const MotorMap& map);
 
-// The summary as JSON text; `extra` entries (already JSON) are added at the top level.
-std::string map_summary_json(const MotorMap& map, const std::vector<Hotspot>& hotspots, size_t n_vertices,
-                             size_t n_pulses, const std::vector<std::pair<std::string, std::string>>& extra = {},
-                             std::uint64_t seed = 1);
+// "kendall", "kendall,pearson", ... or "all"; throws InputError naming the choices.
+std::vector<stats::Statistic> parse_statistics(const std::string& list);
+
+void to_json(nlohmann::json& j, const Hotspot& h);
+void to_json(nlohmann::json& j, const MapResult& r);
 
 }  // namespace cm::mapping

@@ -11,6 +11,7 @@
 
 #include "coil/coil.h"
 #include "field/field_request.h"
+#include "field/head_model.h"
 #include "core/triangle_mesh.h"
 #include "mapping/artificial_zeros.h"
 #include "mapping/field_matrix.h"
@@ -41,6 +42,10 @@ struct MapOptions {
   std::uint64_t seed = 1;     // of both; results are deterministic for a seed
   double confidence = 0.95;   // of the bootstrap hotspot region
   double metric_fraction = 0.5;  // map metrics (map_metrics.h): the part of the map >= this x max
+  // air, or the sphere E is computed in (mesh frame): needs field Exact (InputError with Grid); the
+  // coil must lie outside an explicit sphere at every pulse; vertices outside the model's domain
+  // (field::check_sphere_geometry) are counted in a warning.
+  field::HeadModel head_model;
 };
 
 // Largest --permutations / --bootstrap accepted (each is one full map).

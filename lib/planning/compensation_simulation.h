@@ -23,6 +23,7 @@ struct CompensationRun {
   bool configuration_changed = false;  // a commanded joint vector left the start configuration
   double max_joint_step_deg = 0;
   robot::Joints final_q_deg;
+  double head_shift_mm = 0, head_rotation_deg = 0;  // the simulated head motion
 };
 
 CompensationRun simulate_compensation(const robot::Robot& robot, const CompensationFrames& frames,
@@ -117,5 +118,11 @@ nlohmann::json to_json(const LoopResult& r, bool with_samples = true);
 // The scenario of [Matthaeus2008]'s Sec. 6.1.2 experiment on the example set-up: the head marker (at the
 // head centre, 130 mm from the coil) steps by amplitude_mm away from the coil at speed_mm_s.
 CompensationScenario thesis_step_scenario(const robot::Robot& viper);
+
+// `corticomap simulate compensation` and Python's simulate_compensation_loop: the loop on that example
+// set-up, the head script starting at its head pose and moving along `direction` (tracker frame; default:
+// away from the coil, as in the experiment). InputError when the robot cannot reach the set-up.
+LoopResult simulate_example_loop(const robot::Robot& robot, HeadMotionScript head,
+                                 const std::optional<Eigen::Vector3d>& direction, const LoopSettings& settings);
 
 }  // namespace cm::planning

@@ -6,6 +6,8 @@
 // Frames: points and head landmarks in head-marker coordinates H, surface and image landmarks in
 // image coordinates I; every returned transform is ^I T_H (mm).
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "core/point_matrix.h"
@@ -18,6 +20,7 @@ struct LandmarkTransform {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   Eigen::VectorXd residuals;  // |image_i - T head_i| per landmark, mm
   double fre_rms = 0;         // RMS of the residuals (FRE), mm
+  std::vector<std::string> names;  // of the landmarks, for reports (empty: "1", "2", ...)
 };
 
 // Throws InputError for fewer than 3 landmarks, different counts, or collinear landmarks.
@@ -57,5 +60,14 @@ HeadRegistration register_head(const SurfaceClosestPoint& surface, const PointsR
 
 // |T head_i - image_i| per target (mm): the target registration error when both are true positions.
 Eigen::VectorXd target_errors(const Eigen::Matrix4d& T, const PointsRef& head, const PointsRef& image);
+
+// The one JSON form of each result (CLI `register`, Python to_dict()); mm.
+//   IcpResult: T_image_from_head, points, inliers, outliers, outlier_indices (0-based),
+//              inlier_rms_mm, inlier_mean_mm, inlier_max_mm, distance_mm (per point), iterations, rounds
+//   LandmarkTransform: landmark_transform, landmark_fre_rms_mm, landmark_residuals_mm {name: mm}
+//   HeadRegistration: both of the above in one object.
+void to_json(nlohmann::json& j, const IcpResult& r);
+void to_json(nlohmann::json& j, const LandmarkTransform& r);
+void to_json(nlohmann::json& j, const HeadRegistration& r);
 
 }  // namespace cm::registration

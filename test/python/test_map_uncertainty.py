@@ -54,9 +54,9 @@ def test_fwe_is_calibrated_under_the_null_over_200_sessions(anatomy):
     for k in range(200):
         y = rng.lognormal(0.0, 0.5, 30)  # independent of the field: the null
         # 99 permutations: p_FWE <= 0.05 exactly when at most 4 null maxima reach the value (level 5 %).
-        r = corticomap.map(sv, sf, s["poses"], y, coil, stat="kendall", field="exact", device="cpu",
+        r = corticomap.map(sv, sf, s.poses, y, coil, stat="kendall", field="exact", device="cpu",
                            permutations=99, seed=k + 1)
-        hits += r["maps"][r["hotspots"][0]["muscle"] + "_kendall_pfwe"].min() <= 0.05
+        hits += r.maps[r.hotspots[0].muscle + "_kendall_pfwe"].min() <= 0.05
     lo, hi = scipy_stats.binom.interval(0.95, 200, 0.05)
     print(f"null sessions with any vertex p_FWE <= 0.05: {hits}/200 (binomial 95 % interval {lo:.0f}..{hi:.0f})")
     assert lo <= hits <= hi
@@ -66,12 +66,12 @@ def test_planted_hotspot_is_significant_at_the_demo_settings(anatomy):
     pv, pf, hv, hf, coil = anatomy
     h = int(np.argmin(np.linalg.norm(pv - KNOB, axis=1)))
     s = corticomap.mapping.simulate(pv, pf, hv, hf, coil, h, n=40, seed=3)
-    r = corticomap.map(pv, pf, s["poses"], s["responses"], coil, permutations=199)
-    e = r["hotspots"][0]
+    r = corticomap.map(pv, pf, s.poses, s.responses, coil, permutations=199)
+    e = r.to_dict()["maps"][0]
     assert e["hotspot_vertex"] == h
     assert e["permutations"]["hotspot_p_fwe"] <= 0.05
     assert e["permutations"]["n"] == 199
-    assert r["maps"][r["hotspots"][0]["muscle"] + "_kendall_pfwe"][h] == e["permutations"]["hotspot_p_fwe"]
+    assert r.maps[e["muscle"] + "_kendall_pfwe"][h] == e["permutations"]["hotspot_p_fwe"]
 
 
 def test_bootstrap_region_covers_the_planted_hotspot(anatomy):
@@ -81,10 +81,11 @@ def test_bootstrap_region_covers_the_planted_hotspot(anatomy):
     for k in range(50):
         h = int(near[k % len(near)])
         s = corticomap.mapping.simulate(pv, pf, hv, hf, coil, h, n=30, seed=100 + k, noise=0.6)
-        r = corticomap.map(pv, pf, s["poses"], s["responses"], coil, field="exact", device="cpu", bootstrap=200,
+        r = corticomap.map(pv, pf, s.poses, s.responses, coil, field="exact", device="cpu", bootstrap=200,
                            seed=k + 1)
-        covered += r["maps"][r["hotspots"][0]["muscle"] + "_kendall_region95"][h] == 1.0
-        radii.append(r["hotspots"][0]["bootstrap"]["radius_mm"])
+        e = r.to_dict()["maps"][0]
+        covered += r.maps[e["muscle"] + "_kendall_region95"][h] == 1.0
+        radii.append(e["bootstrap"]["radius_mm"])
     print(f"bootstrap 95 % region coverage: {covered}/50, median radius {np.median(radii):.1f} mm")
     assert 45 <= covered <= 49
 
@@ -94,14 +95,15 @@ def test_cli_summary_and_bad_counts(anatomy, tmp_path):
     h = int(np.argmin(np.linalg.norm(pv - KNOB, axis=1)))
     s = corticomap.mapping.simulate(pv, pf, hv, hf, coil, h, n=20, seed=2)
     corticomap.io.write_vtp(str(tmp_path / "patch.vtp"), pv, pf, {})
-    corticomap.mapping.write_stimuli(str(tmp_path / "s.csv"), s["poses"], s["responses"])
+    corticomap.mapping.write_stimuli(str(tmp_path / "s.csv"), s.poses, s.responses, s.muscles)
     base = [corticomap_cli("map"), "map", "--cortex", str(tmp_path / "patch.vtp"), "--stimuli", str(tmp_path / "s.csv"),
             "--coil", str(ROOT / "coils" / "MagStim-70.json"), "--out", str(tmp_path / "m.vtp"),
             "--summary", str(tmp_path / "m.json")]
     subprocess.run(base + ["--permutations", "50", "--bootstrap", "20", "--seed", "4"], check=True,
                    capture_output=True)
     m = json.loads((tmp_path / "m.json").read_text())["maps"][0]
-    py = corticomap.map(pv, pf, s["poses"], s["responses"], coil, permutations=50, bootstrap=20, seed=4)["hotspots"][0]
+    py = corticomap.map(pv, pf, s.poses, s.responses, coil, muscles=s.muscles, permutations=50, bootstrap=20,
+                        seed=4).to_dict()["maps"][0]
     assert set(m) == set(py)
     for key in ("permutations", "bootstrap", "metrics"):
         assert m[key].keys() == py[key].keys()
@@ -111,4 +113,4 @@ def test_cli_summary_and_bad_counts(anatomy, tmp_path):
         assert p.returncode == 2, bad
         assert "expected" in p.stderr
     with pytest.raises(ValueError, match="bootstrap: expected 0"):
-        corticomap.map(pv, pf, s["poses"], s["responses"], coil, bootstrap=-5)
+        corticomap.map(pv, pf, s.poses, s.responses, coil, bootstrap=-5)

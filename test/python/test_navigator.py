@@ -4,6 +4,7 @@ written with MNE, a Brainsight export, exports read back exactly, and bad input 
 element/line named, nothing written)."""
 
 import json
+import os
 import subprocess
 
 import numpy as np
@@ -165,10 +166,10 @@ def test_session_import_localite_and_emg(tmp_path):
     assert "pulse 6" in p.stderr and "untracked" in p.stderr
     d = corticomap.mapping.read_stimuli(str(out))
     kept = [i for i in range(24) if i not in (3, 5, 10, 17)]
-    np.testing.assert_allclose(d["responses"], amps[kept], rtol=0.01)
-    np.testing.assert_allclose(d["poses"], [poses[i] @ F_LOCALITE for i in kept], atol=1e-9)
-    np.testing.assert_allclose(d["didt"], 83e6)
-    assert d["muscles"] == ["APB", "FDI"]
+    np.testing.assert_allclose(d.responses, amps[kept], rtol=0.01)
+    np.testing.assert_allclose(d.poses, [poses[i] @ F_LOCALITE for i in kept], atol=1e-9)
+    np.testing.assert_allclose(d.didt, 83e6)
+    assert d.muscles == ["APB", "FDI"]
     assert len(qc.read_text().splitlines()) == 25
 
 
@@ -229,9 +230,9 @@ def test_session_import_brainsight_responses_and_export_round_trip(tmp_path):
     )
     assert p.returncode == 0, p.stderr
     d = corticomap.mapping.read_stimuli(str(out))
-    assert d["muscles"] == ["FDI"]
-    np.testing.assert_allclose(d["responses"][:, 0], [e[1] for e in expect])
-    np.testing.assert_allclose(d["poses"], [e[0] for e in expect], atol=1e-12)
+    assert d.muscles == ["FDI"]
+    np.testing.assert_allclose(d.responses[:, 0], [e[1] for e in expect])
+    np.testing.assert_allclose(d.poses, [e[0] for e in expect], atol=1e-12)
     # export the records as targets and read them back exactly
     for fmt, name in (("localite", "targets.xml"), ("brainsight", "targets.txt")):
         tgt = tmp_path / name
@@ -242,7 +243,7 @@ def test_session_import_brainsight_responses_and_export_round_trip(tmp_path):
         )
         assert p.returncode == 0, p.stderr
         back = navigator.read(str(tgt))
-        np.testing.assert_array_equal(back.poses, d["poses"])
+        np.testing.assert_array_equal(back.poses, d.poses)
     plan = tmp_path / "plan.json"
     plan.write_text(json.dumps({"pose": P_SIMNIBS.tolist()}))
     tgt = tmp_path / "hotspot.xml"
@@ -273,3 +274,27 @@ def test_session_import_brainsight_responses_and_export_round_trip(tmp_path):
         text=True,
     )
     assert p.returncode == 2 and "localite or brainsight" in p.stderr
+
+
+def test_session_import_writes_both_outputs_or_neither(tmp_path, monkeypatch):
+    # The last rename (of the records) fails after the QC file was renamed: neither output may stay,
+    # and no temporary file either (issue 10, class 3, for the Python verbs).
+    from corticomap import cli as pycli
+
+    xml, fif, _, _ = session_files(tmp_path)
+    out, qc = tmp_path / "stimuli.csv", tmp_path / "qc.csv"
+    real = os.replace
+    calls = []
+
+    def failing_replace(src, dst):
+        calls.append(dst)
+        if str(dst) == str(out):
+            raise OSError(28, "No space left on device", str(dst))
+        return real(src, dst)
+
+    monkeypatch.setattr(pycli.os, "replace", failing_replace)
+    code = pycli.main(["session", "import", "--navigator", str(xml), "--emg", str(fif), "--notch-hz", "50",
+                       "--out", str(out), "--qc", str(qc)])
+    assert code == 2 and str(out) in calls
+    leftovers = sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(("stimuli", "qc")))
+    assert leftovers == [], leftovers

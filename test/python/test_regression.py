@@ -58,8 +58,8 @@ def session():
     s = corticomap.mapping.simulate(v, f, hv, hf, coil, h, n=100, seed=5)
     rng = np.random.default_rng(0)
     sample = np.sort(np.concatenate([[h], rng.choice(np.delete(np.arange(len(v)), h), 1999, replace=False)]))
-    X = corticomap.mapping.field_matrix(v[sample], n[sample], s["poses"], coil)
-    return X, s["responses"], int(np.searchsorted(sample, h))
+    X = corticomap.mapping.field_matrix(v[sample], n[sample], s.poses, coil, field="exact")
+    return X, np.asarray(s.responses).ravel(), int(np.searchsorted(sample, h))
 
 
 @pytest.mark.parametrize("device", ["cpu", "opencl"])

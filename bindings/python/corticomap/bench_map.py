@@ -45,29 +45,51 @@ def scipy_sigmoid_fit(x, y):
     return 1 - best / float((t * t).sum())
 
 
-def baseline(cortex, head, coil_path):
+def baseline_inputs(cortex, head, coil_path):
+    """(X, y) of the baseline: the grid field matrix (327,684 x 34) of the benchmark's simulated session
+    and its responses; computed once, outside any timing."""
     import corticomap
     v, f, nrm = corticomap.io.read_mesh(cortex)
     hv, hf, _ = corticomap.io.read_mesh(head)
     coil = corticomap.Coil.load(coil_path)
     h = int(np.argmin(((v - np.array([-38.0, -22.0, 58.0])) ** 2).sum(1)))
     s = corticomap.mapping.simulate(v, f, hv, hf, coil, h, n=34)
-    X = corticomap.mapping.field_matrix(v, nrm, s["poses"], coil, field="grid")
+    X = corticomap.mapping.field_matrix(v, nrm, s.poses, coil, field="grid")
+    return X, np.asarray(s.responses).ravel()
+
+
+def time_baseline(X, y):
+    """{"tau_full_cortex_s_numpy_baseline": seconds of numpy_tau_b(X, y)}."""
     t = time.perf_counter()
-    numpy_tau_b(X, s["responses"])
-    result = {"tau_full_cortex_s_numpy_baseline": time.perf_counter() - t}
+    numpy_tau_b(X, y)
+    return {"tau_full_cortex_s_numpy_baseline": time.perf_counter() - t}
+
+
+def scipy_baseline(cortex, head, coil_path):
+    """{"r2_sigmoid_scipy_per_vertex_ms"}: scipy_sigmoid_fit over the 20 vertices nearest the hotspot of
+    the native r2-sigmoid case's session (100 pulses); {} without SciPy."""
     try:
         import scipy  # noqa: F401
     except ImportError:
-        return result
-    # The r2-sigmoid baseline: 100 pulses (the native case's session), 20 vertices around the hotspot.
-    s100 = corticomap.mapping.simulate(v, f, hv, hf, coil, h, n=100)
+        return {}
+    import corticomap
+    v, f, nrm = corticomap.io.read_mesh(cortex)
+    hv, hf, _ = corticomap.io.read_mesh(head)
+    coil = corticomap.Coil.load(coil_path)
+    h = int(np.argmin(((v - np.array([-38.0, -22.0, 58.0])) ** 2).sum(1)))
+    s = corticomap.mapping.simulate(v, f, hv, hf, coil, h, n=100)
     sample = np.argsort(((v - v[h]) ** 2).sum(1))[:20]
-    X100 = corticomap.mapping.field_matrix(v[sample], nrm[sample], s100["poses"], coil, field="grid")
+    X = corticomap.mapping.field_matrix(v[sample], nrm[sample], s.poses, coil, field="grid")
+    y = np.asarray(s.responses).ravel()
     t = time.perf_counter()
-    for x in X100:
-        scipy_sigmoid_fit(x, s100["responses"])
-    result["r2_sigmoid_scipy_per_vertex_ms"] = (time.perf_counter() - t) / len(X100) * 1e3
+    for x in X:
+        scipy_sigmoid_fit(x, y)
+    return {"r2_sigmoid_scipy_per_vertex_ms": (time.perf_counter() - t) / len(X) * 1e3}
+
+
+def baseline(cortex, head, coil_path):
+    result = time_baseline(*baseline_inputs(cortex, head, coil_path))
+    result.update(scipy_baseline(cortex, head, coil_path))
     return result
 
 
