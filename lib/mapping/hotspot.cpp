@@ -29,15 +29,22 @@ Hotspot find_hotspot(const std::vector<double>& values, const TriangleMesh& mesh
   std::vector<char> near(n);
   for (int v = 0; v < n; ++v)
     near[v] = best_is_maximum ? values[v] >= h.value - margin : values[v] <= h.value + margin;
+  h.n_max_regions = count_regions(near, mesh);
+  return h;
+}
+
+int count_regions(const std::vector<char>& in, const TriangleMesh& mesh) {
+  const int n = static_cast<int>(in.size());
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f)
     for (int e = 0; e < 3; ++e) {
       int a = mesh.faces(f, e), b = mesh.faces(f, (e + 1) % 3);
-      if (a < n && b < n && near[a] && near[b]) parent[find_root(parent, a)] = find_root(parent, b);
+      if (a < n && b < n && in[a] && in[b]) parent[find_root(parent, a)] = find_root(parent, b);
     }
-  for (int v = 0; v < n; ++v) h.n_max_regions += near[v] && find_root(parent, v) == v;
-  return h;
+  int regions = 0;
+  for (int v = 0; v < n; ++v) regions += in[v] && find_root(parent, v) == v;
+  return regions;
 }
 
 }  // namespace cm::mapping

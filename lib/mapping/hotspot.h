@@ -25,4 +25,7 @@ struct Hotspot {
 Hotspot find_hotspot(const std::vector<double>& values, const TriangleMesh& mesh, bool best_is_maximum,
                      double within = 0.05);
 
+// Connected components (over mesh edges) of the vertices v with in[v] != 0.
+int count_regions(const std::vector<char>& in, const TriangleMesh& mesh);
+
 }  // namespace cm::mapping

@@ -1,20 +1,11 @@
 #include "mapping/map_metrics.h"
 
 #include <algorithm>
-#include <numeric>
 
+#include "mapping/hotspot.h"
 #include "mapping/map_uncertainty.h"
 
 namespace cm::mapping {
-namespace {
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-}  // namespace
-
 nlohmann::json to_json(const MapMetrics& m) {
   nlohmann::ordered_json j;
   j["fraction"] = m.fraction;
@@ -50,14 +41,7 @@ MapMetrics map_metrics(const std::vector<double>& values, const TriangleMesh& me
     c += area[v] * g[v] * mesh.vertices.row(v).transpose();
   }
   if (w > 0) m.cog_mm = c / w;
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f)
-    for (int e = 0; e < 3; ++e) {
-      const int a = mesh.faces(f, e), b = mesh.faces(f, (e + 1) % 3);
-      if (a < n && b < n && in[a] && in[b]) parent[find_root(parent, a)] = find_root(parent, b);
-    }
-  for (int v = 0; v < n; ++v) m.n_regions += in[v] && find_root(parent, v) == v;
+  m.n_regions = count_regions(in, mesh);
   if (hotspot_vertex >= 0 && hotspot_vertex < n)
     m.hotspot_to_cog_mm = (mesh.vertices.row(hotspot_vertex).transpose() - m.cog_mm).norm();
   return m;
