@@ -20,7 +20,8 @@ struct FieldBenchmarkOptions {
 // n_dipoles, n_points. Back ends that are not measured are absent. The spherical head model:
 // dipole_points_per_s_{opencl,cpu}_sphere and, on the same points (inside the benchmark sphere),
 // dipole_sphere_cost_{opencl,cpu} = air throughput / sphere throughput, the medians of 5
-// interleaved air/sphere repeats.
+// interleaved air/sphere repeats. With OpenCL the cost model's machine_* limits and
+// <path>_bound_per_s_opencl, <path>_fraction_of_bound_opencl (bench/cost_model.h).
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& options);
 
 }  // namespace cm::bench
