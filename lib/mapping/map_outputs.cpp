@@ -1,5 +1,7 @@
 #include "mapping/map_outputs.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -37,13 +39,50 @@ std::vector<stats::Statistic> parse_statistics(const std::string& list) {
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) out.push_back(stats::parse_statistic(item));
-  if (out.empty()) throw InputError("--stat: expected kendall, pearson, ratio, nmi, cog, all or a comma list");
+  if (out.empty())
+    throw InputError("--stat: expected kendall, pearson, ratio, nmi, cog, r2-linear, r2-exp, r2-sigmoid, all or a comma list");
   return out;
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> layer_arrays(const MapLayer& layer) {
+  const std::string name = layer_name(layer);
+  std::vector<std::pair<std::string, std::vector<double>>> a{{name, layer.values}};
+  for (size_t k = 0; k < layer.parameter_names.size(); ++k)
+    a.push_back({name + "_" + layer.parameter_names[k], layer.parameters[k]});
+  if (!layer.p_fwe.empty()) a.push_back({name + "_pfwe", layer.p_fwe});
+  if (!layer.region.mask.empty())
+    a.push_back({name + "_region" + std::to_string(static_cast<int>(std::lround(100 * layer.region.confidence))),
+                 layer.region.mask});
+  return a;
+}
+
+nlohmann::json layer_summary_json(const MapLayer& layer, const Hotspot& h, std::uint64_t seed) {
+  nlohmann::json e = h;
+  e["metrics"] = to_json(layer.metrics);
+  if (!layer.parameter_names.empty() && h.vertex >= 0) {
+    nlohmann::json p;
+    for (size_t k = 0; k < layer.parameter_names.size(); ++k) p[layer.parameter_names[k]] = layer.parameters[k][h.vertex];
+    e["parameters_at_hotspot"] = p;
+  }
+  if (!layer.null_maxima.empty()) {
+    e["permutations"] = {
+        {"n", layer.null_maxima.size()},
+        {"seed", seed},
+        {"fwe_threshold_05", fwe_threshold(layer.null_maxima, 0.05)},
+        {"hotspot_p_fwe", h.vertex >= 0 ? layer.p_fwe[h.vertex] : 1.0},
+        {"n_significant_05", std::count_if(layer.p_fwe.begin(), layer.p_fwe.end(), [](double q) { return q <= 0.05; })}};
+  }
+  if (!layer.region.mask.empty()) {
+    e["bootstrap"] = to_json(layer.region);
+    e["bootstrap"]["seed"] = seed;
+  }
+  return e;
 }
 
 void write_map_vtp(const std::string& path, const TriangleMesh& cortex, const MotorMap& map) {
   io::PointArrays arrays;
-  for (const auto& layer : map.layers) arrays[layer_name(layer)] = layer.values;
+  for (const auto& layer : map.layers)
+    for (auto& [name, values] : layer_arrays(layer)) arrays[name] = values;
   if (!map.field_mean.empty()) {
     arrays["field_mean"] = map.field_mean;
     arrays["field_max"] = map.field_max;
@@ -57,7 +96,9 @@ void to_json(nlohmann::json& j, const Hotspot& h) {
 }
 
 void to_json(nlohmann::json& j, const MapResult& r) {
-  j = {{"maps", r.hotspots},
+  nlohmann::json maps = nlohmann::json::array();
+  for (size_t k = 0; k < r.hotspots.size(); ++k) maps.push_back(layer_summary_json(r.map.layers[k], r.hotspots[k], r.options.seed));
+  j = {{"maps", maps},
        {"timing_s", r.map.timing_s},
        {"device", r.map.device},
        {"n_vertices", r.n_vertices},
