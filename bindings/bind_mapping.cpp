@@ -47,9 +47,11 @@ void bind_mapping(py::module_& m) {
   result_class<MapResult>(mp, "MapResult", "a mapping run; to_dict() is the CLI's summary JSON")
       .def_property_readonly("maps", [](const MapResult& r) {
         std::map<std::string, Eigen::VectorXd> maps;
-        for (const auto& l : r.map.layers) maps[layer_name(l)] = Eigen::Map<const Eigen::VectorXd>(l.values.data(), Eigen::Index(l.values.size()));
+        for (const auto& l : r.map.layers)
+          for (const auto& [name, v] : layer_arrays(l)) maps[name] = Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
         return maps;
-      }, "{'<muscle>_<stat>': (n_vertices,) array}")
+      }, "{'<muscle>_<stat>': (n_vertices,) array}, with '<muscle>_<stat>_<parameter>' (r2-*), '_pfwe' "
+         "(permutations), '_region95' (bootstrap mask); metrics, permutations, bootstrap in to_dict()['maps']")
       .def_readonly("hotspots", &MapResult::hotspots, "one Hotspot per map")
       .def_property_readonly("timing_s", [](const MapResult& r) { return r.map.timing_s; })
       .def_property_readonly("warnings", [](const MapResult& r) { return r.map.warnings; })
@@ -70,7 +72,8 @@ void bind_mapping(py::module_& m) {
          const std::optional<PointMatrix>& normals, double grid_spacing, bool field_summary, double no_response_value,
          int artificial_zeros, double artificial_radius, const std::string& head_model,
          const std::optional<Eigen::Vector3d>& sphere_centre, std::optional<double> sphere_radius,
-         const std::optional<PointMatrix>& scalp) {
+         const std::optional<PointMatrix>& scalp, int permutations, int bootstrap,
+         std::uint64_t seed, double confidence, double metric_fraction) {
         const TriangleMesh cortex = cortex_mesh(vertices, faces, normals);
         const StimulationRecords rec =
             make_stimulation_records(poses, responses, muscles.value_or(std::vector<std::string>{}), didt.value_or(std::vector<double>{}));
@@ -88,6 +91,8 @@ void bind_mapping(py::module_& m) {
         o.artificial_radius = artificial_radius;
         o.head_model = field::make_head_model(field::parse_head_model(head_model), sphere_centre, sphere_radius,
                                               scalp ? &*scalp : nullptr);
+        o.permutations = permutations, o.bootstrap = bootstrap, o.seed = seed;
+        o.confidence = confidence, o.metric_fraction = metric_fraction;
         py::gil_scoped_release release;
         return run_map(cortex, rec, coil, o);
       },
@@ -100,6 +105,8 @@ void bind_mapping(py::module_& m) {
       py::arg("artificial_zeros") = d.artificial_zeros, py::arg("artificial_radius") = d.artificial_radius,
       py::arg("head_model") = field::head_model_name(d.head_model.kind), py::arg("sphere_centre") = py::none(),
       py::arg("sphere_radius") = py::none(), py::arg("scalp") = py::none(),
+      py::arg("permutations") = d.permutations, py::arg("bootstrap") = d.bootstrap, py::arg("seed") = d.seed,
+      py::arg("confidence") = d.confidence, py::arg("metric_fraction") = d.metric_fraction,
       "Maps of every muscle (response column) and statistic (a name, 'all' or a list) over the cortex (vertices "
       "(N, 3) mm, faces (F, 3)) from coil poses (n, 4, 4) ^M T_C and responses (n,) or (n, m); same names and "
       "defaults as `corticomap map`; head_model 'sphere' (field 'exact') with sphere_centre + sphere_radius or scalp "

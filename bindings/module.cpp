@@ -34,7 +34,8 @@ PYBIND11_MODULE(_corticomap, m) {
   m.doc() = "corticomap native core (use the corticomap package, not this module)";
   pybind11::register_exception<cm::InputError>(m, "InputError", PyExc_ValueError);
   for (auto bind : {b::bind_core, b::bind_io, b::bind_coil, b::bind_field, b::bind_calibration, b::bind_robot,
-                    b::bind_planning, b::bind_planning_head, b::bind_planning_safety, b::bind_stats, b::bind_mapping,
+                    b::bind_planning, b::bind_planning_head, b::bind_planning_safety, b::bind_stats, b::bind_regression,
+                    b::bind_mapping,
                     b::bind_registration, b::bind_headmodel, b::bind_navigator})
     bind(m);
 }

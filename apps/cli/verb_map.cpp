@@ -27,7 +27,9 @@ int run_map(const std::vector<std::string>& args) {
       ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI ([Matthaeus2008] 4.5.2.1)")
       ("stimuli", po::value<std::string>()->required(), "stimulation records CSV (pose columns, optional didt, one column per muscle)")
       ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
-      ("stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])), "kendall|pearson|ratio|nmi|cog|all or a comma list")
+      ("stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])), 
+       "kendall|pearson|ratio|nmi|cog|r2-linear|r2-exp|r2-sigmoid, all (the first five) or a comma list; r2-*: R^2 of "
+       "per-vertex pyNIBS fits, with the fitted parameters as <muscle>_<stat>_<param> arrays")
       ("quantity", po::value<std::string>()->default_value(mapping::field_quantity_name(d.quantity)), "field quantity: magnitude|normal|tangential")
       ("field", po::value<std::string>()->default_value(mapping::field_mode_name(d.field)), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
       ("grid-spacing", po::value<double>()->default_value(d.grid_spacing), "spacing (mm) of the coil's field table for --field grid")
@@ -40,12 +42,21 @@ int run_map(const std::vector<std::string>& args) {
        "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")
       ("device", po::value<std::string>()->default_value(field::device_name(d.device)), "auto|cpu|opencl")
       ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
+      ("permutations", po::value<int>()->default_value(d.permutations),
+       "N > 0: permute the responses N times; max-statistic FWE-corrected p map <muscle>_<stat>_pfwe (typical 1000)")
+      ("bootstrap", po::value<int>()->default_value(d.bootstrap),
+       "B > 0: resample the pulses B times; hotspot confidence region <muscle>_<stat>_region95 and its area/extent in the summary")
+      ("seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of --permutations and --bootstrap")
+      ("confidence", po::value<double>()->default_value(d.confidence), "of the bootstrap hotspot region")
+      ("metric-fraction", po::value<double>()->default_value(d.metric_fraction),
+       "map metrics (summary): area, volume, CoG and regions of the part of the map >= this fraction of its maximum")
       ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
       ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
   add_head_model_options(opts);
   po::variables_map vm;
   if (parse_options(args, "corticomap map (--cortex MESH | --grid SPEC) --stimuli STIM.csv --coil COIL [--stat kendall] "
                           "[--quantity magnitude] [--field grid] [--response-kind amplitude] [--device auto] "
+                          "[--permutations N] [--bootstrap B] [--seed S] "
                           "[--head-model sphere --field exact (--scalp MESH | --sphere-centre x,y,z --sphere-radius R)] "
                           "--out MAP.vtp [--summary S.json]", opts, vm))
     return 0;
@@ -65,6 +76,11 @@ int run_map(const std::vector<std::string>& args) {
   o.artificial_zeros = vm["artificial-zeros"].as<int>();
   o.artificial_radius = vm["artificial-radius"].as<double>();
   o.head_model = head_model_from_options(vm);
+  o.permutations = vm["permutations"].as<int>();
+  o.bootstrap = vm["bootstrap"].as<int>();
+  o.seed = vm["seed"].as<std::uint64_t>();
+  o.confidence = vm["confidence"].as<double>();
+  o.metric_fraction = vm["metric-fraction"].as<double>();
   const std::string out_path = vm["out"].as<std::string>();
 
   TriangleMesh cortex;

@@ -3,12 +3,14 @@
 // cortex with one point-data array per map ("<muscle>_<stat>", plus field_mean / field_max when
 // asked), and the summary JSON, MapResult's one to_json (CLI --summary, Python to_dict()):
 //   {"maps": [{"muscle": "APB", "stat": "kendall", "hotspot_vertex": 123,
-//              "hotspot_mm": [x, y, z], "value": 0.81, "n_max_regions": 1}, ...],
+//              "hotspot_mm": [x, y, z], "value": 0.81, "n_max_regions": 1, "metrics": {...},
+//              "parameters_at_hotspot": {...} (r2-*), "permutations": {...}, "bootstrap": {...}}, ...],
 //    "timing_s": {...}, "device": "...", "n_vertices": N, "n_pulses": n, "warnings": [...],
 //    "field": "grid", "quantity": "magnitude", "response_kind": "amplitude", "no_response_value": 111,
 //    "head_model": {"kind": "air", ...},
 //    "artificial_zeros": {"count", "radius_mm", "value", "sphere_centre_mm", "sphere_radius_mm",
 //                         "positions_mm"}}; n_pulses counts the artificial zero sites.
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -32,6 +34,16 @@ MapResult run_map(const TriangleMesh& cortex, const StimulationRecords& records,
 
 // One hotspot per layer, in layer order (muscle and stat filled in).
 std::vector<Hotspot> map_hotspots(const MotorMap& map, const TriangleMesh& cortex);
+
+// Every per-vertex array of a layer, named for the .vtp and Python: "<muscle>_<stat>" (the map),
+// "<muscle>_<stat>_<parameter>" (regression fits), "<muscle>_<stat>_pfwe" (permutations),
+// "<muscle>_<stat>_region95" (bootstrap region mask, 1 inside; the number is the confidence in %).
+std::vector<std::pair<std::string, std::vector<double>>> layer_arrays(const MapLayer& layer);
+
+// The summary entry of one layer: the hotspot's keys, "metrics"; with a regression
+// "parameters_at_hotspot"; with permutations "permutations" (n, seed, fwe_threshold_05,
+// hotspot_p_fwe, n_significant_05); with bootstrap "bootstrap" (the HotspotRegion and seed).
+nlohmann::json layer_summary_json(const MapLayer& layer, const Hotspot& hotspot, std::uint64_t seed);
 
 void write_map_vtp(const std::string& path, const TriangleMesh& cortex, const MotorMap& map);
 
