@@ -32,7 +32,8 @@ def main():
     hv, hf, _ = corticomap.io.read_mesh(str(HEAD))
     coil = corticomap.Coil.load(str(COIL))
     device = sys.argv[1] if len(sys.argv) > 1 else "auto"
-    print("| case | quantity | shift air→sphere (mm) | error air / sphere (mm) | hotspot τ air / sphere | mean \\|Δτ\\| ≤ 30 mm |")
+    print("| case | quantity | shift air→sphere (mm) | error air / sphere (mm) | hotspot τ air / sphere "
+          "| mean \\|Δτ\\| ≤ 30 mm |")
     print("|---|---|---|---|---|---|")
     for name, p, seed, noise in CASES:
         h = int(np.argmin(((v - np.array(p)) ** 2).sum(1)))

@@ -86,7 +86,8 @@ def test_convert_json_to_nifti_round_trip(tmp_path):
     # nibabel sees SimNIBS' layout: (nx, ny, nz, 3), the diagonal affine, A per ampere at the nodes.
     img = nib.load(str(out))
     assert img.shape == (135, 135, 61, 3)  # 200 mm / 1.5 rounded outwards
-    assert np.allclose(img.affine, np.diag([1.5, 1.5, 1.5, 1]) + np.pad(np.array([[-100, -100, 0]]).T, ((0, 1), (3, 0))))
+    expected = np.diag([1.5, 1.5, 1.5, 1]) + np.pad(np.array([[-100, -100, 0]]).T, ((0, 1), (3, 0)))
+    assert np.allclose(img.affine, expected)
     nodes = np.array([[-100 + 1.5 * 70, -100 + 1.5 * 60, 1.5 * 8], [-100 + 1.5 * 20, -100 + 1.5 * 90, 1.5 * 30]])
     data = np.asanyarray(img.dataobj)
     A_nodes = np.array([data[70, 60, 8], data[20, 90, 30]])

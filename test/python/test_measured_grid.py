@@ -38,7 +38,8 @@ def coils(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("measured")
     exact = corticomap.Coil.load(str(ROOT / "coils" / "MagStim-70.json"))
     measured_csv(tmp / "grid.csv", exact)
-    r = coil_cmd("import-measured", "--grid", str(tmp / "grid.csv"), "--didt", str(DIDT), "--out", str(tmp / "m.nii.gz"))
+    r = coil_cmd("import-measured", "--grid", str(tmp / "grid.csv"), "--didt", str(DIDT),
+                 "--out", str(tmp / "m.nii.gz"))
     assert r.returncode == 0, r.stderr
     r = coil_cmd("convert", str(ROOT / "coils" / "MagStim-70.json"), str(tmp / "s.nii.gz"), "--grid-spacing", "5",
                  "--grid-box", BOX)
@@ -94,6 +95,7 @@ def test_malformed_measured_grids_exit_2(tmp_path, case):
     elif case == "didt_zero":
         didt = "0"
     np.savetxt(tmp_path / "g.csv", rows, delimiter=",", header=header, comments="", fmt="%.10g")
-    r = coil_cmd("import-measured", "--grid", str(tmp_path / "g.csv"), "--didt", didt, "--out", str(tmp_path / "c.nii.gz"))
+    r = coil_cmd("import-measured", "--grid", str(tmp_path / "g.csv"), "--didt", didt,
+                 "--out", str(tmp_path / "c.nii.gz"))
     assert r.returncode == 2 and expected in r.stderr, r.stderr
     assert not (tmp_path / "c.nii.gz").exists()

@@ -92,7 +92,8 @@ def test_local_fit_matches_scipy_least_squares_sphere():
     near = scalp[np.linalg.norm(scalp, axis=1) <= 50]
     fit = least_squares(lambda x: np.linalg.norm(near - x[:3], axis=1) - x[3], np.r_[near.mean(0) + [0, 0, 50], 50.0])
     E = corticomap.efield(coil, P, device="cpu", head_model="sphere", scalp=scalp)
-    E_ref = corticomap.efield(coil, P, device="cpu", head_model="sphere", sphere_centre=fit.x[:3], sphere_radius=fit.x[3])
+    E_ref = corticomap.efield(coil, P, device="cpu", head_model="sphere", sphere_centre=fit.x[:3],
+                              sphere_radius=fit.x[3])
     assert np.abs(E - E_ref).max() <= 1e-6 * np.abs(E_ref).max()
 
 
@@ -103,7 +104,8 @@ def run_cli(*args):
 def test_cli_sphere_matches_python_and_refuses_bad_input(tmp_path):
     pos, mom, _ = dipole_coil(20)
     ccd = tmp_path / "d.ccd"
-    ccd.write_text("# dipoles\n20\n" + "\n".join(" ".join(f"{v:.9g}" for v in np.r_[p * 1e-3, m]) for p, m in zip(pos, mom)) + "\n")
+    rows = (" ".join(f"{v:.9g}" for v in np.r_[p * 1e-3, m]) for p, m in zip(pos, mom))
+    ccd.write_text("# dipoles\n20\n" + "\n".join(rows) + "\n")
     P = inside_points(30)
     pts = tmp_path / "p.csv"
     np.savetxt(pts, P, delimiter=",", header="x,y,z", comments="")

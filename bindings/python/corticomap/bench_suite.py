@@ -34,7 +34,8 @@ RATIOS = (
 def is_timing(key):
     """Whether a benchmark key is a measured figure (a time, a rate, a memory peak) rather than a property
     of the benchmark case (sizes, counts, path values), which is listed once."""
-    return key.endswith(("_s", "_ms", "_mb")) or "_per_s" in key or "_s_" in key or "_fraction_of_bound" in key or "_cost_" in key
+    return (key.endswith(("_s", "_ms", "_mb")) or "_per_s" in key or "_s_" in key or "_fraction_of_bound" in key
+            or "_cost_" in key)
 
 
 def summarise(values):
