@@ -158,6 +158,11 @@ def _read_calibration(path):
     return cal
 
 
+def _parameters_text(parameters):
+    """The canonical JSON text of map parameters: what add_map stores and maps_with_parameters compares."""
+    return json.dumps(parameters, sort_keys=True)
+
+
 def _json_matrix(a):
     return json.dumps([[float(x) for x in row] for row in np.asarray(a)])
 
@@ -303,7 +308,7 @@ class Store:
         """{name: map id} of the session's maps computed with exactly these parameters (newest per name)."""
         sid = self.session_id(session)
         rows = self.conn.execute("SELECT name, MAX(id) FROM maps WHERE session_id = ? AND parameters = ? GROUP BY name",
-                                 (sid, json.dumps(parameters, sort_keys=True))).fetchall()
+                                 (sid, _parameters_text(parameters))).fetchall()
         return dict(rows)
 
     def maps(self, name=None):
@@ -454,7 +459,7 @@ class Store:
         np.save(buf, a, allow_pickle=False)
         data = buf.getvalue()
         digest = hashlib.sha256(data).hexdigest()
-        params = json.dumps(parameters, sort_keys=True)
+        params = _parameters_text(parameters)
         sid = self.session_id(session)
         os.makedirs(self.arrays_dir, exist_ok=True)
         target = os.path.join(self.arrays_dir, digest + ".npy")

@@ -25,7 +25,6 @@ so an interrupted `study map` resumes where it stopped.
 """
 from __future__ import annotations
 
-import json
 import os
 import time
 
@@ -164,7 +163,3 @@ def map_study(store, coil, sessions=None, stats=DEFAULT_STATS, muscles=None, sch
     return {"scheduler": scheduler, "workers": n_workers if scheduler != "serial" else 1,
             "seconds": time.perf_counter() - t0, "sessions": len(keys), "computed": len(jobs), "maps": out}
 
-
-def parameters_json(params):
-    """The canonical JSON text of map parameters (what the store compares)."""
-    return json.dumps(params, sort_keys=True)
