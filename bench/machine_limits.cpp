@@ -10,10 +10,17 @@
 namespace cm::bench {
 namespace {
 
-// Seconds of the best of `repeats` runs of `launch` (each ends with queue.finish()).
-template <class F>
-double best_seconds(int repeats, F&& launch) {
-  launch();  // warm-up: builds the program, touches the buffers
+// Seconds of the best of `repeats` launches of kernel `name` of machine_limits.cl over `items`
+// work-items (each waited for), after one warm-up launch that builds the program and touches the buffers.
+template <class Args>
+double best_launch_seconds(const std::string& name, const Args& args, size_t items, int repeats) {
+  cl::Kernel k = opencl::kernel("machine_limits.cl", name);
+  opencl::set_args(k, args, name);
+  auto launch = [&] {
+    opencl::launch(k, items, name);
+    opencl::check(opencl::runtime().queue.finish(), name);
+  };
+  launch();
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -40,42 +47,23 @@ struct PeakArgs {
 }  // namespace
 
 MachineLimits measure_machine_limits(int repeats) {
-  opencl::Runtime& rt = opencl::runtime();
   MachineLimits m;
-  m.device = rt.device_name;
-  const std::string file = "machine_limits.cl";
+  m.device = opencl::runtime().device_name;
 
   // Triad over 16 Mi floats per array (64 MB each, far beyond any cache).
   const int n = 1 << 24;
   const std::vector<float> ones(n, 1.0f);
-  TriadArgs t{opencl::device_buffer<float>(n), opencl::upload(ones), opencl::upload(ones), 0.5f, n};
-  cl::Kernel triad = opencl::kernel(file, "triad");
-  opencl::set_args(triad, t, "triad");
-  const double triad_s = best_seconds(repeats, [&] {
-    opencl::launch(triad, n, "triad");
-    opencl::check(rt.queue.finish(), "triad");
-  });
-  m.triad_gb_s = 12.0 * n / triad_s / 1e9;
+  const TriadArgs triad{opencl::device_buffer<float>(n), opencl::upload(ones), opencl::upload(ones), 0.5f, n};
+  m.triad_gb_s = 12.0 * n / best_launch_seconds("triad", triad, n, repeats) / 1e9;
 
   // Enough work-items for every lane of every core, enough iterations to dwarf the launch.
   const int items = 1 << 16;
   cl::Buffer out = opencl::device_buffer<float>(items);
   const int fma_iterations = 1024;
-  cl::Kernel fma = opencl::kernel(file, "fma_peak");
-  opencl::set_args(fma, PeakArgs{out, 1.0f, fma_iterations}, "fma_peak");
-  const double fma_s = best_seconds(repeats, [&] {
-    opencl::launch(fma, items, "fma_peak");
-    opencl::check(rt.queue.finish(), "fma_peak");
-  });
+  const double fma_s = best_launch_seconds("fma_peak", PeakArgs{out, 1.0f, fma_iterations}, items, repeats);
   m.fma_gflop_s = 32.0 * fma_iterations * items / fma_s / 1e9;
-
   const int sd_iterations = 256;
-  cl::Kernel sd = opencl::kernel(file, "sqrt_div_peak");
-  opencl::set_args(sd, PeakArgs{out, 1.5f, sd_iterations}, "sqrt_div_peak");
-  const double sd_s = best_seconds(repeats, [&] {
-    opencl::launch(sd, items, "sqrt_div_peak");
-    opencl::check(rt.queue.finish(), "sqrt_div_peak");
-  });
+  const double sd_s = best_launch_seconds("sqrt_div_peak", PeakArgs{out, 1.5f, sd_iterations}, items, repeats);
   m.sqrt_div_per_s = 4.0 * sd_iterations * items / sd_s;
   return m;
 }
