@@ -131,11 +131,22 @@ def loop():
         a.set_xlabel("t (s)")
         a.set_ylabel("coil-to-target error (mm)")
         a.legend(fontsize=8)
-    print("\nresidual with and without the constant-velocity Kalman predictor (speed 50 %, average 3):")
-    print("| head motion | rms error (mm), ring-buffer mean | rms error (mm), Kalman | loop rate (Hz) |")
+    print("\nresidual with and without the constant-velocity Kalman predictor (speed 50 %, average 3, 8 s, seed 1):")
+    print("| head motion | rms error (mm), ring-buffer mean | rms error (mm), Kalman | max error (mm), mean / Kalman |")
     print("|---|---|---|---|")
+    for motion, amp, period in (("oscillation", 5, 4), ("oscillation", 5, 2), ("wiggle", 2, 1), ("still", 0, 4)):
+        m, k = (
+            planning.simulate_compensation_loop(
+                motion=motion, amplitude=amp, period=period, speed=50, acceleration=50, average=3,
+                predict=predict, duration=8, **common,
+            )
+            for predict in (False, True)
+        )
+        print(
+            f"| {motion} {amp} mm, period {period} s | {m.rms_error_mm:.2f} | {k.rms_error_mm:.2f} | "
+            f"{m.max_error_mm:.2f} / {k.max_error_mm:.2f} |"
+        )
     for a, (motion, amp, period) in zip(ax[1], (("oscillation", 5, 4), ("wiggle", 2, 1))):
-        prev = float("nan")  # the ring-buffer run, printed beside the Kalman run that follows it
         for predict, colour in ((False, "tab:orange"), (True, "tab:blue")):
             r = planning.simulate_compensation_loop(
                 motion=motion,
@@ -155,12 +166,6 @@ def loop():
                 colour,
                 label=("Kalman" if predict else "ring-buffer mean") + f": rms {r.rms_error_mm:.2f} mm",
             )
-            if predict:
-                print(
-                    f"| {motion} {amp} mm, period {period} s | {prev:.2f} | {r.rms_error_mm:.2f} | "
-                    f"{r.loop_rate_hz:.0f} |"
-                )
-            prev = r.rms_error_mm
         a.set_title(f"{motion}: {amp} mm, period {period} s (speed 50 %, average 3)")
         a.set_xlabel("t (s)")
         a.set_ylabel("coil-to-target error (mm)")

@@ -43,7 +43,8 @@ PathRequest thesis_like_request(const robot::Robot& viper) {
     }
   if (!found) throw std::logic_error("thesis_like_request: start pose unreachable (not the Viper s850?)");
   req.configuration_mask = (1u << 0) | (1u << 4);  // hand may flip, arm and elbow fixed
-  for (int i = 0; i < arc.poses; ++i) req.head_distance_mm.push_back(i + 1 < arc.poses - 1 ? 40.0 : (i + 1 == arc.poses ? 0.0 : 20.0));
+  for (int i = 0; i < arc.poses; ++i)
+    req.head_distance_mm.push_back(i + 1 < arc.poses - 1 ? 40.0 : (i + 1 == arc.poses ? 0.0 : 20.0));
   return req;
 }
 

@@ -16,7 +16,7 @@ struct ArcTrajectory {
   Eigen::Vector3d axis{1, 0, 0};             // the arc turns about this axis through the centre
   Eigen::Vector3d start_direction{0, 1, 0};  // centre -> coil at angle 0 (perpendicular to axis)
   double from_deg = 20, to_deg = 160;
-  int poses = 10;                            // interpolation poses after the start
+  int poses = 10;  // interpolation poses after the start
   double yaw_deg = 90;
 };
 

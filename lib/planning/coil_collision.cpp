@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <set>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -14,7 +14,9 @@
 namespace cm::planning {
 
 namespace {
-double tick_count(double lo, double hi, double spacing) { return std::max(1.0, std::ceil((hi - lo) / spacing - 1e-9)) + 1; }
+double tick_count(double lo, double hi, double spacing) {
+  return std::max(1.0, std::ceil((hi - lo) / spacing - 1e-9)) + 1;
+}
 
 std::vector<double> ticks(double lo, double hi, double spacing) {
   const int n = static_cast<int>(tick_count(lo, hi, spacing)) - 1;
@@ -55,17 +57,18 @@ CasingSamples casing_part_samples(const CoilCasing& c) {
                       std::isfinite(c.handle_x_max) && std::isfinite(c.handle_z_min) && std::isfinite(c.handle_z_max);
   if (!finite || !(c.x_max > c.x_min) || !(c.y_max > c.y_min) || !(c.z_max >= c.z_min) || !(c.sample_spacing_mm > 0) ||
       !(c.contact_tolerance_mm >= 0))
-    throw InputError("coil casing: expected finite x_min < x_max, y_min < y_max, z_min <= z_max, spacing > 0, "
-                     "tolerance >= 0");
-  if (c.handle_length_mm < 0 || (c.handle_length_mm > 0 && (!(c.handle_x_max > c.handle_x_min) ||
-                                                            !(c.handle_z_max >= c.handle_z_min))))
+    throw InputError(
+        "coil casing: expected finite x_min < x_max, y_min < y_max, z_min <= z_max, spacing > 0, "
+        "tolerance >= 0");
+  if (c.handle_length_mm < 0 ||
+      (c.handle_length_mm > 0 && (!(c.handle_x_max > c.handle_x_min) || !(c.handle_z_max >= c.handle_z_min))))
     throw InputError("coil handle: expected length >= 0, handle_x_min < handle_x_max, handle_z_min <= handle_z_max");
   std::vector<Eigen::Vector3d> pts;
   std::vector<int> parts;
   box_surface(c.x_min, c.x_max, c.y_min, c.y_max, c.z_min, c.z_max, c.sample_spacing_mm, 0, pts, parts);
   if (c.handle_length_mm > 0)
-    box_surface(c.handle_x_min, c.handle_x_max, c.y_max, c.y_max + c.handle_length_mm, c.handle_z_min,
-                c.handle_z_max, c.sample_spacing_mm, 1, pts, parts);
+    box_surface(c.handle_x_min, c.handle_x_max, c.y_max, c.y_max + c.handle_length_mm, c.handle_z_min, c.handle_z_max,
+                c.sample_spacing_mm, 1, pts, parts);
   CasingSamples out;
   out.points.resize(static_cast<long>(pts.size()), 3);
   for (size_t r = 0; r < pts.size(); ++r) out.points.row(static_cast<long>(r)) = pts[r].transpose();

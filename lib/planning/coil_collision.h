@@ -41,7 +41,7 @@ PointMatrix casing_samples(const CoilCasing& casing);
 const char* casing_part_name(int part);  // "casing", "handle"
 
 struct PoseClearance {
-  double clearance_mm = 0;    // smallest signed distance of a sample (negative: inside the head)
+  double clearance_mm = 0;                  // smallest signed distance of a sample (negative: inside the head)
   Eigen::Vector3d closest_sample{0, 0, 0};  // image coordinates
   bool collides = false;
   double penetration_mm = 0;  // max(0, -clearance)
@@ -51,9 +51,9 @@ struct PoseClearance {
 PoseClearance casing_clearance(const headsurface::HeadSurface& head, const Pose& coil_pose, const CoilCasing& casing);
 
 struct PathCollision {
-  int first_colliding_pose = -1;   // index into the poses, -1: none collides
-  double penetration_mm = 0;       // of the first colliding pose
-  std::string part;                // of the first colliding pose
+  int first_colliding_pose = -1;     // index into the poses, -1: none collides
+  double penetration_mm = 0;         // of the first colliding pose
+  std::string part;                  // of the first colliding pose
   std::vector<double> clearance_mm;  // per pose
 };
 

@@ -16,14 +16,16 @@ Eigen::Vector3d yaw_reference(const Eigen::Vector3d& n, const TargetFrame& frame
   // (n.N > 0) N_par points down the forehead, just above the occiput (n.N < 0) up the back of the head.
   if (r.norm() < 1e-3 * frame.anterior.norm())
     r = (frame.anterior.dot(n) > 0 ? -1.0 : 1.0) * (frame.superior - frame.superior.dot(n) * n);
-  if (r.norm() < 1e-9) throw InputError("coil target: the anterior and superior directions are both normal to the surface");
+  if (r.norm() < 1e-9)
+    throw InputError("coil target: the anterior and superior directions are both normal to the surface");
   return r.normalized();
 }
 }  // namespace
 
 CoilTarget tangential_pose(const Eigen::Vector3d& p, const Eigen::Vector3d& n_in, const TargetSpec& spec,
                            const TargetFrame& frame) {
-  if (!p.allFinite() || !n_in.allFinite() || n_in.norm() == 0) throw InputError("coil target: point or normal not finite");
+  if (!p.allFinite() || !n_in.allFinite() || n_in.norm() == 0)
+    throw InputError("coil target: point or normal not finite");
   if (!std::isfinite(spec.distance_mm) || !std::isfinite(spec.yaw_deg) || !std::isfinite(spec.shift_x_mm) ||
       !std::isfinite(spec.shift_y_mm))
     throw InputError("coil target: distance, yaw and shifts must be finite numbers");

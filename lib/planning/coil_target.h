@@ -35,9 +35,9 @@ struct TargetSpec {
 };
 
 struct TargetFrame {
-  Eigen::Vector3d anterior{0, 1, 0};   // N, the coronal-plane normal in image coordinates
-  Eigen::Vector3d superior{0, 0, 1};   // used where N is normal to the surface
-  double normal_radius_mm = 10;        // neighbourhood for the surface normal
+  Eigen::Vector3d anterior{0, 1, 0};  // N, the coronal-plane normal in image coordinates
+  Eigen::Vector3d superior{0, 0, 1};  // used where N is normal to the surface
+  double normal_radius_mm = 10;       // neighbourhood for the surface normal
 };
 
 struct CoilTarget {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -14,6 +15,7 @@ namespace cm::planning {
 
 namespace {
 constexpr double kCell = 20;  // mm, edge of the cells that group casing samples (sub-cells: half)
+constexpr int kMaxMotionSamples = 1 << 16;
 
 double rotation_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   const double c = std::clamp(((a.transpose() * b).trace() - 1) / 2, -1.0, 1.0);
@@ -81,13 +83,18 @@ CollisionChecker::CollisionChecker(const headsurface::HeadSurface& head, const C
 }
 
 void CollisionChecker::check_cell(const Cell& c, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double& deepest,
-                                  Contact& out) const {
+                                  Contact& out, double& slack) const {
   const double tol = model_.casing.contact_tolerance_mm;
-  if (head_.signed_distance(R * c.centre + t) - c.radius > -tol) return;  // no member can be deeper
-  for (const Cell& s : c.sub) check_cell(s, R, t, deepest, out);
+  const double bound = head_.signed_distance(R * c.centre + t) - c.radius;  // below every member's
+  if (bound > -tol) {                                                       // no member can be deeper
+    slack = std::min(slack, bound + tol);
+    return;
+  }
+  for (const Cell& s : c.sub) check_cell(s, R, t, deepest, out, slack);
   for (int m : c.members) {
     const Eigen::Vector3d p = R * samples_.points.row(m).transpose() + t;
     const double sd = head_.signed_distance(p);
+    slack = std::min(slack, sd + tol);
     if (sd < deepest) {
       deepest = sd;
       out.collides = true;
@@ -99,21 +106,33 @@ void CollisionChecker::check_cell(const Cell& c, const Eigen::Matrix3d& R, const
 }
 
 Contact CollisionChecker::coil_pose(const Pose& T) const {
+  double slack = 0;
+  return coil_pose(T, slack);
+}
+
+Contact CollisionChecker::coil_pose(const Pose& T, double& slack) const {
   if (!T.allFinite()) throw InputError("collision check: the coil pose is not finite");
   Contact out;
   double deepest = -model_.casing.contact_tolerance_mm;  // report the deepest sample beyond the tolerance
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   const Eigen::Vector3d t = T.topRightCorner<3, 1>();
-  for (const Cell& c : cells_) check_cell(c, R, t, deepest, out);
+  slack = std::numeric_limits<double>::infinity();
+  for (const Cell& c : cells_) check_cell(c, R, t, deepest, out, slack);
   return out;
 }
 
 Contact CollisionChecker::joints(const robot::Joints& q, bool include_coil) const {
+  double slack = 0;
+  return joints(q, include_coil, slack);
+}
+
+Contact CollisionChecker::joints(const robot::Joints& q, bool include_coil, double& slack) const {
   if (!q.allFinite()) throw InputError("collision check: joint values are not finite");
   if (!robot_) throw std::logic_error("CollisionChecker::joints needs a robot");
   Contact out;
+  slack = std::numeric_limits<double>::infinity();
   if (include_coil) {
-    out = coil_pose(image_from_robot_ * robot::forward_kinematics(*robot_, q) * flange_to_coil_);
+    out = coil_pose(image_from_robot_ * robot::forward_kinematics(*robot_, q) * flange_to_coil_, slack);
     if (out.collides) return out;
   }
   if (!links_) return out;
@@ -124,13 +143,18 @@ Contact CollisionChecker::joints(const robot::Joints& q, bool include_coil) cons
     const double r = robot_->link_radii_mm[k];
     const Eigen::Vector3d a = R * segs[k].a + t, b = R * segs[k].b + t;
     const double len = (b - a).norm();
-    // The whole capsule lies within len/2 + r of its midpoint.
-    if (head_.signed_distance((a + b) / 2) - len / 2 - r > model_.link_clearance_mm) continue;
     const int n = std::max(1, static_cast<int>(std::ceil(len / model_.link_sample_mm)));
     const double cover = std::sqrt(r * r + 0.25 * (len / n) * (len / n));
+    // The whole capsule lies within len/2 + r of its midpoint; every axis sample within len/2.
+    const double mid = head_.signed_distance((a + b) / 2);
+    if (mid - len / 2 - r > model_.link_clearance_mm) {
+      slack = std::min(slack, mid - len / 2 - cover - model_.link_clearance_mm);
+      continue;
+    }
     for (int i = 0; i <= n; ++i) {
       const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / n);
       const double sd = head_.signed_distance(p);
+      slack = std::min(slack, sd - cover - model_.link_clearance_mm);
       if (sd - cover < model_.link_clearance_mm) {
         out.collides = true;
         out.part = "link " + std::to_string(k + 1);
@@ -180,7 +204,7 @@ std::vector<double> CollisionChecker::motion_samples(const robot::Joints& a, con
     for (int i = 0; i <= n; ++i) P.push_back(i == 0 ? pa : i == n ? pb : probe(static_cast<double>(i) / n));
     bool good = true;
     for (int i = 0; i < n && good; ++i) good = ok(P[i], P[i + 1]);
-    if (good || n >= (1 << 16)) {
+    if (good || n >= kMaxMotionSamples) {
       std::vector<double> s(n + 1);
       for (int i = 0; i <= n; ++i) s[i] = static_cast<double>(i) / n;
       return s;
@@ -203,12 +227,25 @@ Contact CollisionChecker::motion(const robot::Joints& a, const robot::Joints& b,
   for (int parts = 2; parts < 2 * n; parts *= 2)
     for (int k = 1; k < parts; k += 2) visit(static_cast<int>(std::lround(static_cast<double>(k) * n / parts)));
   for (int i = 0; i <= n; ++i) visit(i);
+  // Between consecutive samples every casing/handle point and every link-axis point moves at most
+  // max_step_mm (the sampling's guarantee; the link axes are chains of the checked link ends), and the
+  // signed distance is 1-Lipschitz: a sample whose checked points are all `slack` mm short of a collision
+  // clears its floor(slack / max_step_mm) neighbours on either side, which are skipped. The result is
+  // that of checking every sample in this order (colliding samples are never skipped).
+  const bool guaranteed = n < kMaxMotionSamples;
+  std::vector<char> clear(n + 1, 0);
   for (double s : order) {
-    Contact c = joints(a + s * (b - a));
+    const int i = static_cast<int>(std::lround(s * n));
+    if (clear[i]) continue;
+    double slack = 0;
+    Contact c = joints(a + s * (b - a), true, slack);
     if (c.collides) {
       c.s = s;
       return c;
     }
+    if (!guaranteed || !(slack > 0)) continue;
+    const long reach = std::min<long>(n, static_cast<long>(std::floor(slack / model_.max_step_mm)));
+    for (long j = std::max<long>(0, i - reach); j <= std::min<long>(n, i + reach); ++j) clear[j] = 1;
   }
   return {};
 }

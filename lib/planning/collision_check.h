@@ -14,7 +14,9 @@
 // Fast and exact for the sample set: samples are grouped into 20 mm cells split into 10 mm sub-cells;
 // a cell's centre signed distance minus its radius bounds every member (the signed distance is
 // 1-Lipschitz), so only (sub-)cells that may reach the tolerance are opened. Motion samples are
-// visited in bisection order (s = 0, 1, 1/2, 1/4, 3/4, ...) so that a collision is found early.
+// visited in bisection order (s = 0, 1, 1/2, 1/4, 3/4, ...) so that a collision is found early, and a
+// sample whose points are all d mm clear of a collision clears its floor(d / max_step_mm) neighbours
+// (each point moves <= max_step_mm per sample), so a move far from the head costs a few FK samples.
 // Units mm, degrees.
 #include <string>
 
@@ -26,21 +28,21 @@
 namespace cm::planning {
 
 struct CollisionModel {
-  CoilCasing casing;              // casing + handle
-  bool check_links = true;        // robot links as capsules (needs Robot::link_radii_mm)
-  double link_clearance_mm = 0;   // capsule surface must stay at least this far outside
-  double link_sample_mm = 10;     // sampling along each link axis
+  CoilCasing casing;                         // casing + handle
+  bool check_links = true;                   // robot links as capsules (needs Robot::link_radii_mm)
+  double link_clearance_mm = 0;              // capsule surface must stay at least this far outside
+  double link_sample_mm = 10;                // sampling along each link axis
   double max_step_mm = 1, max_step_deg = 1;  // motion sampling
   void validate() const;  // InputError for steps or sampling <= 0, a non-finite clearance, a bad casing
 };
 
 struct Contact {
   bool collides = false;
-  std::string part;          // "casing", "handle", "link 1" ... "link 5"
-  double depth_mm = 0;       // how far inside the head (casing: beyond the surface; link: capsule surface)
+  std::string part;                // "casing", "handle", "link 1" ... "link 5"
+  double depth_mm = 0;             // how far inside the head (casing: beyond the surface; link: capsule surface)
   Eigen::Vector3d point{0, 0, 0};  // image coordinates
-  double s = -1;             // motion parameter of the colliding sample (motion checks)
-  std::string describe() const;  // "handle 3.2 mm inside the head" / "clear"
+  double s = -1;                   // motion parameter of the colliding sample (motion checks)
+  std::string describe() const;    // "handle 3.2 mm inside the head" / "clear"
 };
 
 class CollisionChecker {
@@ -69,8 +71,11 @@ class CollisionChecker {
     std::vector<Cell> sub;
     std::vector<int> members;  // leaf cells only
   };
-  void check_cell(const Cell& c, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double& deepest,
-                  Contact& out) const;
+  // slack: a lower bound of how far (mm) every checked point is from a collision (negative: none known)
+  void check_cell(const Cell& c, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double& deepest, Contact& out,
+                  double& slack) const;
+  Contact coil_pose(const Pose& image_coil, double& slack) const;
+  Contact joints(const robot::Joints& q_deg, bool include_coil, double& slack) const;
   const headsurface::HeadSurface& head_;
   CollisionModel model_;
   const robot::Robot* robot_;

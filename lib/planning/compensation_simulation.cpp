@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "core/json_members.h"
 #include "planning/stop_distance.h"
 #include "robot/forward_kinematics.h"
 
@@ -42,9 +43,10 @@ CompensationRun simulate_compensation(const robot::Robot& robot, const Compensat
   const Pose coil = robot::forward_kinematics(robot, q) * rigid_inverse(f.coil_from_flange);
   const Pose rel = rigid_inverse(f.robot_from_tracker * head.at(steps * tracker.period_s())) * coil;
   run.final_error_mm = (rel.topRightCorner<3, 1>() - f.head_from_coil.topRightCorner<3, 1>()).norm();
-  run.final_error_deg = Eigen::AngleAxisd(Eigen::Matrix3d(rel.topLeftCorner<3, 3>().transpose() *
-                                                           f.head_from_coil.topLeftCorner<3, 3>()))
-                            .angle() * 180.0 / M_PI;
+  run.final_error_deg =
+      Eigen::AngleAxisd(Eigen::Matrix3d(rel.topLeftCorner<3, 3>().transpose() * f.head_from_coil.topLeftCorner<3, 3>()))
+          .angle() *
+      180.0 / M_PI;
   run.final_q_deg = q;
   return run;
 }
@@ -102,15 +104,19 @@ void LoopSettings::validate() const {
   auto nonneg = [](double x) { return std::isfinite(x) && x >= 0; };
   if (!pos(duration_s) || !pos(tracker_rate_hz) || !pos(sample_rate_hz))
     throw InputError("loop simulation: duration, tracker rate and sample rate must be > 0");
-  if (!nonneg(tracker_jitter_mm) || !nonneg(tracker_jitter_deg) || !nonneg(tracker_latency_s) || !nonneg(command_latency_s))
+  if (!nonneg(tracker_jitter_mm) || !nonneg(tracker_jitter_deg) || !nonneg(tracker_latency_s) ||
+      !nonneg(command_latency_s))
     throw InputError("loop simulation: jitters and latencies must be finite numbers >= 0");
-  if (!(dropout_probability >= 0 && dropout_probability < 1)) throw InputError("loop simulation: the dropout probability must lie in [0, 1)");
+  if (!(dropout_probability >= 0 && dropout_probability < 1))
+    throw InputError("loop simulation: the dropout probability must lie in [0, 1)");
   for (const auto& [a, b] : dropouts)
-    if (!std::isfinite(a) || !std::isfinite(b) || !(b > a)) throw InputError("loop simulation: a dropout window needs t0 < t1");
+    if (!std::isfinite(a) || !std::isfinite(b) || !(b > a))
+      throw InputError("loop simulation: a dropout window needs t0 < t1");
   if (average < 1) throw InputError("loop simulation: the pose average needs at least 1 reading");
   if (!(speed_fraction > 0 && speed_fraction <= 1) || !(acceleration_fraction > 0 && acceleration_fraction <= 1))
     throw InputError("loop simulation: speed and acceleration fractions must lie in (0, 1]");
-  if (!(max_step_deg.minCoeff() > 0) || !max_step_deg.allFinite()) throw InputError("loop simulation: per-update joint limits must be > 0");
+  if (!(max_step_deg.minCoeff() > 0) || !max_step_deg.allFinite())
+    throw InputError("loop simulation: per-update joint limits must be > 0");
   if (!pos(move_threshold_mm) || !pos(settle_mm)) throw InputError("loop simulation: thresholds must be > 0 mm");
   if (fault_t_s && (!std::isfinite(*fault_t_s) || !pos(fault_speed_mm_s) || fault_direction.norm() == 0 ||
                     !fault_direction.allFinite()))
@@ -129,7 +135,8 @@ LoopResult simulate_example_loop(const robot::Robot& robot, HeadMotionScript hea
   try {
     sc = thesis_step_scenario(robot);
   } catch (const std::logic_error&) {
-    throw InputError("robot " + robot.name + ": the example set-up (thesis_step_scenario) is only reachable by "
+    throw InputError("robot " + robot.name +
+                     ": the example set-up (thesis_step_scenario) is only reachable by "
                      "adept-viper-s850");
   }
   head.start = sc.head.start;
@@ -177,7 +184,8 @@ LoopResult simulate_compensation_loop(const robot::Robot& robot, const Compensat
     if (!S.fault_t_s || t <= *S.fault_t_s) return Eigen::Vector3d::Zero();
     const double v = S.fault_speed_mm_s;
     double d;
-    if (fault_stop_t < 0 || t <= fault_stop_t) d = v * (t - *S.fault_t_s);
+    if (fault_stop_t < 0 || t <= fault_stop_t)
+      d = v * (t - *S.fault_t_s);
     else {
       const double u = std::min(t - fault_stop_t, v / kFaultBrakeMmS2);
       d = v * (fault_stop_t - *S.fault_t_s) + v * u - 0.5 * kFaultBrakeMmS2 * u * u;
@@ -215,7 +223,8 @@ LoopResult simulate_compensation_loop(const robot::Robot& robot, const Compensat
     if (S.fault_t_s && e.t_s > *S.fault_t_s) {
       fault_stop_t = e.t_s;
       r.fault_detection_distance_mm = S.fault_speed_mm_s * (e.t_s - *S.fault_t_s);
-      r.fault_total_distance_mm = r.fault_detection_distance_mm + S.fault_speed_mm_s * S.fault_speed_mm_s / (2 * kFaultBrakeMmS2);
+      r.fault_total_distance_mm =
+          r.fault_detection_distance_mm + S.fault_speed_mm_s * S.fault_speed_mm_s / (2 * kFaultBrakeMmS2);
     }
   };
 
@@ -255,8 +264,8 @@ LoopResult simulate_compensation_loop(const robot::Robot& robot, const Compensat
     }
     // The prediction horizon: from the reading to when the robot will be there (the reading's age, the
     // command latency and the duration of the last move).
-    const double h = S.prediction_horizon_s >= 0 ? S.prediction_horizon_s
-                                                 : (td - tk) + S.command_latency_s + last_move_s;
+    const double h =
+        S.prediction_horizon_s >= 0 ? S.prediction_horizon_s : (td - tk) + S.command_latency_s + last_move_s;
     const Pose est = S.predict ? predictor.predict(tk + h) : average.mean();
     CompensationFrames cf = f;
     cf.head_from_coil = target;
@@ -265,15 +274,15 @@ LoopResult simulate_compensation_loop(const robot::Robot& robot, const Compensat
     const CompensationStep step = compensation_step(robot, q_now, flange, S.max_step_deg, robot::Joints::Ones());
     if (!step.moved) {
       ++r.refused;
-      if (step.refusal != last_refusal)
-        r.events.push_back({td, SafetyEventKind::refused, 0, 0, false, step.refusal});
+      if (step.refusal != last_refusal) r.events.push_back({td, SafetyEventKind::refused, 0, 0, false, step.refusal});
       last_refusal = step.refusal;
       ready_t = td + S.command_latency_s;
       continue;
     }
     last_refusal.clear();
     robot::Joints q_to = step.q_deg;
-    const Pose c_now = robot::forward_kinematics(robot, q_now) * E_T_C, c_to = robot::forward_kinematics(robot, q_to) * E_T_C;
+    const Pose c_now = robot::forward_kinematics(robot, q_now) * E_T_C,
+               c_to = robot::forward_kinematics(robot, q_to) * E_T_C;
     double chord = (c_now.topRightCorner<3, 1>() - c_to.topRightCorner<3, 1>()).norm();
     if ((q_to - q_now).cwiseAbs().maxCoeff() < 1e-9) {
       ready_t = td + S.command_latency_s;
@@ -291,8 +300,9 @@ LoopResult simulate_compensation_loop(const robot::Robot& robot, const Compensat
       checker.set_image_from_robot(rigid_inverse(T_RT * est));
       const Contact c = checker.motion(q_now, q_to);
       if (c.collides) {
-        emergency({td, SafetyEventKind::collision, c.depth_mm, 0, true,
-                   "re-targeted move to trajectory pose " + std::to_string(pose_index + 1) + " collides: " + c.describe()});
+        emergency(
+            {td, SafetyEventKind::collision, c.depth_mm, 0, true,
+             "re-targeted move to trajectory pose " + std::to_string(pose_index + 1) + " collides: " + c.describe()});
         continue;
       }
     }
@@ -341,8 +351,9 @@ LoopResult simulate_compensation_loop(const robot::Robot& robot, const Compensat
   }
   if (S.fault_t_s) {
     const double fm = S.tracker_rate_hz;
-    r.fault_bound_mm = moving_average_stop_distance_mm(r.velocity_average, fm, S.safety.v_crit_mm_s, S.fault_speed_mm_s) +
-                       S.fault_speed_mm_s * S.tracker_latency_s;
+    r.fault_bound_mm =
+        moving_average_stop_distance_mm(r.velocity_average, fm, S.safety.v_crit_mm_s, S.fault_speed_mm_s) +
+        S.fault_speed_mm_s * S.tracker_latency_s;
   }
   return r;
 }
@@ -350,24 +361,10 @@ LoopResult simulate_compensation_loop(const robot::Robot& robot, const Compensat
 nlohmann::json to_json(const LoopResult& r, bool with_samples) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.events) ev.push_back(to_json(e));
-  nlohmann::json j = {{"latency_s", r.latency_s},
-                      {"compensation_time_s", r.compensation_time_s},
-                      {"loop_rate_hz", r.loop_rate_hz},
-                      {"loops", r.loops},
-                      {"moves", r.moves},
-                      {"refused", r.refused},
-                      {"rms_error_mm", r.rms_error_mm},
-                      {"rms_error_deg", r.rms_error_deg},
-                      {"max_error_mm", r.max_error_mm},
-                      {"final_error_mm", r.final_error_mm},
-                      {"stopped", r.stopped},
-                      {"stop_t_s", r.stop_t_s},
-                      {"velocity_average", r.velocity_average},
-                      {"fault_detection_distance_mm", r.fault_detection_distance_mm},
-                      {"fault_bound_mm", r.fault_bound_mm},
-                      {"fault_total_distance_mm", r.fault_total_distance_mm},
-                      {"trajectory_poses_reached", r.trajectory_poses_reached},
-                      {"events", ev}};
+  nlohmann::json j = {{"events", ev}};
+  CM_JSON_MEMBERS(j, r, latency_s, compensation_time_s, loop_rate_hz, loops, moves, refused, rms_error_mm,
+                  rms_error_deg, max_error_mm, final_error_mm, stopped, stop_t_s, velocity_average,
+                  fault_detection_distance_mm, fault_bound_mm, fault_total_distance_mm, trajectory_poses_reached);
   if (with_samples) {
     std::vector<double> t, e, d, h, c;
     for (const auto& s : r.samples)

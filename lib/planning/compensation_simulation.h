@@ -27,9 +27,9 @@ struct CompensationRun {
 };
 
 CompensationRun simulate_compensation(const robot::Robot& robot, const CompensationFrames& frames,
-                                      const robot::Joints& start_deg, const HeadMotion& head,
-                                      SimulatedTracker& tracker, size_t average_window, double duration_s,
-                                      const robot::Joints& max_step_deg, const robot::Joints& alpha);
+                                      const robot::Joints& start_deg, const HeadMotion& head, SimulatedTracker& tracker,
+                                      size_t average_window, double duration_s, const robot::Joints& max_step_deg,
+                                      const robot::Joints& alpha);
 
 // The example used by tests and `bench plan`: Viper s850, coil 100 mm in front of the flange above the
 // head of arc_trajectory.h (arc angle 60 deg), the head marker at the head centre (130 mm from the
@@ -84,7 +84,7 @@ struct LoopSettings {
   std::optional<double> fault_t_s;
   double fault_speed_mm_s = 1000;
   Eigen::Vector3d fault_direction = Eigen::Vector3d::UnitX();
-  std::vector<Pose> head_trajectory;      // ^H T_C^i for the re-targeting mode (empty: hold head_from_coil)
+  std::vector<Pose> head_trajectory;            // ^H T_C^i for the re-targeting mode (empty: hold head_from_coil)
   const CollisionChecker* collision = nullptr;  // image = head frame, robot base = robot frame
   std::uint64_t seed = 1;
   void validate() const;
@@ -103,7 +103,7 @@ struct LoopResult {
   double rms_error_mm = 0, max_error_mm = 0, final_error_mm = 0, rms_error_deg = 0;
   bool stopped = false;
   double stop_t_s = -1;
-  int velocity_average = 0;        // n of the speed monitor
+  int velocity_average = 0;  // n of the speed monitor
   // runaway fault: distance beyond the commanded position until detection, Eq. 3.34's bound, and after braking
   double fault_detection_distance_mm = -1, fault_bound_mm = -1, fault_total_distance_mm = -1;
   int trajectory_poses_reached = 0;

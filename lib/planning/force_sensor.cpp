@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/json_members.h"
 
 namespace cm::planning {
 
@@ -17,8 +18,9 @@ void ForceSensorModel::validate() const {
       !(weak_contact_N > 0) || !(strong_contact_N > weak_contact_N) || !(back_off_mm >= 0) || !std::isfinite(rate_hz) ||
       !std::isfinite(noise_N) || !std::isfinite(coil_mass_kg) || !std::isfinite(contact_stiffness_N_per_mm) ||
       !std::isfinite(strong_contact_N) || !std::isfinite(back_off_mm))
-    throw InputError("force sensor: expected rate > 0, noise >= 0, mass >= 0, stiffness > 0, 0 < weak < strong, "
-                     "back-off >= 0 (finite)");
+    throw InputError(
+        "force sensor: expected rate > 0, noise >= 0, mass >= 0, stiffness > 0, 0 < weak < strong, "
+        "back-off >= 0 (finite)");
 }
 
 SimulatedForceSensor::SimulatedForceSensor(const ForceSensorModel& m, std::uint64_t seed) : m_(m), rng_(seed) {
@@ -46,9 +48,8 @@ ApproachResult simulate_contact_approach(const ForceSensorModel& m, const Approa
   ApproachResult r;
   SimulatedForceSensor sensor(m, a.seed);
   // Coil +z (into the head) points down, tilted about the world x axis.
-  const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(a.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-      Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(a.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                            Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Matrix3d upright = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const double dt = 1 / m.rate_hz;
   // x: travel along the approach (mm); the true scalp is at x = start + surface_error... i.e. the coil's
@@ -94,7 +95,8 @@ ApproachResult simulate_contact_approach(const ForceSensorModel& m, const Approa
     std::ostringstream ss;
     ss << "force change " << (F - baseline).norm() << " N at " << depth << " mm contact depth";
     if (c == ContactLevel::strong) {
-      r.events.push_back({t, SafetyEventKind::contact_emergency, (F - baseline).norm(), m.strong_contact_N, true, ss.str()});
+      r.events.push_back(
+          {t, SafetyEventKind::contact_emergency, (F - baseline).norm(), m.strong_contact_N, true, ss.str()});
       r.emergency = r.stopped = true;
       state = halted;
     } else {
@@ -114,18 +116,10 @@ ApproachResult simulate_contact_approach(const ForceSensorModel& m, const Approa
 nlohmann::json to_json(const ApproachResult& r) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.events) ev.push_back(to_json(e));
-  return {{"events", ev},
-          {"contact_time_s", r.contact_time_s},
-          {"detect_time_s", r.detect_time_s},
-          {"max_penetration_mm", r.max_penetration_mm},
-          {"penetration_bound_mm", r.penetration_bound_mm},
-          {"final_distance_mm", r.final_distance_mm},
-          {"stopped", r.stopped},
-          {"emergency", r.emergency},
-          {"backed_off", r.backed_off},
-          {"t_s", r.t_s},
-          {"distance_mm", r.distance_mm},
-          {"force_N", r.force_N}};
+  nlohmann::json j = {{"events", ev}};
+  CM_JSON_MEMBERS(j, r, contact_time_s, detect_time_s, max_penetration_mm, penetration_bound_mm, final_distance_mm,
+                  stopped, emergency, backed_off, t_s, distance_mm, force_N);
+  return j;
 }
 
 }  // namespace cm::planning

@@ -22,9 +22,9 @@ namespace cm::planning {
 
 struct ForceSensorModel {
   double rate_hz = 100;
-  double noise_N = 0.02;                   // per component
-  double coil_mass_kg = 1.5;               // passively cooled coils weigh up to 1.5 kg ([Matthaeus2008])
-  double contact_stiffness_N_per_mm = 2;   // scalp and hair under the casing
+  double noise_N = 0.02;                  // per component
+  double coil_mass_kg = 1.5;              // passively cooled coils weigh up to 1.5 kg ([Matthaeus2008])
+  double contact_stiffness_N_per_mm = 2;  // scalp and hair under the casing
   double weak_contact_N = 0.5, strong_contact_N = 5;
   double back_off_mm = 1;
   void validate() const;
@@ -45,19 +45,19 @@ enum class ContactLevel { none, weak, strong };
 ContactLevel classify_contact(const Eigen::Vector3d& force, const Eigen::Vector3d& baseline, const ForceSensorModel& m);
 
 struct ApproachSettings {
-  double start_distance_mm = 10;    // above the planned surface point, along the coil's -z
-  double surface_error_mm = 2;      // the true scalp lies this much nearer than planned (> 0: contact before d = 0)
-  double speed_mm_s = 5;            // approach speed
-  double deceleration_mm_s2 = 50;   // normal stop
-  double tilt_deg = 30;             // coil z tilted from straight down (changes the weight seen by the sensor)
-  bool use_baseline = true;         // false: compare with the tare of an upright coil (shows why the baseline is needed)
+  double start_distance_mm = 10;   // above the planned surface point, along the coil's -z
+  double surface_error_mm = 2;     // the true scalp lies this much nearer than planned (> 0: contact before d = 0)
+  double speed_mm_s = 5;           // approach speed
+  double deceleration_mm_s2 = 50;  // normal stop
+  double tilt_deg = 30;            // coil z tilted from straight down (changes the weight seen by the sensor)
+  bool use_baseline = true;        // false: compare with the tare of an upright coil (shows why the baseline is needed)
   double duration_s = 5;
   std::uint64_t seed = 1;
 };
 
 struct ApproachResult {
   std::vector<SafetyEvent> events;
-  double contact_time_s = -1, detect_time_s = -1;   // first true contact, first detection
+  double contact_time_s = -1, detect_time_s = -1;  // first true contact, first detection
   double max_penetration_mm = 0;
   double penetration_bound_mm = 0;  // (weak + 4 noise) / k + v / f + v^2 / (2 a)
   double final_distance_mm = 0;     // from the true scalp at the end (> 0: clear)

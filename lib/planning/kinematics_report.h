@@ -19,15 +19,16 @@ struct ForwardReport {
   Pose flange_pose = Pose::Identity(), coil_pose = Pose::Identity();
 };
 
-ForwardReport forward_report(const robot::Robot& robot, const robot::Joints& q_deg, const Pose& tool = Pose::Identity());
+ForwardReport forward_report(const robot::Robot& robot, const robot::Joints& q_deg,
+                             const Pose& tool = Pose::Identity());
 
 struct InverseReport {
   std::string robot;
   Pose target_pose = Pose::Identity(), flange_pose = Pose::Identity();  // target = the coil pose with a tool
-  std::vector<robot::IkSolution> solutions;  // within the joint limits
-  int nearest = -1;                          // with a start: index of the solution nearest by Eq. 3.6
+  std::vector<robot::IkSolution> solutions;                             // within the joint limits
+  int nearest = -1;  // with a start: index of the solution nearest by Eq. 3.6
   double nearest_distance_deg = 0;
-  std::string unreachable;                   // why there is no solution ("" when there is one)
+  std::string unreachable;  // why there is no solution ("" when there is one)
 };
 
 InverseReport inverse_report(const robot::Robot& robot, const Pose& target, const Pose& tool = Pose::Identity(),

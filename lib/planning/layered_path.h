@@ -13,9 +13,9 @@ namespace cm::planning {
 using EdgeWeight = std::function<double(int layer, int from, int to)>;
 
 struct LayeredPath {
-  std::vector<int> vertex;  // vertex[i] = chosen vertex of layer i (vertex[0] = 0)
-  double value = 0;         // max edge weight along the path
-  long edges_evaluated = 0; // how many edge weights the solver computed
+  std::vector<int> vertex;   // vertex[i] = chosen vertex of layer i (vertex[0] = 0)
+  double value = 0;          // max edge weight along the path
+  long edges_evaluated = 0;  // how many edge weights the solver computed
 };
 
 // layer_sizes[0] must be 1; every size must be positive (callers report empty layers themselves).

@@ -18,9 +18,8 @@ Pose adjust_coil_target(const Pose& head_from_coil, double dz_mm, double rotate_
   return head_from_coil * A;
 }
 
-CompensationStep compensation_step(const robot::Robot& robot, const robot::Joints& current,
-                                   const Pose& flange_pose, const robot::Joints& max_step,
-                                   const robot::Joints& alpha) {
+CompensationStep compensation_step(const robot::Robot& robot, const robot::Joints& current, const Pose& flange_pose,
+                                   const robot::Joints& max_step, const robot::Joints& alpha) {
   CompensationStep out;
   out.q_deg = current;
   const auto sols = robot::inverse_kinematics(robot, flange_pose);

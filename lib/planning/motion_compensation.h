@@ -26,14 +26,13 @@ Pose compensation_flange_pose(const CompensationFrames& f, const Pose& tracker_f
 Pose adjust_coil_target(const Pose& head_from_coil, double dz_mm, double rotate_z_deg);
 
 struct CompensationStep {
-  bool moved = false;        // false: refused, q_deg = the current joints
+  bool moved = false;  // false: refused, q_deg = the current joints
   robot::Joints q_deg;
-  std::string refusal;       // why not moved ("" when moved)
+  std::string refusal;  // why not moved ("" when moved)
 };
 
 // One update from current joints to the flange pose; max_step_deg per joint (Sec. 3.5 safety).
-CompensationStep compensation_step(const robot::Robot& robot, const robot::Joints& current_deg,
-                                   const Pose& flange_pose, const robot::Joints& max_step_deg,
-                                   const robot::Joints& alpha);
+CompensationStep compensation_step(const robot::Robot& robot, const robot::Joints& current_deg, const Pose& flange_pose,
+                                   const robot::Joints& max_step_deg, const robot::Joints& alpha);
 
 }  // namespace cm::planning

@@ -28,8 +28,8 @@ double orientation_change_deg(const WristAngles& a, const WristAngles& b, const 
   const Eigen::Vector3d r0 = R_EC.col(0), r1 = R_EC.col(1), r2 = R_EC.col(2);
   double sum[3] = {0, 0, 0};
   for (int j = 0; j <= m; ++j) {
-    const double c1 = c[0], s1 = s[0], c23 = c[1], s23 = s[1], c4 = c[2], s4 = s[2], c5 = c[3], s5 = s[3],
-                 c6 = c[4], s6 = s[4];
+    const double c1 = c[0], s1 = s[0], c23 = c[1], s23 = s[1], c4 = c[2], s4 = s[2], c5 = c[3], s5 = s[3], c6 = c[4],
+                 s6 = s[4];
     // R = Rz(t1) Ry(t23) Rz(t4) Ry(t5) Rz(t6), built column by column; joint axes in the base frame.
     const Eigen::Vector3d B0(c1 * c23, s1 * c23, -s23), B1(-s1, c1, 0), B2(c1 * s23, s1 * s23, c23);
     const Eigen::Vector3d C0 = B0 * c4 + B1 * s4, C1 = B1 * c4 - B0 * s4;

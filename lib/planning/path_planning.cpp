@@ -18,8 +18,10 @@ namespace cm::planning {
 
 namespace {
 const EnumNames<PathObjective> kObjectives = {{PathObjective::rjm, "rjm"}, {PathObjective::coc, "coc"}};
-const EnumNames<PathSolver> kSolvers = {
-    {PathSolver::optimal, "optimal"}, {PathSolver::dp, "dp"}, {PathSolver::graph, "graph"}, {PathSolver::greedy, "greedy"}};
+const EnumNames<PathSolver> kSolvers = {{PathSolver::optimal, "optimal"},
+                                        {PathSolver::dp, "dp"},
+                                        {PathSolver::graph, "graph"},
+                                        {PathSolver::greedy, "greedy"}};
 }  // namespace
 
 PathObjective parse_objective(const std::string& name) { return parse_enum(kObjectives, name, "objective"); }
@@ -49,20 +51,23 @@ PlannedPath plan_path(const robot::Robot& robot, const PathRequest& req) {
   const size_t n = req.coil_poses.size();
   if (n == 0) throw InputError("path planning: no coil poses given");
   if (!req.head_distance_mm.empty() && req.head_distance_mm.size() != n)
-    throw InputError("path planning: " + std::to_string(req.head_distance_mm.size()) +
-                     " head distances for " + std::to_string(n) + " poses");
+    throw InputError("path planning: " + std::to_string(req.head_distance_mm.size()) + " head distances for " +
+                     std::to_string(n) + " poses");
   if (req.coc_intervals < 2 || req.coc_intervals % 2)
-    throw InputError("path planning: the Simpson intervals of Eq. 3.12 (--intervals) must be an even number >= 2, got " +
-                     std::to_string(req.coc_intervals));
+    throw InputError(
+        "path planning: the Simpson intervals of Eq. 3.12 (--intervals) must be an even number >= 2, got " +
+        std::to_string(req.coc_intervals));
   for (int k = 0; k < 6; ++k)
     if (!(req.alpha[k] > 0) || !std::isfinite(req.alpha[k]))
       throw InputError("path planning: the joint weights alpha of Eq. 3.6 (--alpha) must be positive numbers");
   const PitchRelaxation& pr = req.relaxation;
   if (!(pr.step_deg > 0) || !std::isfinite(pr.step_deg))
-    throw InputError("path planning: the pitch step (--pitch-step) must be > 0 degrees, got " + std::to_string(pr.step_deg));
+    throw InputError("path planning: the pitch step (--pitch-step) must be > 0 degrees, got " +
+                     std::to_string(pr.step_deg));
   if (!std::isfinite(pr.min_deg) || !std::isfinite(pr.max_deg) || pr.min_deg > pr.max_deg)
-    throw InputError("path planning: the pitch range (--pitch-min, --pitch-max) must satisfy min <= max degrees, got [" +
-                     std::to_string(pr.min_deg) + ", " + std::to_string(pr.max_deg) + "]");
+    throw InputError(
+        "path planning: the pitch range (--pitch-min, --pitch-max) must satisfy min <= max degrees, got [" +
+        std::to_string(pr.min_deg) + ", " + std::to_string(pr.max_deg) + "]");
   if (!(pr.full_range_distance_mm > 0) || !std::isfinite(pr.full_range_distance_mm))
     throw InputError("path planning: --full-range-distance must be > 0 mm");
   if (!robot::within_limits(robot, req.start_deg, 1e-6))
@@ -153,18 +158,26 @@ PlannedPath plan_path(const robot::Robot& robot, const PathRequest& req) {
   for (;;) {
     ++out.searches;
     switch (req.solver) {
-      case PathSolver::optimal: p = minmax_path_lazy(sizes, w, lb, req.objective == PathObjective::rjm); break;
-      case PathSolver::dp: p = minmax_dp_path(sizes, w); break;
-      case PathSolver::graph: p = graph_algorithm_path(sizes, w); break;
-      case PathSolver::greedy: p = greedy_path(sizes, w); break;
+      case PathSolver::optimal:
+        p = minmax_path_lazy(sizes, w, lb, req.objective == PathObjective::rjm);
+        break;
+      case PathSolver::dp:
+        p = minmax_dp_path(sizes, w);
+        break;
+      case PathSolver::graph:
+        p = graph_algorithm_path(sizes, w);
+        break;
+      case PathSolver::greedy:
+        p = greedy_path(sizes, w);
+        break;
     }
     out.edges_evaluated += p.edges_evaluated;
     if (!std::isfinite(p.value)) {
       std::ostringstream ss;
       ss << "no collision-free path (nothing was moved): every remaining way through the candidates collides; "
             "last found: the move from pose "
-         << last_layer << " to pose " << last_layer + 1 << ": " << last_contact.describe() << " ("
-         << out.rejected_moves << " moves and " << out.rejected_candidates << " candidates rejected)";
+         << last_layer << " to pose " << last_layer + 1 << ": " << last_contact.describe() << " (" << out.rejected_moves
+         << " moves and " << out.rejected_candidates << " candidates rejected)";
       throw InputError(ss.str());
     }
     if (!checker) break;
@@ -214,8 +227,8 @@ PlannedPath plan_path_two_step(const robot::Robot& robot, PathRequest req, doubl
   try {
     p = plan_path(robot, req);
   } catch (const InputError& e) {
-    throw InputError("infeasible trajectory (nothing was moved): tangential: " + first_failure + "; relaxed: " +
-                     e.what());
+    throw InputError("infeasible trajectory (nothing was moved): tangential: " + first_failure +
+                     "; relaxed: " + e.what());
   }
   if (p.value > max_value_deg) {
     std::ostringstream ss;
@@ -228,7 +241,8 @@ PlannedPath plan_path_two_step(const robot::Robot& robot, PathRequest req, doubl
 
 RobotPath plan_robot_path(const robot::Robot& robot, const PathRequest& request, std::optional<double> two_step_deg) {
   RobotPath r;
-  r.robot = robot.name, r.objective = request.objective, r.solver = request.solver, r.start_joints_deg = request.start_deg;
+  r.robot = robot.name, r.objective = request.objective, r.solver = request.solver,
+  r.start_joints_deg = request.start_deg;
   r.path = two_step_deg ? plan_path_two_step(robot, request, *two_step_deg) : plan_path(robot, request);
   for (const PathPose& p : r.path.poses) {
     r.flange_poses.push_back(robot::forward_kinematics(robot, p.q_deg));

@@ -33,14 +33,14 @@ const char* solver_name(PathSolver s);
 
 struct PathRequest {
   Joints start_deg = Joints::Zero();
-  std::vector<Pose> coil_poses;                 // ^R T_C^i, i = 1..n, mm
-  Pose flange_to_coil = Pose::Identity();       // ^E T_C
+  std::vector<Pose> coil_poses;            // ^R T_C^i, i = 1..n, mm
+  Pose flange_to_coil = Pose::Identity();  // ^E T_C
   PathObjective objective = PathObjective::coc;
   PathSolver solver = PathSolver::optimal;
-  Joints alpha = Joints::Ones();                // weights of Eq. (3.6)
-  int coc_intervals = 8;                        // Simpson intervals for Eq. (3.12)
-  unsigned configuration_mask = 0xFF;           // bit c set: configuration c allowed (IkSolution)
-  bool relax = false;                           // Eq. (3.26)
+  Joints alpha = Joints::Ones();       // weights of Eq. (3.6)
+  int coc_intervals = 8;               // Simpson intervals for Eq. (3.12)
+  unsigned configuration_mask = 0xFF;  // bit c set: configuration c allowed (IkSolution)
+  bool relax = false;                  // Eq. (3.26)
   PitchRelaxation relaxation;
   std::vector<double> head_distance_mm;         // per pose (empty: full range everywhere)
   const CollisionChecker* collision = nullptr;  // robot frame = the checker's robot frame; null: unchecked
@@ -53,10 +53,10 @@ struct PathPose {
 };
 
 struct PlannedPath {
-  std::vector<PathPose> poses;     // one per coil pose (start excluded)
-  double value = 0;                // the objective's value (deg)
-  double rjm_deg = 0, coc_deg = 0; // both objectives of the chosen path
-  std::vector<int> layer_sizes;    // vertices per layer, layer 0 = start
+  std::vector<PathPose> poses;      // one per coil pose (start excluded)
+  double value = 0;                 // the objective's value (deg)
+  double rjm_deg = 0, coc_deg = 0;  // both objectives of the chosen path
+  std::vector<int> layer_sizes;     // vertices per layer, layer 0 = start
   long edges_evaluated = 0;
   bool relaxed = false;
   bool collision_checked = false;

@@ -14,7 +14,7 @@ namespace cm::planning {
 
 struct PitchRelaxation {
   double min_deg = -60, max_deg = 30, step_deg = 10;  // [Matthaeus2008] example: -60..30 in 10 deg steps (A = 10)
-  double full_range_distance_mm = 50;  // distance from the head at which the whole range is allowed
+  double full_range_distance_mm = 50;                 // distance from the head at which the whole range is allowed
 };
 
 // Candidate pitch angles for a pose whose coil centre is head_distance_mm from the head surface:

@@ -24,14 +24,16 @@ TrajectoryPlan plan_trajectory(const headsurface::HeadSurface& head, const Traje
     check_finite(robot->image_to_robot, "image-to-robot");
     check_finite(robot->tool, "tool");
     if (!req.start_joints.allFinite()) throw InputError("plan trajectory: the start joints are not finite");
-    start = rigid_inverse(robot->image_to_robot) * robot::forward_kinematics(robot->robot, req.start_joints) * robot->tool;
+    start =
+        rigid_inverse(robot->image_to_robot) * robot::forward_kinematics(robot->robot, req.start_joints) * robot->tool;
   }
   check_finite(start, "start");
   const TrajectoryHeuristic& P = req.heuristic;
   if (!(P.lift_min_mm >= 0) || !(P.lift_per_deg >= 0) || !(P.lift_max_mm >= 0) || !(P.arc_deg_per_pose > 0) ||
       P.arc_poses_max < 1 || !(P.lower_deg_per_pose > 0) || P.lower_poses_max < 1 || !(P.skip_lift_beyond_mm > 0))
-    throw InputError("plan trajectory: lift values must be >= 0, degrees per pose and the skip distance > 0, "
-                     "pose maxima >= 1");
+    throw InputError(
+        "plan trajectory: lift values must be >= 0, degrees per pose and the skip distance > 0, "
+        "pose maxima >= 1");
   if (req.check_collisions) req.collision.validate();
   const Eigen::Vector3d m = req.centre ? *req.centre : head.centroid();
   if (!m.allFinite()) throw InputError("plan trajectory: the head centre is not finite");
@@ -106,7 +108,8 @@ nlohmann::json to_json(const TrajectoryPlan& plan) {
     const TrajectoryPose& p = plan.poses[i];
     nlohmann::json& j = out["poses"][i];
     j["head_distance_mm"] = p.head_distance_mm;
-    if (p.casing_clearance_mm) j["casing_clearance_mm"] = *p.casing_clearance_mm, j["clearance_part"] = p.clearance_part;
+    if (p.casing_clearance_mm)
+      j["casing_clearance_mm"] = *p.casing_clearance_mm, j["clearance_part"] = p.clearance_part;
     if (p.joints_deg) j["joints_deg"] = *p.joints_deg;
     if (p.robot_coil_pose) {
       j["configuration"] = p.configuration;
@@ -122,12 +125,9 @@ nlohmann::json to_json(const TrajectoryPlan& plan) {
     out["rjm_deg"] = p.rjm_deg;
     out["coc_deg"] = p.coc_deg;
     out["relaxed"] = p.relaxed;
-    out["collision"] = {{"checked", p.collision_checked},
-                        {"rejected_candidates", p.rejected_candidates},
-                        {"rejected_moves", p.rejected_moves},
-                        {"moves_checked", p.moves_checked},
-                        {"motion_samples", p.motion_samples},
-                        {"searches", p.searches}};
+    out["collision"] = {{"checked", p.collision_checked},     {"rejected_candidates", p.rejected_candidates},
+                        {"rejected_moves", p.rejected_moves}, {"moves_checked", p.moves_checked},
+                        {"motion_samples", p.motion_samples}, {"searches", p.searches}};
   }
   return out;
 }

@@ -34,9 +34,9 @@ struct RobotPlacement {
 };
 
 struct TrajectoryRequest {
-  Pose start = Pose::Identity();   // ^I T_C^s; with a robot: ignored (FK of start_joints)
+  Pose start = Pose::Identity();  // ^I T_C^s; with a robot: ignored (FK of start_joints)
   robot::Joints start_joints = robot::Joints::Zero();
-  Pose target = Pose::Identity();  // ^I T_C^e
+  Pose target = Pose::Identity();         // ^I T_C^e
   std::optional<Eigen::Vector3d> centre;  // head centre m; default: the surface's area centroid
   TrajectoryHeuristic heuristic;
   bool check_collisions = true;
@@ -44,8 +44,8 @@ struct TrajectoryRequest {
   // with a robot
   PathObjective objective = PathObjective::coc;
   PathSolver solver = PathSolver::optimal;
-  bool relax = false;                        // pitch relaxation (Eq. 3.26) in one step
-  std::optional<double> two_step_deg;        // two-step strategy threshold (Sec. 3.4.3.6)
+  bool relax = false;                  // pitch relaxation (Eq. 3.26) in one step
+  std::optional<double> two_step_deg;  // two-step strategy threshold (Sec. 3.4.3.6)
   PitchRelaxation relaxation;
   unsigned configuration_mask = 0xFF;
   robot::Joints alpha = robot::Joints::Ones();

@@ -2,16 +2,18 @@
 
 #include <cmath>
 
-#include "core/json_eigen.h"
+#include "core/json_members.h"
 
 namespace cm::robot {
-void to_json(nlohmann::json& j, const IkSolution& s) { j = {{"joints_deg", s.q_deg}, {"configuration", s.configuration}}; }
+void to_json(nlohmann::json& j, const IkSolution& s) {
+  j = {{"joints_deg", s.q_deg}, {"configuration", s.configuration}};
+}
 }  // namespace cm::robot
 
 namespace cm::planning {
 
 void to_json(nlohmann::json& j, const CoilTarget& t) {
-  j = {{"pose", t.pose}, {"surface_point", t.surface_point}, {"normal", t.normal}, {"yaw_reference", t.yaw_reference}};
+  CM_JSON_MEMBERS(j, t, pose, surface_point, normal, yaw_reference);
 }
 
 void to_json(nlohmann::json& j, const GridTarget& t) {
@@ -22,16 +24,13 @@ void to_json(nlohmann::json& j, const GridTarget& t) {
 void to_json(nlohmann::json& j, const TargetGrid& g) { j = {{"base", g.base}, {"targets", g.targets}}; }
 
 void to_json(nlohmann::json& j, const PathCollision& c) {
-  j = {{"first_colliding_pose", c.first_colliding_pose},
-       {"penetration_mm", c.penetration_mm},
-       {"clearance_mm", c.clearance_mm}};
+  CM_JSON_MEMBERS(j, c, first_colliding_pose, penetration_mm, clearance_mm);
 }
 
 void to_json(nlohmann::json& j, const HeuristicTrajectory& t) {
-  j = {{"head_centre", t.head_centre},     {"arc_axis", t.arc_axis},       {"arc_deg", t.arc_deg},
-       {"lift_mm", t.lift_mm},             {"lift_skipped", t.lift_skipped}, {"n_a", t.n_a},
-       {"n_t", t.n_t},                     {"start_yaw_deg", t.start_yaw_deg}, {"end_yaw_deg", t.end_yaw_deg},
-       {"lower_turn_deg", t.lower_turn_deg}, {"poses", nlohmann::json::array()}};
+  CM_JSON_MEMBERS(j, t, head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, n_a, n_t, start_yaw_deg, end_yaw_deg,
+                  lower_turn_deg);
+  j["poses"] = nlohmann::json::array();
   for (size_t i = 0; i < t.poses.size(); ++i) {
     nlohmann::json p = {{"index", i}, {"segment", segment_name(t.segments[i])}, {"pose", t.poses[i]}};
     if (t.arc_t[i] >= 0) p["arc_t"] = t.arc_t[i], p["yaw_deg"] = t.yaw_deg[i];
@@ -40,10 +39,8 @@ void to_json(nlohmann::json& j, const HeuristicTrajectory& t) {
 }
 
 void to_json(nlohmann::json& j, const PlannedPath& p) {
-  j = {{"value_deg", p.value},         {"rjm_deg", p.rjm_deg},
-       {"coc_deg", p.coc_deg},         {"relaxed", p.relaxed},
-       {"layer_sizes", p.layer_sizes}, {"edges_evaluated", p.edges_evaluated},
-       {"poses", nlohmann::json::array()}};
+  CM_JSON_MEMBERS(j, p, rjm_deg, coc_deg, relaxed, layer_sizes, edges_evaluated);
+  j["value_deg"] = p.value, j["poses"] = nlohmann::json::array();
   for (size_t i = 0; i < p.poses.size(); ++i)
     j["poses"].push_back({{"index", i + 1},
                           {"joints_deg", p.poses[i].q_deg},
@@ -60,12 +57,7 @@ void to_json(nlohmann::json& j, const RobotPath& p) {
 }
 
 void to_json(nlohmann::json& j, const ForwardReport& r) {
-  j = {{"robot", r.robot},
-       {"joints_deg", r.joints_deg},
-       {"within_limits", r.within_limits},
-       {"configuration", r.configuration},
-       {"flange_pose", r.flange_pose},
-       {"coil_pose", r.coil_pose}};
+  CM_JSON_MEMBERS(j, r, robot, joints_deg, within_limits, configuration, flange_pose, coil_pose);
 }
 
 void to_json(nlohmann::json& j, const InverseReport& r) {
@@ -79,16 +71,9 @@ void to_json(nlohmann::json& j, const CompensationStep& s) {
 }
 
 void to_json(nlohmann::json& j, const CompensationRun& r) {
-  j = {{"final_error_mm", r.final_error_mm},
-       {"final_error_deg", r.final_error_deg},
-       {"updates", r.updates},
-       {"moved", r.moved},
-       {"refused", r.refused},
-       {"configuration_changed", r.configuration_changed},
-       {"max_joint_step_deg", r.max_joint_step_deg},
-       {"final_joints_deg", r.final_q_deg},
-       {"head_shift_mm", r.head_shift_mm},
-       {"head_rotation_deg", r.head_rotation_deg}};
+  CM_JSON_MEMBERS(j, r, final_error_mm, final_error_deg, updates, moved, refused, configuration_changed,
+                  max_joint_step_deg, head_shift_mm, head_rotation_deg);
+  j["final_joints_deg"] = r.final_q_deg;
 }
 
 }  // namespace cm::planning

@@ -5,9 +5,9 @@
 // workflow's to_json is in plan_trajectory.h, the loop and contact simulations' in their headers.
 #include <nlohmann/json.hpp>
 
-#include "planning/compensation_simulation.h"
 #include "planning/coil_collision.h"
 #include "planning/coil_target.h"
+#include "planning/compensation_simulation.h"
 #include "planning/kinematics_report.h"
 #include "planning/path_planning.h"
 #include "planning/target_grid.h"
@@ -20,10 +20,10 @@ void to_json(nlohmann::json& j, const IkSolution& s);  // joints_deg, configurat
 
 namespace cm::planning {
 
-void to_json(nlohmann::json& j, const CoilTarget& t);    // pose, surface_point, normal, yaw_reference
-void to_json(nlohmann::json& j, const GridTarget& t);    // the target's keys + i, j, grid_point
-void to_json(nlohmann::json& j, const TargetGrid& g);    // base, targets
-void to_json(nlohmann::json& j, const PathCollision& c); // first_colliding_pose, penetration_mm, clearance_mm
+void to_json(nlohmann::json& j, const CoilTarget& t);     // pose, surface_point, normal, yaw_reference
+void to_json(nlohmann::json& j, const GridTarget& t);     // the target's keys + i, j, grid_point
+void to_json(nlohmann::json& j, const TargetGrid& g);     // base, targets
+void to_json(nlohmann::json& j, const PathCollision& c);  // first_colliding_pose, penetration_mm, clearance_mm
 // head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, n_a, n_t, start_yaw_deg, end_yaw_deg,
 // lower_turn_deg, poses [{index, segment, pose, arc_t and yaw_deg on the arc}]
 void to_json(nlohmann::json& j, const HeuristicTrajectory& t);

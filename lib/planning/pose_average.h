@@ -25,7 +25,10 @@ class PoseAverage {
   size_t size() const { return count_; }
   bool full() const { return count_ == buffer_.size(); }
   Pose mean() const;  // of the last min(size, window) readings; identity when empty
-  void clear() { count_ = 0; next_ = 0; }
+  void clear() {
+    count_ = 0;
+    next_ = 0;
+  }
 
  private:
   std::vector<Pose> buffer_;

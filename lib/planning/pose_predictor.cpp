@@ -30,9 +30,10 @@ void PosePredictor::update(double t, const Pose& m) {
   for (int k = 0; k < 6; ++k) {
     Axis& a = axes_[k];
     const double z = k < 3 ? p[k] : r[k - 3];
-    const double q = k < 3 ? s_.accel_sigma_mm_s2 * s_.accel_sigma_mm_s2 : s_.accel_sigma_deg_s2 * s_.accel_sigma_deg_s2;
-    const double R = k < 3 ? s_.measurement_sigma_mm * s_.measurement_sigma_mm
-                           : s_.measurement_sigma_deg * s_.measurement_sigma_deg;
+    const double q =
+        k < 3 ? s_.accel_sigma_mm_s2 * s_.accel_sigma_mm_s2 : s_.accel_sigma_deg_s2 * s_.accel_sigma_deg_s2;
+    const double R =
+        k < 3 ? s_.measurement_sigma_mm * s_.measurement_sigma_mm : s_.measurement_sigma_deg * s_.measurement_sigma_deg;
     if (!initialised_) {
       a.x = z, a.v = 0, a.P00 = R, a.P01 = 0, a.P11 = 1e6;
       continue;

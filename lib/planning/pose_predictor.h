@@ -13,9 +13,9 @@
 namespace cm::planning {
 
 struct PredictorSettings {
-  double accel_sigma_mm_s2 = 20;        // white-acceleration intensity of the head (translation)
-  double accel_sigma_deg_s2 = 2;        // and of its rotation (tuned on the loop simulation, docs/planning.md)
-  double measurement_sigma_mm = 0.1;    // tracker jitter
+  double accel_sigma_mm_s2 = 20;      // white-acceleration intensity of the head (translation)
+  double accel_sigma_deg_s2 = 2;      // and of its rotation (tuned on the loop simulation, docs/planning.md)
+  double measurement_sigma_mm = 0.1;  // tracker jitter
   double measurement_sigma_deg = 0.1;
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/enum_names.h"
 #include "core/input_error.h"
 #include "planning/stop_distance.h"
 
@@ -12,10 +13,12 @@ void SafetyLimits::validate() const {
   auto finite = [](double x) { return std::isfinite(x); };
   if (!finite(joint_speed_fraction) || !(joint_speed_fraction > 0) || joint_speed_fraction > 1)
     throw InputError("safety: the joint speed fraction must lie in (0, 1]");
-  if (!finite(max_coil_speed_mm_s) || !(max_coil_speed_mm_s > 0)) throw InputError("safety: the maximum coil speed must be > 0 mm/s");
+  if (!finite(max_coil_speed_mm_s) || !(max_coil_speed_mm_s > 0))
+    throw InputError("safety: the maximum coil speed must be > 0 mm/s");
   if (!finite(split_move_mm) || !(split_move_mm > 0)) throw InputError("safety: the move split length must be > 0 mm");
   if (!finite(pause_s) || pause_s < 0) throw InputError("safety: the pause must be >= 0 s");
-  if (!finite(max_marker_loss_s) || !(max_marker_loss_s > 0)) throw InputError("safety: the marker-loss bound must be > 0 s");
+  if (!finite(max_marker_loss_s) || !(max_marker_loss_s > 0))
+    throw InputError("safety: the marker-loss bound must be > 0 s");
   if (!finite(max_head_speed_mm_s) || max_head_speed_mm_s < 0)
     throw InputError("safety: the head speed bound must be >= 0 mm/s (0: off)");
   if (!finite(v_crit_mm_s) || v_crit_mm_s < 0) throw InputError("safety: v_crit must be >= 0 mm/s (0: off)");
@@ -23,20 +26,19 @@ void SafetyLimits::validate() const {
 }
 
 const char* safety_event_name(SafetyEventKind k) {
-  switch (k) {
-    case SafetyEventKind::marker_lost: return "marker_lost";
-    case SafetyEventKind::head_too_fast: return "head_too_fast";
-    case SafetyEventKind::speed_disagreement: return "speed_disagreement";
-    case SafetyEventKind::contact_stop: return "contact_stop";
-    case SafetyEventKind::contact_emergency: return "contact_emergency";
-    case SafetyEventKind::collision: return "collision";
-    default: return "refused";
-  }
+  static const EnumNames<SafetyEventKind> names = {{SafetyEventKind::marker_lost, "marker_lost"},
+                                                   {SafetyEventKind::head_too_fast, "head_too_fast"},
+                                                   {SafetyEventKind::speed_disagreement, "speed_disagreement"},
+                                                   {SafetyEventKind::contact_stop, "contact_stop"},
+                                                   {SafetyEventKind::contact_emergency, "contact_emergency"},
+                                                   {SafetyEventKind::collision, "collision"},
+                                                   {SafetyEventKind::refused, "refused"}};
+  return enum_name(names, k);
 }
 
 nlohmann::json to_json(const SafetyEvent& e) {
-  return {{"t_s", e.t_s},       {"kind", safety_event_name(e.kind)}, {"value", e.value},
-          {"bound", e.bound},   {"emergency_stop", e.emergency_stop}, {"detail", e.detail}};
+  return {{"t_s", e.t_s},     {"kind", safety_event_name(e.kind)},  {"value", e.value},
+          {"bound", e.bound}, {"emergency_stop", e.emergency_stop}, {"detail", e.detail}};
 }
 
 SafetyMonitor::SafetyMonitor(const SafetyLimits& limits, double f, double sigma) : L_(limits), f_(f) {

@@ -24,25 +24,32 @@
 namespace cm::planning {
 
 struct SafetyLimits {
-  double joint_speed_fraction = 0.03;   // of the robot's maximum joint speeds
+  double joint_speed_fraction = 0.03;  // of the robot's maximum joint speeds
   double max_coil_speed_mm_s = 250;
   double split_move_mm = 20, pause_s = 0.2;
   double max_marker_loss_s = 0.25;
-  double max_head_speed_mm_s = 300;     // 0: not monitored
-  double v_crit_mm_s = 100;             // speed disagreement; 0: not monitored
-  int velocity_average = 0;             // n of Eq. 3.33; 0: from Sec. 3.5.2.2's rule
-  void validate() const;                // InputError for limits <= 0 (or < 0 where 0 switches off)
+  double max_head_speed_mm_s = 300;  // 0: not monitored
+  double v_crit_mm_s = 100;          // speed disagreement; 0: not monitored
+  int velocity_average = 0;          // n of Eq. 3.33; 0: from Sec. 3.5.2.2's rule
+  void validate() const;             // InputError for limits <= 0 (or < 0 where 0 switches off)
 };
 
-enum class SafetyEventKind { marker_lost, head_too_fast, speed_disagreement, contact_stop, contact_emergency,
-                             collision, refused };
+enum class SafetyEventKind {
+  marker_lost,
+  head_too_fast,
+  speed_disagreement,
+  contact_stop,
+  contact_emergency,
+  collision,
+  refused
+};
 const char* safety_event_name(SafetyEventKind k);
 
 struct SafetyEvent {
   double t_s = 0;
   SafetyEventKind kind = SafetyEventKind::marker_lost;
-  double value = 0, bound = 0;   // the measured quantity and its limit
-  bool emergency_stop = true;    // false: informative (a refused compensation step, a normal contact stop)
+  double value = 0, bound = 0;  // the measured quantity and its limit
+  bool emergency_stop = true;   // false: informative (a refused compensation step, a normal contact stop)
   std::string detail;
 };
 nlohmann::json to_json(const SafetyEvent& e);

@@ -10,7 +10,8 @@ namespace cm::planning {
 RobotDynamics robot_dynamics(const robot::Robot& r, double speed_fraction, double acceleration_fraction,
                              double command_latency_s) {
   if (!(r.max_speed_deg_s.minCoeff() > 0) || !(r.max_acceleration_deg_s2.minCoeff() > 0))
-    throw InputError("robot '" + r.name + "' has no joint speed/acceleration limits (max_joint_speed_deg_s, "
+    throw InputError("robot '" + r.name +
+                     "' has no joint speed/acceleration limits (max_joint_speed_deg_s, "
                      "max_joint_acceleration_deg_s2 in its JSON)");
   if (!(speed_fraction > 0) || !(speed_fraction <= 1) || !(acceleration_fraction > 0) || !(acceleration_fraction <= 1))
     throw InputError("robot speed and acceleration fractions must lie in (0, 1]");
@@ -30,8 +31,8 @@ double JointMove::s_at(double t) const {
   if (u <= 0 || duration <= 0) return u <= 0 ? 0.0 : 1.0;
   if (u >= duration) return 1.0;
   if (a_s < 0) return std::min(1.0, v_s * u + 0.5 * a_s * u * u);  // decelerate-only (stop_move)
-  const double ta = std::min(v_s / a_s, duration / 2);  // acceleration phase
-  const double vp = a_s * ta;                            // peak rate
+  const double ta = std::min(v_s / a_s, duration / 2);             // acceleration phase
+  const double vp = a_s * ta;                                      // peak rate
   if (u < ta) return 0.5 * a_s * u * u;
   if (u < duration - ta) return 0.5 * a_s * ta * ta + vp * (u - ta);
   const double r = duration - u;

@@ -19,7 +19,7 @@ struct RobotDynamics {
   robot::Joints max_speed_deg_s = robot::Joints::Constant(180);
   robot::Joints max_acceleration_deg_s2 = robot::Joints::Constant(900);
   double speed_fraction = 0.1, acceleration_fraction = 0.1;  // of the maxima ([Matthaeus2008] standard: 10 %)
-  double command_latency_s = 0.016;  // from issuing a command to the start of motion
+  double command_latency_s = 0.016;                          // from issuing a command to the start of motion
 };
 
 // The dynamics of a shipped robot (its JSON maxima), throws InputError when the robot has none.
@@ -29,12 +29,12 @@ RobotDynamics robot_dynamics(const robot::Robot& robot, double speed_fraction, d
 // One synchronised trapezoidal move; times relative to its start.
 struct JointMove {
   robot::Joints from = robot::Joints::Zero(), to = robot::Joints::Zero();
-  double t_start = 0;         // absolute time the motion starts (after the command latency)
-  double v_s = 0, a_s = 0;    // limits of the path parameter s in [0, 1] (1/s, 1/s^2); a_s < 0: a
-                              // decelerate-only move from rate v_s (a stop, see stop_move)
-  double duration = 0;        // s
-  double s_at(double t) const;      // path parameter at absolute time t (clamped)
-  double sdot_at(double t) const;   // its rate
+  double t_start = 0;              // absolute time the motion starts (after the command latency)
+  double v_s = 0, a_s = 0;         // limits of the path parameter s in [0, 1] (1/s, 1/s^2); a_s < 0: a
+                                   // decelerate-only move from rate v_s (a stop, see stop_move)
+  double duration = 0;             // s
+  double s_at(double t) const;     // path parameter at absolute time t (clamped)
+  double sdot_at(double t) const;  // its rate
   robot::Joints q_at(double t) const { return from + s_at(t) * (to - from); }
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/enum_names.h"
 #include "core/input_error.h"
 
 namespace cm::planning {
@@ -11,28 +12,23 @@ namespace cm::planning {
 Pose HeadMotion::at(double t) const {
   const double f = duration_s > 0 ? std::clamp((t - t0_s) / duration_s, 0.0, 1.0) : (t >= t0_s ? 1.0 : 0.0);
   Pose m = Pose::Identity();
-  m.topLeftCorner<3, 3>() =
-      Eigen::AngleAxisd(f * rotation_deg * M_PI / 180.0, axis.normalized()).toRotationMatrix();
+  m.topLeftCorner<3, 3>() = Eigen::AngleAxisd(f * rotation_deg * M_PI / 180.0, axis.normalized()).toRotationMatrix();
   Pose out = start * m;
   out.topRightCorner<3, 1>() += f * shift_mm;
   return out;
 }
 
-const char* head_motion_kind_name(HeadMotionKind k) {
-  switch (k) {
-    case HeadMotionKind::still: return "still";
-    case HeadMotionKind::drift: return "drift";
-    case HeadMotionKind::step: return "step";
-    case HeadMotionKind::oscillation: return "oscillation";
-    default: return "wiggle";
-  }
-}
+namespace {
+const EnumNames<HeadMotionKind> kHeadMotionKinds = {{HeadMotionKind::still, "still"},
+                                                    {HeadMotionKind::drift, "drift"},
+                                                    {HeadMotionKind::step, "step"},
+                                                    {HeadMotionKind::oscillation, "oscillation"},
+                                                    {HeadMotionKind::wiggle, "wiggle"}};
+}  // namespace
 
+const char* head_motion_kind_name(HeadMotionKind k) { return enum_name(kHeadMotionKinds, k); }
 HeadMotionKind parse_head_motion_kind(const std::string& name) {
-  for (auto k : {HeadMotionKind::still, HeadMotionKind::drift, HeadMotionKind::step, HeadMotionKind::oscillation,
-                 HeadMotionKind::wiggle})
-    if (name == head_motion_kind_name(k)) return k;
-  throw InputError("head motion: expected still, drift, step, oscillation or wiggle, got '" + name + "'");
+  return parse_enum(kHeadMotionKinds, name, "head motion");
 }
 
 void HeadMotionScript::validate() const {
@@ -45,9 +41,12 @@ void HeadMotionScript::validate() const {
 
 double HeadMotionScript::motion_end_s() const {
   switch (kind) {
-    case HeadMotionKind::still: return t0_s;
-    case HeadMotionKind::step: return t0_s + std::abs(amplitude_mm) / speed_mm_s;
-    default: return INFINITY;
+    case HeadMotionKind::still:
+      return t0_s;
+    case HeadMotionKind::step:
+      return t0_s + std::abs(amplitude_mm) / speed_mm_s;
+    default:
+      return INFINITY;
   }
 }
 
@@ -57,7 +56,8 @@ Pose HeadMotionScript::at(double t) const {
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   const Eigen::Vector3d d = direction.normalized();
   if (u > 0) switch (kind) {
-      case HeadMotionKind::still: break;
+      case HeadMotionKind::still:
+        break;
       case HeadMotionKind::drift:
         offset = speed_mm_s * u, angle = rotation_deg * u;
         break;
@@ -100,7 +100,8 @@ Pose SimulatedTracker::read(const Pose& truth) {
   if (jitter_deg_ > 0) {
     Eigen::Vector3d axis(n(rng_), n(rng_), n(rng_));
     const double angle = jitter_deg_ * n(rng_) * M_PI / 180.0;
-    out.topLeftCorner<3, 3>() = truth.topLeftCorner<3, 3>() * Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+    out.topLeftCorner<3, 3>() =
+        truth.topLeftCorner<3, 3>() * Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
   }
   if (jitter_mm_ > 0) out.topRightCorner<3, 1>() += jitter_mm_ * Eigen::Vector3d(n(rng_), n(rng_), n(rng_));
   return out;

@@ -22,14 +22,14 @@ const char* grid_projection_name(GridProjection p);
 
 struct GridSpec {
   double spacing_x_mm = 10, spacing_y_mm = 10;
-  int x_plus = 0, x_minus = 0, y_plus = 0, y_minus = 0;
+  int x_plus = 1, x_minus = 1, y_plus = 1, y_minus = 1;  // a 3 x 3 grid by default
   GridProjection projection = GridProjection::ray;
 };
 
 struct GridTarget {
-  int i = 0, j = 0;                      // column (x) and row (y) index, 0 = base
-  Eigen::Vector3d grid_point{0, 0, 0};   // g_ij
-  CoilTarget target;                     // at h_ij = target.surface_point
+  int i = 0, j = 0;                     // column (x) and row (y) index, 0 = base
+  Eigen::Vector3d grid_point{0, 0, 0};  // g_ij
+  CoilTarget target;                    // at h_ij = target.surface_point
 };
 
 struct TargetGrid {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/enum_names.h"
 #include "core/input_error.h"
 
 namespace cm::planning {
@@ -42,13 +43,11 @@ Pose make_pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
 }  // namespace
 
 const char* segment_name(TrajectorySegment s) {
-  switch (s) {
-    case TrajectorySegment::start: return "start";
-    case TrajectorySegment::lift: return "lift";
-    case TrajectorySegment::arc: return "arc";
-    case TrajectorySegment::lower: return "lower";
-  }
-  return "?";
+  static const EnumNames<TrajectorySegment> names = {{TrajectorySegment::start, "start"},
+                                                     {TrajectorySegment::lift, "lift"},
+                                                     {TrajectorySegment::arc, "arc"},
+                                                     {TrajectorySegment::lower, "lower"}};
+  return enum_name(names, s);
 }
 
 double arc_yaw_deg(const Pose& coil_pose, const Eigen::Vector3d& head_centre, const Eigen::Vector3d& arc_axis) {
@@ -65,7 +64,8 @@ HeuristicTrajectory heuristic_trajectory(const headsurface::HeadSurface& head, c
   if (!m.allFinite()) throw InputError("trajectory: the head centre is not finite");
   if (P.arc_poses_max < 1 || P.lower_poses_max < 1 || !(P.arc_deg_per_pose > 0) || !(P.lower_deg_per_pose > 0) ||
       P.lift_min_mm < 0 || P.lift_max_mm < P.lift_min_mm || P.lift_per_deg < 0)
-    throw InputError("trajectory: heuristic parameters out of range (pose counts >= 1, steps > 0, 0 <= lift_min <= lift_max)");
+    throw InputError(
+        "trajectory: heuristic parameters out of range (pose counts >= 1, steps > 0, 0 <= lift_min <= lift_max)");
   const Eigen::Vector3d s = start.block<3, 1>(0, 3), e = target.block<3, 1>(0, 3), ze = target.block<3, 1>(0, 2);
   if ((s - m).norm() < 1e-6 || (e - m).norm() < 1e-6)
     throw InputError("trajectory: the start or target coil origin is at the head centre");
@@ -75,7 +75,9 @@ HeuristicTrajectory heuristic_trajectory(const headsurface::HeadSurface& head, c
   // phi from the unlifted directions (the lift is radial, so s' has the same direction as s).
   const Eigen::Vector3d a_dir = (s - m).normalized();
   // d depends on phi, and e' = e - d z_e on d: phi from e first (exact when z_e is radial), then d.
-  const auto angle_to = [&](const Eigen::Vector3d& p) { return std::acos(std::clamp(a_dir.dot((p - m).normalized()), -1.0, 1.0)); };
+  const auto angle_to = [&](const Eigen::Vector3d& p) {
+    return std::acos(std::clamp(a_dir.dot((p - m).normalized()), -1.0, 1.0));
+  };
   double phi = angle_to(e) / kDeg;
   const double d = std::min(P.lift_max_mm, P.lift_min_mm + P.lift_per_deg * phi);
   const Eigen::Vector3d e_up = e - d * ze;
@@ -91,8 +93,8 @@ HeuristicTrajectory heuristic_trajectory(const headsurface::HeadSurface& head, c
   if (k.norm() < 1e-9) {
     if (a_dir.dot(b_dir) < 0) {
       std::ostringstream msg;
-      msg << "trajectory infeasible: start and target lie on opposite sides of the head centre (arc angle "
-          << phi << " deg), so the arc plane is undefined; move the coil to an intermediate pose first";
+      msg << "trajectory infeasible: start and target lie on opposite sides of the head centre (arc angle " << phi
+          << " deg), so the arc plane is undefined; move the coil to an intermediate pose first";
       throw InputError(msg.str());
     }
     // A radial move: any axis normal to a serves.

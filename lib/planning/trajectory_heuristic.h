@@ -41,14 +41,14 @@ enum class TrajectorySegment { start, lift, arc, lower };
 const char* segment_name(TrajectorySegment s);
 
 struct HeuristicTrajectory {
-  std::vector<Pose> poses;                   // ^I T_C^i, i = 0..n (0 = start)
-  std::vector<TrajectorySegment> segments;   // one per pose
-  std::vector<double> arc_t;                 // t of arc poses, -1 elsewhere
-  std::vector<double> yaw_deg;               // gamma(t) on the arc, 0 elsewhere
+  std::vector<Pose> poses;                  // ^I T_C^i, i = 0..n (0 = start)
+  std::vector<TrajectorySegment> segments;  // one per pose
+  std::vector<double> arc_t;                // t of arc poses, -1 elsewhere
+  std::vector<double> yaw_deg;              // gamma(t) on the arc, 0 elsewhere
   Eigen::Vector3d head_centre{0, 0, 0};
-  Eigen::Vector3d arc_axis{0, 0, 1};        // k
+  Eigen::Vector3d arc_axis{0, 0, 1};  // k
   double arc_deg = 0, lift_mm = 0;
-  double lower_turn_deg = 0;                // rotation between the last arc pose and the first lowering pose
+  double lower_turn_deg = 0;  // rotation between the last arc pose and the first lowering pose
   double start_yaw_deg = 0, end_yaw_deg = 0;
   int n_a = 0, n_t = 0;
   bool lift_skipped = false;

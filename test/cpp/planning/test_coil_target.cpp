@@ -70,7 +70,8 @@ TEST(CoilTarget, FromMarkedPointsOnTheMeshHead) {
   double face_angle = 0;
   for (long f = 0; f < mesh.faces.rows(); ++f)
     for (int v = 0; v < 3; ++v)
-      face_angle = std::max(face_angle, test::angle_deg(head.face_normal(f), mesh.vertices.row(mesh.faces(f, v)).transpose()));
+      face_angle =
+          std::max(face_angle, test::angle_deg(head.face_normal(f), mesh.vertices.row(mesh.faces(f, v)).transpose()));
   std::mt19937 rng(2);
   std::normal_distribution<double> g;
   for (int k = 0; k < 60; ++k) {

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -44,7 +44,8 @@ double dense_clearance(const robot::Robot& r, const robot::Joints& a, const robo
   double best = 1e300;
   for (int k = 0; k <= 400; ++k) {
     const Pose T = robot::forward_kinematics(r, a + (b - a) * (k / 400.0)) * tool;
-    for (const auto& p : pts) best = std::min(best, (T.topLeftCorner<3, 3>() * p + T.topRightCorner<3, 1>() - centre).norm() - R);
+    for (const auto& p : pts)
+      best = std::min(best, (T.topLeftCorner<3, 3>() * p + T.topRightCorner<3, 1>() - centre).norm() - R);
   }
   return best;
 }
@@ -60,7 +61,8 @@ TEST(CollisionSafety, PitchPlusTwentyLowersTheHandleEndAndRaisesTheFrontRim) {
   const CoilCasing C;
   const Eigen::Vector4d handle_end(0, C.y_max + C.handle_length_mm, C.handle_z_max, 1), front(0, C.y_min, 0, 1);
   const Pose P = relax_pitch(T, 20);
-  const double h0 = head.signed_distance((T * handle_end).head<3>()), h1 = head.signed_distance((P * handle_end).head<3>());
+  const double h0 = head.signed_distance((T * handle_end).head<3>()),
+               h1 = head.signed_distance((P * handle_end).head<3>());
   const double f0 = head.signed_distance((T * front).head<3>()), f1 = head.signed_distance((P * front).head<3>());
   EXPECT_LT(h1, h0 - 30);  // the handle end comes down by ~ 205 sin 20 = 70 mm (less on the curved head)
   EXPECT_GT(f1, f0 + 10);  // the front rim rises by ~ 45 sin 20 = 15 mm
@@ -86,8 +88,8 @@ TEST(CollisionSafety, CellCheckEqualsAllSamples) {
   int hits = 0;
   for (int k = 0; k < 200; ++k) {
     Pose T = Pose::Identity();
-    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(M_PI * U(rng), Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized())
-                                  .toRotationMatrix();
+    T.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(M_PI * U(rng), Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized()).toRotationMatrix();
     T.topRightCorner<3, 1>() = Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized() * (R + 40 * U(rng) + 20);
     const PoseClearance all = casing_clearance(head, T, CoilCasing{});
     const Contact c = chk.coil_pose(T);
@@ -100,33 +102,33 @@ TEST(CollisionSafety, CellCheckEqualsAllSamples) {
   EXPECT_GT(hits, 20);
 }
 
-// The planted collision: the thesis-like left-to-right arc (Sec. 3.4.3.5) over a sphere head of radius
-// 126 mm about the arc centre, so every tangential pose is 4 mm clear. The unchecked optimal search
-// (the old behaviour) makes the hand flip between poses 5 and 6 and that joint-interpolated move
-// sweeps the casing 4 mm into the head; the checked search returns a path whose every move is clear by
-// the independent dense check, or (equally safe) refuses, naming the move and the part.
-TEST(CollisionSafety, PlantedCollisionOldPathTouchesNewPathDoesNot) {
-  constexpr double R = 126;
-  const robot::Robot viper = robot::Robot::load("adept-viper-s850");
-  const CoilCasing C;
-  const Eigen::Vector3d centre = ArcTrajectory{}.centre;
-  const headsurface::HeadSurface head(test::icosphere(5, R));
-  const double dev = test::sphere_mesh_deviation(head.mesh(), R);
+// The planted collisions' set-up: the thesis-like left-to-right arc (Sec. 3.4.3.5) over a sphere head of
+// radius 126 mm about the arc centre, so every tangential pose is 4 mm clear; poses 4..8 around the hand
+// flip (keeps the tests short), started where the unchecked full path is at pose 3. worst_pose and
+// worst_move: the independent dense check of a path's poses alone and of its moves (end points included).
+struct PlantedArc {
+  static constexpr double R = 126;
+  robot::Robot viper = robot::Robot::load("adept-viper-s850");
+  CoilCasing C;
+  Eigen::Vector3d centre = ArcTrajectory{}.centre;
+  headsurface::HeadSurface head{test::icosphere(5, R)};
+  double dev = test::sphere_mesh_deviation(head.mesh(), R);
   Pose image_from_robot = Pose::Identity();
-  image_from_robot.topRightCorner<3, 1>() = -centre;  // the head mesh is centred at the image origin
-  PathRequest full = thesis_like_request(viper);
-  const PlannedPath full_old = plan_path(viper, full);
-  // Poses 4..8 around the flip (keeps the test short), started where the old path is at pose 3.
-  PathRequest req = full;
-  req.start_deg = full_old.poses[2].q_deg;
-  req.coil_poses.assign(full.coil_poses.begin() + 3, full.coil_poses.begin() + 8);
-  req.head_distance_mm.assign(full.head_distance_mm.begin() + 3, full.head_distance_mm.begin() + 8);
-  for (const auto& T : req.coil_poses) {  // the tangential poses are clear
-    EXPECT_GT(casing_clearance(head, image_from_robot * T, C).clearance_mm, 3);
-    Pose Ti = image_from_robot * T;
-    EXPECT_NEAR((Ti.topRightCorner<3, 1>()).norm() - R, 4, 1e-9);
+  PathRequest full = thesis_like_request(viper), req;
+  PlantedArc() {
+    image_from_robot.topRightCorner<3, 1>() = -centre;  // the head mesh is centred at the image origin
+    req = full;
+    req.start_deg = plan_path(viper, full).poses[2].q_deg;
+    req.coil_poses.assign(full.coil_poses.begin() + 3, full.coil_poses.begin() + 8);
+    req.head_distance_mm.assign(full.head_distance_mm.begin() + 3, full.head_distance_mm.begin() + 8);
   }
-  auto worst_move = [&](const PlannedPath& p) {
+  double worst_pose(const PlannedPath& p) const {
+    double worst = 1e300;
+    for (const auto& v : p.poses)
+      worst = std::min(worst, dense_clearance(viper, v.q_deg, v.q_deg, req.flange_to_coil, C, centre, R));
+    return worst;
+  }
+  double worst_move(const PlannedPath& p) const {
     double worst = 1e300;
     robot::Joints prev = req.start_deg;
     for (const auto& v : p.poses) {
@@ -134,24 +136,84 @@ TEST(CollisionSafety, PlantedCollisionOldPathTouchesNewPathDoesNot) {
       prev = v.q_deg;
     }
     return worst;
-  };
-  const PlannedPath old = plan_path(viper, req);  // unchecked: what the old CLI commanded
-  const double old_worst = worst_move(old);
-  EXPECT_LT(old_worst, -C.contact_tolerance_mm - dev - 1) << "the unchecked path should touch the head";
-  const CollisionChecker chk(head, {}, &viper, image_from_robot, req.flange_to_coil);
-  req.collision = &chk;
-  try {
-    const PlannedPath safe = plan_path(viper, req);
-    EXPECT_GE(worst_move(safe), -C.contact_tolerance_mm + dev) << "the checked path touches the head";
-    EXPECT_GT(safe.rejected_moves, 0);
-    EXPECT_GT(safe.searches, 1);
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("no collision-free path"), std::string::npos) << m;
-    EXPECT_TRUE(m.find("casing") != std::string::npos || m.find("handle") != std::string::npos ||
-                m.find("link") != std::string::npos)
-        << m;
   }
+};
+
+// The planted collision in the joint motion: the unchecked optimal search (the old behaviour) makes the
+// hand flip between poses 5 and 6 and that joint-interpolated move sweeps the casing 4 mm into the head;
+// the checked search returns a path whose every move is clear by the independent dense check.
+TEST(CollisionSafety, PlantedCollisionOldPathTouchesNewPathDoesNot) {
+  PlantedArc P;
+  PathRequest& req = P.req;
+  const double tol = P.C.contact_tolerance_mm;
+  for (const auto& T : req.coil_poses) {  // the tangential poses are clear
+    EXPECT_GT(casing_clearance(P.head, P.image_from_robot * T, P.C).clearance_mm, 3);
+    const Pose Ti = P.image_from_robot * T;
+    EXPECT_NEAR(Ti.col(3).head<3>().norm() - P.R, 4, 1e-9);
+  }
+  const PlannedPath old = plan_path(P.viper, req);  // unchecked: what the old CLI commanded
+  EXPECT_GT(P.worst_pose(old), -tol + P.dev);       // its poses are clear ...
+  EXPECT_LT(P.worst_move(old), -tol - P.dev - 1) << "the unchecked path should touch the head";  // its moves not
+  const CollisionChecker chk(P.head, {}, &P.viper, P.image_from_robot, req.flange_to_coil);
+  req.collision = &chk;
+  const PlannedPath safe = plan_path(P.viper, req);
+  EXPECT_GE(P.worst_move(safe), -tol + P.dev) << "the checked path touches the head";
+  EXPECT_GT(safe.rejected_moves, 0);
+  EXPECT_GT(safe.searches, 1);
+  EXPECT_GE(safe.value, old.value - 1e-9);  // optimal among fewer (the safe) paths
+}
+
+// The planted collision through the relaxation: the same arc with pitch relaxation over the full range
+// (-60 ... 30 deg at every pose) and the rjm objective, whose relaxed optimum pitches by 20-30 deg here
+// (coc's by 10). A pitch alpha brings the casing's bottom to 130 cos(alpha) mm from the centre, 3.8 mm
+// into the sphere at 20 deg: the unchecked relaxed optimum commands such poses; the checked search
+// removes them from the graph (rejected_candidates > 0) and every pose and move it returns is clear.
+TEST(CollisionSafety, PlantedCollisionRelaxedCandidatesAreRemoved) {
+  PlantedArc P;
+  PathRequest& req = P.req;
+  req.relax = true;
+  req.objective = PathObjective::rjm;
+  req.head_distance_mm.assign(5, 50.0);
+  const double tol = P.C.contact_tolerance_mm;
+  const PlannedPath old = plan_path(P.viper, req);
+  ASSERT_TRUE(old.relaxed);
+  bool pitched = false;
+  for (const auto& v : old.poses) pitched = pitched || v.pitch_deg != 0;
+  EXPECT_TRUE(pitched) << "the unchecked relaxed optimum should use pitched candidates";
+  EXPECT_LT(P.worst_pose(old), -tol - P.dev - 1) << "an unchecked relaxed pose should touch the head";
+  const CollisionChecker chk(P.head, {}, &P.viper, P.image_from_robot, req.flange_to_coil);
+  req.collision = &chk;
+  const PlannedPath safe = plan_path(P.viper, req);
+  EXPECT_GT(safe.rejected_candidates, 0);
+  EXPECT_GE(P.worst_pose(safe), -tol + P.dev) << "a checked pose touches the head";
+  EXPECT_GE(P.worst_move(safe), -tol + P.dev) << "a checked move touches the head";
+  EXPECT_GE(safe.value, old.value - 1e-9);
+}
+
+// The motion check skips samples that a checked neighbour's slack proves clear: its verdict equals
+// checking every sample of the sampling (random moves around the planted arc, many of them colliding).
+TEST(CollisionSafety, MotionCheckWithSkippingEqualsEverySample) {
+  PlantedArc P;
+  const PlannedPath old = plan_path(P.viper, P.req);
+  const CollisionChecker chk(P.head, {}, &P.viper, P.image_from_robot, P.req.flange_to_coil);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-8, 8);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(old.poses.size()) - 1);
+  int hits = 0, clear = 0;
+  for (int k = 0; k < 16; ++k) {
+    robot::Joints a = old.poses[pick(rng)].q_deg, b = old.poses[pick(rng)].q_deg;
+    for (int j = 0; j < 6; ++j) a[j] += U(rng), b[j] += U(rng);
+    const Contact c = chk.motion(a, b);
+    bool any = false;
+    for (double s : chk.motion_samples(a, b)) any = any || chk.joints(a + s * (b - a)).collides;
+    EXPECT_EQ(c.collides, any) << k;
+    if (c.collides) {
+      EXPECT_TRUE(chk.joints(a + c.s * (b - a)).collides) << k;
+    }
+    (c.collides ? hits : clear)++;
+  }
+  EXPECT_GT(hits, 2);
+  EXPECT_GT(clear, 2);
 }
 
 }  // namespace

@@ -29,9 +29,7 @@ Pose make_pose(double rx_deg, double rz_deg, Eigen::Vector3d t) {
   return T;
 }
 
-double rotation_angle_deg(const Eigen::Matrix3d& R) {
-  return Eigen::AngleAxisd(R).angle() * 180 / M_PI;
-}
+double rotation_angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180 / M_PI; }
 
 CompensationRun simulate(double jitter_mm, double jitter_deg, size_t window) {
   const Robot r = Robot::load("adept-viper-s850");
@@ -64,8 +62,9 @@ TEST(MotionCompensation, JitteryTrackerStaysWithinTolerance) {
   const cm::Pose coil = cm::robot::forward_kinematics(rb, sc.start_deg) * cm::rigid_inverse(sc.frames.coil_from_flange);
   const cm::Pose rel = cm::rigid_inverse(sc.frames.robot_from_tracker * sc.head.at(3.0)) * coil;
   EXPECT_GT((rel.topRightCorner<3, 1>() - sc.frames.head_from_coil.topRightCorner<3, 1>()).norm(), 3.0);
-  EXPECT_NEAR(rotation_angle_deg(rel.topLeftCorner<3, 3>().transpose() * sc.frames.head_from_coil.topLeftCorner<3, 3>()),
-              5.0, 1e-9);
+  EXPECT_NEAR(
+      rotation_angle_deg(rel.topLeftCorner<3, 3>().transpose() * sc.frames.head_from_coil.topLeftCorner<3, 3>()), 5.0,
+      1e-9);
 }
 
 TEST(MotionCompensation, EquationAndOnlineAdjustment) {
@@ -78,7 +77,10 @@ TEST(MotionCompensation, EquationAndOnlineAdjustment) {
   EXPECT_LT((E - f.robot_from_tracker * TH * f.head_from_coil * f.coil_from_flange).cwiseAbs().maxCoeff(), 1e-12);
   const Pose A = adjust_coil_target(f.head_from_coil, 10, 90);
   // the coil origin moved 10 mm along its own z, and its x axis turned onto the old y axis
-  EXPECT_NEAR((A.topRightCorner<3, 1>() - f.head_from_coil.topRightCorner<3, 1>() - 10 * f.head_from_coil.block<3, 1>(0, 2)).norm(), 0, 1e-12);
+  EXPECT_NEAR(
+      (A.topRightCorner<3, 1>() - f.head_from_coil.topRightCorner<3, 1>() - 10 * f.head_from_coil.block<3, 1>(0, 2))
+          .norm(),
+      0, 1e-12);
   EXPECT_NEAR((A.block<3, 1>(0, 0) - f.head_from_coil.block<3, 1>(0, 1)).norm(), 0, 1e-12);
 }
 
@@ -90,16 +92,19 @@ TEST(MotionCompensation, RefusesConfigurationFlipAndLargeSteps) {
   q << 0, -60, 200, 185, 40, 0;
   Joints target = q;
   target[3] = 195;
-  const auto step = compensation_step(r, q, cm::robot::forward_kinematics(r, target), Joints::Constant(200), Joints::Ones());
+  const auto step =
+      compensation_step(r, q, cm::robot::forward_kinematics(r, target), Joints::Constant(200), Joints::Ones());
   EXPECT_FALSE(step.moved);
   EXPECT_NE(step.refusal.find("configuration flip"), std::string::npos) << step.refusal;
   EXPECT_EQ(step.q_deg, q);
   Joints small = q;
   small[0] += 10;
-  const auto big = compensation_step(r, q, cm::robot::forward_kinematics(r, small), Joints::Constant(5), Joints::Ones());
+  const auto big =
+      compensation_step(r, q, cm::robot::forward_kinematics(r, small), Joints::Constant(5), Joints::Ones());
   EXPECT_FALSE(big.moved);
   EXPECT_NE(big.refusal.find("joint 1"), std::string::npos) << big.refusal;
-  const auto fine = compensation_step(r, q, cm::robot::forward_kinematics(r, small), Joints::Constant(15), Joints::Ones());
+  const auto fine =
+      compensation_step(r, q, cm::robot::forward_kinematics(r, small), Joints::Constant(15), Joints::Ones());
   EXPECT_TRUE(fine.moved);
   EXPECT_LT((fine.q_deg - small).cwiseAbs().maxCoeff(), 1e-6);
 }

@@ -84,6 +84,6 @@ TEST(JointMetric, KTimes360RuleOfTheThesisExample) {
   flip[4] = -30;
   flip[5] = 180;
   wrapped[3] = 185;
-  EXPECT_EQ(nearest_solution(start, {keep, flip}, Joints::Ones()), 1);            // +-179: flip
-  EXPECT_EQ(nearest_solution(start, {keep, flip, wrapped}, Joints::Ones()), 2);   // +-190: 185 deg
+  EXPECT_EQ(nearest_solution(start, {keep, flip}, Joints::Ones()), 1);           // +-179: flip
+  EXPECT_EQ(nearest_solution(start, {keep, flip, wrapped}, Joints::Ones()), 2);  // +-190: 185 deg
 }

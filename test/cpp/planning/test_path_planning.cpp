@@ -24,7 +24,8 @@ StepStats step_stats(const Robot& r, const PathRequest& req, const PlannedPath& 
   cm::robot::Joints prev = req.start_deg;
   int prev_cfg = cm::robot::configuration_of(r, prev);
   for (const auto& v : p.poses) {
-    st.max_S = std::max(st.max_S, orientation_change_deg(r, req.flange_to_coil.topLeftCorner<3, 3>(), prev, v.q_deg, 256));
+    st.max_S =
+        std::max(st.max_S, orientation_change_deg(r, req.flange_to_coil.topLeftCorner<3, 3>(), prev, v.q_deg, 256));
     if (v.configuration != prev_cfg) st.flip_j5 = std::abs(prev[4]);
     prev = v.q_deg;
     prev_cfg = v.configuration;
@@ -49,7 +50,7 @@ TEST(PathPlanning, ThesisLikeGreedyFlipsOptimalDoesNot) {
   EXPECT_GT(g.max_S, 80);
   EXPECT_GT(g.flip_j5, 25);
   EXPECT_LT(o.max_S, 35);
-  EXPECT_GE(o.flip_j5, 0);  // it still changes the hand state ...
+  EXPECT_GE(o.flip_j5, 0);   // it still changes the hand state ...
   EXPECT_LT(o.flip_j5, 20);  // ... but near the singularity
   EXPECT_EQ(greedy.poses.back().configuration, optimal.poses.back().configuration);
   // relaxation (ranges from the head distances) can only improve, and the end pose stays tangential
@@ -82,7 +83,7 @@ TEST(PathPlanning, SolversAgreeOnRealLayers) {
 TEST(PitchRelaxation, RangeShrinksToZeroAtTheHead) {
   PitchRelaxation rel;  // -60..30 step 10, full range from 50 mm
   EXPECT_EQ(pitch_candidates(rel, 0), std::vector<double>{0});
-  EXPECT_EQ(pitch_candidates(rel, 1000).size(), 10u);  // A = 10
+  EXPECT_EQ(pitch_candidates(rel, 1000).size(), 10u);                                 // A = 10
   EXPECT_EQ(pitch_candidates(rel, 25), (std::vector<double>{0, -30, -20, -10, 10}));  // [-30, 15]
   // About the axis across the handle (package x = [Matthaeus2008] y, footnote 10): Rot_x(90) takes y to z.
   const cm::Pose T = relax_pitch(cm::Pose::Identity(), 90);

@@ -148,7 +148,7 @@ TEST(CompensationLoop, TrendsOfTables65And66) {
   const LoopResult slow = run(0.03, 1), fast = run(1.0, 1);
   ASSERT_GT(slow.latency_s, 0);
   ASSERT_GT(fast.latency_s, 0);
-  EXPECT_GT(slow.latency_s, fast.latency_s);             // Table 6.5: latency falls as the speed rises
+  EXPECT_GT(slow.latency_s, fast.latency_s);                      // Table 6.5: latency falls as the speed rises
   EXPECT_GT(slow.compensation_time_s, fast.compensation_time_s);  // Table 6.6 rows
   const LoopResult f1 = run(1.0, 1), f30 = run(1.0, 30);
   EXPECT_GT(f30.compensation_time_s, f1.compensation_time_s);  // averaging costs time at high speed ...

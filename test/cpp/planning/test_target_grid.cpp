@@ -54,7 +54,7 @@ TEST(TargetGrid, RayMissingTheHeadNamesTheGridPoint) {
   const headsurface::HeadSurface head(test::icosphere(3, R));
   GridSpec spec;
   spec.spacing_x_mm = 25;  // grid point 3 at 75 mm still hits the 90 mm sphere, point 4 at 100 mm misses
-  spec.x_plus = 4;
+  spec.x_plus = 4, spec.x_minus = spec.y_plus = spec.y_minus = 0;  // one row: x = 0..4
   try {
     target_grid(head, {Eigen::Vector3d(0, 0, 100), 0, 0, 0, 0}, spec);
     FAIL() << "expected InputError";

@@ -60,7 +60,8 @@ TEST(TrajectoryHeuristic, LiftArcLowerOnSphere) {
     if (tr.segments[i] == TrajectorySegment::arc) {
       EXPECT_LT((T.block<3, 1>(0, 2) + c.normalized()).norm(), 1e-12) << i;
       const double t = tr.arc_t[i];
-      EXPECT_NEAR(std::remainder(arc_yaw_deg(T, tr.head_centre, tr.arc_axis) - ((1 - t) * gs + t * ge), 360), 0, 1e-9) << i;
+      EXPECT_NEAR(std::remainder(arc_yaw_deg(T, tr.head_centre, tr.arc_axis) - ((1 - t) * gs + t * ge), 360), 0, 1e-9)
+          << i;
       EXPECT_NEAR(tr.yaw_deg[i], (1 - t) * gs + t * ge, 1e-12);
       EXPECT_LT(std::abs(c.normalized().dot(tr.arc_axis)), 1e-12);  // in the arc plane
     }
