@@ -1,11 +1,13 @@
 // corticomap.stats: per-vertex mapping statistics on a given field matrix X (numpy float64,
 // (n_vertices, n_pulses)) and responses y ((n_pulses,)), returning (n_vertices,) float64 arrays.
 // device: "auto" (OpenCL when a device exists), "cpu" (double), "opencl" (float). Constant
-// responses give zeros and a RuntimeWarning.
+// responses give zeros and a RuntimeWarning. corticomap.stats.regression: per-vertex pyNIBS-model fits
+// and their R^2 (stats/regression.h).
+#include "bench/stats_benchmark.h"
 #include "convert.h"
 #include "field/field_request.h"
 #include "stats/centre_of_gravity.h"
-#include "bench/stats_benchmark.h"
+#include "stats/regression.h"
 #include "stats/stats_cpu.h"
 #include "stats/stats_opencl.h"
 
@@ -13,28 +15,32 @@ namespace cm::py_bindings {
 namespace {
 
 using namespace cm::stats;
-using FieldMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
 void warn_if(bool constant) {
   if (constant) PyErr_WarnEx(PyExc_RuntimeWarning, "responses are constant: the map is all zeros", 1);
 }
 
-Eigen::VectorXd map_statistic(Statistic s, const FieldMatrix& X, const std::vector<double>& y,
-                              const std::string& device, const std::string& kind, const std::string& method) {
-  if (size_t(X.cols()) != y.size())
-    throw py::value_error("X has " + std::to_string(X.cols()) + " pulses (columns) but y has " +
-                          std::to_string(y.size()) + " responses");
-  if (!X.allFinite()) throw py::value_error("X contains a non-finite value");
-  const StatOptions o{parse_response_kind(kind), parse_kendall_method(method)};
+// run(prepared y, vertex-major X, opencl?) without the GIL on a validated field matrix X and responses y.
+template <class F>
+auto on_device(const RowMatrix& X, const std::vector<double>& y, const std::string& device, F run) {
+  require_field_matrix(X, y.size());
   const bool cl = field::resolve_device(field::parse_device(device)) == field::Device::OpenCL;
   const PreparedResponses p = prepare_responses(y, "y");
   const HostMatrix hm = vertex_major(X.data(), size_t(X.rows()), y.size());
-  std::vector<double> out;
+  decltype(run(p, hm, cl)) out;
   {
     py::gil_scoped_release release;
-    out = cl ? statistic_map_opencl(s, p, hm, o) : statistic_map_cpu(s, p, hm, o);
+    out = run(p, hm, cl);
   }
   warn_if(p.constant);
+  return out;
+}
+
+Eigen::VectorXd map_statistic(Statistic s, const RowMatrix& X, const std::vector<double>& y, const std::string& device,
+                              const std::string& kind, const std::string& method) {
+  const StatOptions o{parse_response_kind(kind), parse_kendall_method(method)};
+  std::vector<double> out = on_device(X, y, device, [&](const PreparedResponses& p, const HostMatrix& hm, bool cl) {
+    return cl ? statistic_map_opencl(s, p, hm, o) : statistic_map_cpu(s, p, hm, o);
+  });
   return Eigen::Map<Eigen::VectorXd>(out.data(), Eigen::Index(out.size()));
 }
 
@@ -61,7 +67,7 @@ void bind_stats(py::module_& m) {
     const Statistic s = e.stat;
     st.def(
         e.name,
-        [s](const FieldMatrix& X, const std::vector<double>& y, const std::string& device, const std::string& kind,
+        [s](const RowMatrix& X, const std::vector<double>& y, const std::string& device, const std::string& kind,
             const std::string& method) { return map_statistic(s, X, y, device, kind, method); },
         py::arg("X"), py::arg("y"), py::arg("device") = field::device_name(field::Device::Auto),
         py::arg("response_kind") = response_kind_name(d.kind), py::arg("method") = kendall_method_name(d.kendall),
@@ -95,29 +101,55 @@ void bind_stats(py::module_& m) {
       "no_response_value are non-responders and carry no weight; y_max is the largest responder threshold, "
       "weights y_max - y).");
   st.def("sturges_bins", &sturges_bins, py::arg("n"), "NMI bin count for n pulses: ceil(log2 n) + 1.");
+  result_class<RegressionMap>(st, "RegressionMap",
+                              "per-vertex fits of one pyNIBS model (stats/regression.h): model (linear, exp, "
+                              "sigmoid4), r2 (n_vertices,) = 1 - SS_res / SS_tot in [0, 1], parameter_names, "
+                              "parameters {name: (n_vertices,)} in original units (x0: field at half-maximum)")
+      .def_property_readonly("model", [](const RegressionMap& r) { return regression_model_name(r.model); })
+      .def_property_readonly("r2", [](const RegressionMap& r) { return to_numpy(r.r2); })
+      .def_readonly("parameter_names", &RegressionMap::parameter_names)
+      .def_property_readonly("parameters", [](const RegressionMap& r) {
+        std::map<std::string, py::array> named;
+        for (size_t k = 0; k < r.parameter_names.size(); ++k) named[r.parameter_names[k]] = to_numpy(r.parameters[k]);
+        return named;
+      });
+  st.def(
+      "regression",
+      [](const RowMatrix& X, const std::vector<double>& y, const std::string& model, const std::string& device) {
+        const RegressionModel kind = parse_regression_model(model);
+        return on_device(X, y, device, [kind](const PreparedResponses& p, const HostMatrix& hm, bool cl) {
+          return cl ? regression_map_opencl(kind, p, hm) : regression_map_cpu(kind, p, hm);
+        });
+      },
+      py::arg("X"), py::arg("y"), py::arg("model") = regression_model_name(RegressionModel::Sigmoid4),
+      py::arg("device") = field::device_name(field::Device::Auto),
+      "per-vertex least-squares fit of y on each row of X (n_vertices, n_pulses) with a pyNIBS model "
+      "(linear, exp, sigmoid4; bounds and starts in kernels/stats_regression.h): a RegressionMap");
   using SB = bench::StatsBenchmark;
-  fields(result_class<SB>(st, "StatsBenchmark",
-                          "statistic timings: opencl_device ('' without OpenCL), cpu_threads, timings (stat, device, "
-                          "method, n_vertices, n_pulses, seconds, checksum per case)"),
-         "opencl_device", &SB::opencl_device, "cpu_threads", &SB::cpu_threads)
+  CM_MEMBERS(
+      result_class<SB>(st, "StatsBenchmark",
+                       "statistic timings: opencl_device ('' without OpenCL), cpu_threads, timings (stat, device, "
+                       "method, n_vertices, n_pulses, seconds, checksum per case)"),
+      def_readonly, SB, opencl_device, cpu_threads)
       .def_property_readonly("timings", [](const SB& b) { return nlohmann::json(b)["timings"]; });
-  const bench::StatsBenchmarkCase bc;
+  using SC = bench::StatsBenchmarkCase;
+  Options<SC>(st, "StatsBenchmarkCase", "stat, Kendall method, the back ends timed")
+      .choice("stat", &SC::stat, parse_statistic, statistic_name)
+      .choice("method", &SC::kendall, parse_kendall_method, kendall_method_name)
+      .rw("opencl", &SC::opencl, "cpu", &SC::cpu);
   st.def(
       "run_benchmark",
-      [](const std::vector<std::pair<size_t, int>>& sizes, const std::string& stat, const std::string& method,
-         bool opencl, bool cpu, int repeats) {
-        std::vector<bench::StatsBenchmarkCase> cases = sizes.empty() ? bench::default_stats_benchmark_cases()
-                                                                     : std::vector<bench::StatsBenchmarkCase>(sizes.size());
-        for (size_t i = 0; i < sizes.size(); ++i) cases[i].n_vertices = sizes[i].first, cases[i].n_pulses = sizes[i].second;
-        for (auto& c : cases) c.stat = parse_statistic(stat), c.kendall = parse_kendall_method(method), c.opencl = opencl, c.cpu = cpu;
+      [](const std::vector<std::pair<size_t, int>>& sizes, int repeats, const py::kwargs& kw) {
+        std::vector<SC> cases = sizes.empty() ? bench::default_stats_benchmark_cases() : std::vector<SC>(sizes.size());
+        for (size_t i = 0; i < sizes.size(); ++i) std::tie(cases[i].n_vertices, cases[i].n_pulses) = sizes[i];
+        for (auto& c : cases) set_options(kw, c);
         py::gil_scoped_release release;
         return bench::run_stats_benchmark(cases, repeats);
       },
-      py::arg("sizes") = std::vector<std::pair<size_t, int>>{}, py::arg("stat") = statistic_name(bc.stat),
-      py::arg("method") = kendall_method_name(bc.kendall), py::arg("opencl") = bc.opencl, py::arg("cpu") = bc.cpu,
-      py::arg("repeats") = 3,
-      "Statistic-only timings over synthetic field matrices; sizes [(n_vertices, n_pulses), ...], "
-      "default 327,684 x 34 and 100,000 x 1000. Not a test.");
+      py::arg("sizes") = std::vector<std::pair<size_t, int>>{}, py::arg("repeats") = 3,
+      options_doc<SC>("Statistic-only timings over synthetic field matrices; sizes [(n_vertices, n_pulses), ...], "
+                      "default 327,684 x 34 and 100,000 x 1000. Not a test.")
+          .c_str());
 }
 
 }  // namespace cm::py_bindings

@@ -27,8 +27,8 @@ static inline cm_vec3 cm_coil_field_at(cm_vec3 r, CM_GLOBAL const CM_SCALAR* seg
     cm_vec3 a = cm_element_vec(e, CM_SEG_AX), b = cm_element_vec(e, CM_SEG_BX);
     CM_REAL w = (CM_REAL)(e[CM_SEG_W]), L = (CM_REAL)(e[CM_SEG_L]);
     CM_GLOBAL const CM_SCALAR* prev = e - CM_ELEMENT_STRIDE;
-    int chained = i > 0 && e[CM_SEG_AX] == prev[CM_SEG_BX] && e[CM_SEG_AY] == prev[CM_SEG_BY] &&
-                  e[CM_SEG_AZ] == prev[CM_SEG_BZ];
+    int chained =
+        i > 0 && e[CM_SEG_AX] == prev[CM_SEG_BX] && e[CM_SEG_AY] == prev[CM_SEG_BY] && e[CM_SEG_AZ] == prev[CM_SEG_BZ];
     cm_vec3 d1 = chained ? d_prev : cm_sub(r, a);
     CM_REAL R1 = chained ? R_prev : sqrt(cm_dot(d1, d1));
     cm_segment_geometry g = cm_segment_geometry_chained(d1, R1, r, b, L);

@@ -15,7 +15,7 @@
 
 typedef struct {
   cm_vec3 n, rperp;
-  CM_REAL z, rho, D2, D, Q2;  /* Q2 is replaced by 1 on the wire, where on_wire masks the result */
+  CM_REAL z, rho, D2, D, Q2; /* Q2 is replaced by 1 on the wire, where on_wire masks the result */
   CM_MASK on_wire;
 } cm_ring_geometry;
 

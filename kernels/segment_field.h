@@ -24,8 +24,7 @@ typedef struct {
 /* d1 = r - a and R1 = |d1| are passed in so that consecutive segments of a polyline reuse the
    previous segment's d2 and R2 (one square root per segment instead of two); L = |b - a| is
    precomputed by the coil packer. */
-static inline cm_segment_geometry cm_segment_geometry_chained(cm_vec3 d1, CM_REAL R1, cm_vec3 r, cm_vec3 b,
-                                                              CM_REAL L) {
+static inline cm_segment_geometry cm_segment_geometry_chained(cm_vec3 d1, CM_REAL R1, cm_vec3 r, cm_vec3 b, CM_REAL L) {
   cm_segment_geometry g;
   g.d1 = d1;
   g.d2 = cm_sub(r, b);

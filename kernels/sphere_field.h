@@ -46,15 +46,15 @@ static inline cm_vec3 cm_dipole_sphere_A(cm_vec3 r, cm_vec3 p, CM_REAL rp2, CM_R
   CM_REAL t = pa * inv_a;
   CM_REAL cr = a + CM_C(2) * rp + t;
   CM_REAL cp = cr + a2s * inv_rp + a;
-  CM_REAL k = (cp * mp - cr * cm_dot(m, r)) * inv_F; /* (m . grad F) / F */
+  CM_REAL k = (cp * mp - cr * cm_dot(m, r)) * inv_F;                           /* (m . grad F) / F */
   return cm_scale(cm_cross(r, cm_sub(m, cm_scale(p, k))), CM_C(1e-1) * inv_F); /* mu0/(4 pi) = 1e-7; 1/mm^2 = 1e6/m^2 */
 }
 
 /* The Poincare-gauge integral for the given elements (any of them; the coil sum passes segments
    and rings, tests pass dipoles too to check it against the closed form). r and c in the coil
    frame. */
-static inline cm_vec3 cm_sphere_A_quadrature(cm_vec3 r, cm_vec3 c, CM_GLOBAL const CM_SCALAR* segments,
-                                             int n_segments, CM_GLOBAL const CM_SCALAR* rings, int n_rings,
+static inline cm_vec3 cm_sphere_A_quadrature(cm_vec3 r, cm_vec3 c, CM_GLOBAL const CM_SCALAR* segments, int n_segments,
+                                             CM_GLOBAL const CM_SCALAR* rings, int n_rings,
                                              CM_GLOBAL const CM_SCALAR* dipoles, int n_dipoles) {
   const CM_SCALAR gl_x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
   const CM_SCALAR gl_w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};

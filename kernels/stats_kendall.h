@@ -21,6 +21,14 @@
    (64 KiB per work-item); the host reads both (lib/stats/kendall_tau_b.h). */
 #define CM_KENDALL_PAIRS_MAX_N 1024
 #define CM_KENDALL_LANES 16
+/* The OpenCL O(n log n) kernel stats_kendall_sort (the bitonic merge sort in lanes) keeps 64-bit keys
+   of a power-of-two count >= n for CM_KENDALL_SORT_LANES vertices in private memory (64 KiB per
+   work-item at 1024, like the pair kernel; 16 lanes crash PoCL's work-item stack); above, OpenCL runs
+   cm_kendall_tau_b_merge per vertex on global scratch. */
+#define CM_KENDALL_SORT_MAX_N 1024
+/* The pair kernel for many permutations at once keeps two copies (natural and permuted order). */
+#define CM_KENDALL_PERMUTED_MAX_N 512
+#define CM_KENDALL_SORT_LANES 8
 
 static inline CM_REAL cm_kendall_from_counts(CM_LONG s, CM_LONG n0, CM_LONG n1, CM_LONG n2) {
   if (n1 >= n0 || n2 >= n0) return CM_C(0);

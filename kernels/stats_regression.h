@@ -12,8 +12,8 @@
                                                    u0 in [0, 1], c in [0, 100], b1, b0 in [-2, 2]
    (x0 of the sigmoid lies within the vertex's field range; r >= 0: the MEP rises with the field.)
    Linear has the closed form. The others: bounded Levenberg-Marquardt from several starts
-   (CM_REG_STARTS fixed ones, and for sigmoid4 the best step function over CM_REG_SPLITS
-   thresholds), CM_REG_ITERATIONS steps each, one model evaluation per step: solve
+   (CM_REG_STARTS fixed ones, and for sigmoid4 the best step function over CM_REG_SPLITS thresholds and
+   the best sigmoid of a (c, u0) grid), CM_REG_ITERATIONS steps each, one model evaluation per step: solve
    (J'J + lambda diag(J'J)) d = -J'r with the parameters at an active bound held fixed, clamp the
    step into the box, accept it when the cost falls (lambda / 3), else lambda * 4. The best start
    wins. Parameters are returned in the original units (x in the field unit, y in the response unit):
@@ -35,9 +35,10 @@
 #define CM_REG_SIGMOID4 2
 #define CM_REG_MAX_PARAMS 4
 #define CM_REG_STARTS 3
-#define CM_REG_ITERATIONS 25
-#define CM_REG_SPLITS 32
-
+#define CM_REG_ITERATIONS 40
+#define CM_REG_SPLITS 256
+#define CM_REG_GRID_C 3
+#define CM_REG_GRID_U 16
 
 #ifdef CM_LANES
 #define CM_REG_X(x, k, stride) vload16(0, (x) + (long)(k) * (stride))
@@ -78,8 +79,9 @@ static inline void cm_reg_start(int model, int k, CM_SCALAR tmin, CM_SCALAR tmax
 }
 
 /* Cost sum r^2 (r = f - t), J'J (row-major np x np) and J'r at p over the samples; exp and sigmoid4. */
-static inline CM_REAL cm_reg_eval(int model, CM_GLOBAL const CM_SCALAR* x, CM_LONG stride, CM_REAL lo, CM_REAL inv_range,
-                                  CM_GLOBAL const CM_SCALAR* t, int n, const CM_REAL* p, CM_REAL* A, CM_REAL* g) {
+static inline CM_REAL cm_reg_eval(int model, CM_GLOBAL const CM_SCALAR* x, CM_LONG stride, CM_REAL lo,
+                                  CM_REAL inv_range, CM_GLOBAL const CM_SCALAR* t, int n, const CM_REAL* p, CM_REAL* A,
+                                  CM_REAL* g) {
   const int np = cm_reg_n_params(model);
   for (int i = 0; i < np * np; ++i) A[i] = CM_C(0);
   for (int i = 0; i < np; ++i) g[i] = CM_C(0);
@@ -163,7 +165,7 @@ static inline CM_REAL cm_regression_nonlinear(int model, CM_GLOBAL const CM_SCAL
   CM_REAL best_cost = CM_C(syy); /* the constant fit t = 0 */
   for (int i = 0; i < CM_REG_MAX_PARAMS; ++i) best[i] = CM_C(0);
   /* sigmoid4, one more start: the best two-level step t = b0 (u < q), b1 (u >= q) over the
-     thresholds q = (j + 1/2) / CM_REG_SPLITS, at slope c = 50. Noise vertices' best fits are
+     thresholds q = (j + 1/2) / CM_REG_SPLITS, started at the slope bound c = 100. Noise vertices' best fits are
      often such steps, which the fixed starts miss (docs/statistics.md, Regression). */
   CM_REAL split_u0 = CM_C(0.5), split_b0 = CM_C(tmin), split_b1 = CM_C(tmax);
   if (model == CM_REG_SIGMOID4) {
@@ -178,7 +180,8 @@ static inline CM_REAL cm_regression_nonlinear(int model, CM_GLOBAL const CM_SCAL
         st += CM_C(t[k]);
       }
       const CM_REAL na = CM_C(n) - nb, sa = st - sb;
-      const CM_REAL mb = nb > CM_C(0) ? sb / fmax(nb, CM_C(1)) : CM_C(0), ma = na > CM_C(0) ? sa / fmax(na, CM_C(1)) : CM_C(0);
+      const CM_REAL mb = nb > CM_C(0) ? sb / fmax(nb, CM_C(1)) : CM_C(0),
+                    ma = na > CM_C(0) ? sa / fmax(na, CM_C(1)) : CM_C(0);
       const CM_REAL cost = CM_C(syy) - mb * sb - ma * sa;
       const CM_MASK better = cost < split_cost;
       split_cost = better ? cost : split_cost;
@@ -187,20 +190,56 @@ static inline CM_REAL cm_regression_nonlinear(int model, CM_GLOBAL const CM_SCAL
       split_b1 = better ? ma : split_b1;
     }
   }
-  const int n_starts = model == CM_REG_SIGMOID4 ? CM_REG_STARTS + 1 : CM_REG_STARTS;
+  /* sigmoid4, one more start: the best smooth sigmoid over a grid of CM_REG_GRID_C slopes c x
+     CM_REG_GRID_U midpoints u0, with b0 and b1 by linear least squares at each (variable projection:
+     t ~ b0 + (b1 - b0) s(u)); clamped into the box. Finds the smooth optima that local descent from
+     the fixed starts can miss (docs/mapping.md, Regression maps). */
+  CM_REAL grid_u0 = CM_C(0.5), grid_c = CM_C(10), grid_b0 = CM_C(tmin), grid_b1 = CM_C(tmax);
+  if (model == CM_REG_SIGMOID4) {
+    CM_REAL grid_cost = CM_C(syy) * CM_C(2);
+    CM_REAL tsum = CM_C(0);
+    for (int k = 0; k < n; ++k) tsum += CM_C(t[k]);
+    for (int ci = 0; ci < CM_REG_GRID_C; ++ci) {
+      const CM_SCALAR c = ci == 0 ? (CM_SCALAR)4 : ci == 1 ? (CM_SCALAR)12 : (CM_SCALAR)36;
+      for (int j = 0; j < CM_REG_GRID_U; ++j) {
+        const CM_SCALAR q = ((CM_SCALAR)j + (CM_SCALAR)0.5) / (CM_SCALAR)CM_REG_GRID_U;
+        CM_REAL S = CM_C(0), SS = CM_C(0), ST = CM_C(0);
+        for (int k = 0; k < n; ++k) {
+          const CM_REAL sk =
+              CM_C(1) / (CM_C(1) + exp(-CM_C(c) * ((CM_REG_X(x, k, stride) - lo) * inv_range - CM_C(q))));
+          S += sk;
+          SS += sk * sk;
+          ST += sk * CM_C(t[k]);
+        }
+        const CM_REAL det = CM_C(n) * SS - S * S;
+        const CM_MASK solvable = det > CM_C(1e-9) * CM_C(n) * CM_C(n);
+        const CM_REAL safe = solvable ? det : CM_C(1);
+        const CM_REAL D = (CM_C(n) * ST - S * tsum) / safe, b0 = (tsum - D * S) / CM_C(n);
+        const CM_REAL cost = CM_C(syy) - (b0 * tsum + D * ST);
+        const CM_MASK better = solvable && cost < grid_cost;
+        grid_cost = better ? cost : grid_cost;
+        grid_u0 = better ? CM_C(q) : grid_u0;
+        grid_c = better ? CM_C(c) : grid_c;
+        grid_b0 = better ? b0 : grid_b0;
+        grid_b1 = better ? b0 + D : grid_b1;
+      }
+    }
+  }
+  const int n_starts = model == CM_REG_SIGMOID4 ? CM_REG_STARTS + 2 : CM_REG_STARTS;
   for (int s = 0; s < n_starts; ++s) {
-    CM_REAL p[CM_REG_MAX_PARAMS], pt[CM_REG_MAX_PARAMS], A[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS],
-        g[CM_REG_MAX_PARAMS], At[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], gt[CM_REG_MAX_PARAMS],
-        M[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], rhs[CM_REG_MAX_PARAMS], d[CM_REG_MAX_PARAMS];
+    CM_REAL p[CM_REG_MAX_PARAMS], pt[CM_REG_MAX_PARAMS], A[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], g[CM_REG_MAX_PARAMS],
+        At[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], gt[CM_REG_MAX_PARAMS], M[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS],
+        rhs[CM_REG_MAX_PARAMS], d[CM_REG_MAX_PARAMS];
     CM_MASK held[CM_REG_MAX_PARAMS];
     CM_SCALAR p0[CM_REG_MAX_PARAMS];
     cm_reg_start(model, s < CM_REG_STARTS ? s : 0, tmin, tmax, p0);
     for (int i = 0; i < np; ++i) p[i] = CM_C(p0[i] < blo[i] ? blo[i] : p0[i] > bhi[i] ? bhi[i] : p0[i]);
-    if (s == CM_REG_STARTS) {
-      p[0] = split_u0;
-      p[1] = CM_C(50);
-      p[2] = fmin(fmax(split_b1, CM_C(-2)), CM_C(2));
-      p[3] = fmin(fmax(split_b0, CM_C(-2)), CM_C(2));
+    if (s >= CM_REG_STARTS) {
+      const int split = s == CM_REG_STARTS;
+      p[0] = split ? split_u0 : grid_u0;
+      p[1] = split ? CM_C(100) : grid_c;
+      p[2] = fmin(fmax(split ? split_b1 : grid_b1, CM_C(-2)), CM_C(2));
+      p[3] = fmin(fmax(split ? split_b0 : grid_b0, CM_C(-2)), CM_C(2));
     }
     CM_REAL cost = cm_reg_eval(model, x, stride, lo, inv_range, t, n, p, A, g);
     CM_REAL lambda = CM_C(1e-2);
@@ -236,8 +275,8 @@ static inline CM_REAL cm_regression_nonlinear(int model, CM_GLOBAL const CM_SCAL
     const CM_MASK flat = !(c > CM_C(0)) || !(a > CM_C(0));
     const CM_REAL safe_c = flat ? CM_C(1) : c, safe_a = flat ? CM_C(1) : a;
     out[0] = flat ? lo : lo - range * log(CM_C(yscale) * safe_a) / safe_c; /* x0 */
-    out[1] = flat ? CM_C(0) : c * inv_range;                                /* r */
-    out[2] = CM_C(ymean) + CM_C(yscale) * (flat ? best[2] + a : best[2]);   /* y0 */
+    out[1] = flat ? CM_C(0) : c * inv_range;                               /* r */
+    out[2] = CM_C(ymean) + CM_C(yscale) * (flat ? best[2] + a : best[2]);  /* y0 */
   } else {
     out[0] = lo + range * best[0];
     out[1] = best[1] * inv_range;

@@ -6,14 +6,15 @@
 
 #include "coil/load_coil.h"
 #include "core/ends_with.h"
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
+#include "head_model_options.h"
 #include "io/nifti_file.h"
 #include "io/read_mesh.h"
+#include "map_field_options.h"
 #include "mapping/map_outputs.h"
 #include "mapping/motor_map.h"
 #include "mapping/regular_grid_cortex.h"
-#include "head_model_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -22,54 +23,51 @@ int run_map(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
   const mapping::MapOptions d;
-  opts.add_options()
-      ("cortex", po::value<std::string>(), "cortex surface (.vtp .vtk .stl .ply .obj .gii[.gz], FreeSurfer lh.pial)")
-      ("grid", po::value<std::string>(), "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI ([Matthaeus2008] 4.5.2.1)")
-      ("stimuli", po::value<std::string>()->required(), "stimulation records CSV (pose columns, optional didt, one column per muscle)")
-      ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
-      ("stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])), 
-       "kendall|pearson|ratio|nmi|cog|r2-linear|r2-exp|r2-sigmoid, all (the first five) or a comma list; r2-*: R^2 of "
-       "per-vertex pyNIBS fits, with the fitted parameters as <muscle>_<stat>_<param> arrays")
-      ("quantity", po::value<std::string>()->default_value(mapping::field_quantity_name(d.quantity)), "field quantity: magnitude|normal|tangential")
-      ("field", po::value<std::string>()->default_value(mapping::field_mode_name(d.field)), "grid (1.5 mm trilinear table of the coil, exact outside it) or exact")
-      ("grid-spacing", po::value<double>()->default_value(d.grid_spacing), "spacing (mm) of the coil's field table for --field grid")
-      ("response-kind", po::value<std::string>()->default_value(stats::response_kind_name(d.kind)), "amplitude (MEP) or threshold (|tau|, |rho|)")
-      ("no-response-value", po::value<double>()->default_value(d.no_response_value),
-       "threshold data: responses at or above this (%MSO) are non-responders (CoG Eq. 4.18, artificial zeros)")
-      ("artificial-zeros", po::value<int>()->default_value(d.artificial_zeros),
-       "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value (threshold), [Matthaeus2008] 4.5.3.1-2")
-      ("artificial-radius", po::value<double>()->default_value(d.artificial_radius),
-       "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")
-      ("device", po::value<std::string>()->default_value(field::device_name(d.device)), "auto|cpu|opencl")
-      ("field-summary", po::bool_switch(), "also write field_mean and field_max arrays")
-      ("permutations", po::value<int>()->default_value(d.permutations),
-       "N > 0: permute the responses N times; max-statistic FWE-corrected p map <muscle>_<stat>_pfwe (typical 1000)")
-      ("bootstrap", po::value<int>()->default_value(d.bootstrap),
-       "B > 0: resample the pulses B times; hotspot confidence region <muscle>_<stat>_region95 and its area/extent in the summary")
-      ("seed", po::value<std::uint64_t>()->default_value(d.seed), "seed of --permutations and --bootstrap")
-      ("confidence", po::value<double>()->default_value(d.confidence), "of the bootstrap hotspot region")
-      ("metric-fraction", po::value<double>()->default_value(d.metric_fraction),
-       "map metrics (summary): area, volume, CoG and regions of the part of the map >= this fraction of its maximum")
-      ("out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")
-      ("summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
+  opts.add_options()("cortex", po::value<std::string>(),
+                     "cortex surface (.vtp .vtk .stl .ply .obj .gii[.gz], FreeSurfer lh.pial)")(
+      "grid", po::value<std::string>(),
+      "instead of a surface: a regular grid 'xmin,xmax,ymin,ymax,zmin,zmax,spacing' (mm), written as NIfTI "
+      "([Matthaeus2008] 4.5.2.1)")("stimuli", po::value<std::string>()->required(),
+                                   "stimulation records CSV (pose columns, optional didt, one column per muscle)")(
+      "coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")(
+      "stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])),
+      "kendall|pearson|ratio|nmi|cog|r2-linear|r2-exp|r2-sigmoid, all (the first five) or a comma list; r2-*: R^2 of "
+      "per-vertex pyNIBS fits, with the fitted parameters as <muscle>_<stat>_<param> arrays")(
+      "no-response-value", po::value<double>()->default_value(d.no_response_value),
+      "threshold data: responses at or above this (%MSO) are non-responders (CoG Eq. 4.18, artificial zeros)")(
+      "artificial-zeros", po::value<int>()->default_value(d.artificial_zeros),
+      "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value "
+      "(threshold), [Matthaeus2008] 4.5.3.1-2")(
+      "artificial-radius", po::value<double>()->default_value(d.artificial_radius),
+      "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")(
+      "field-summary", po::bool_switch(), "also write field_mean and field_max arrays")(
+      "permutations", po::value<int>()->default_value(d.permutations),
+      "N > 0: permute the responses N times; max-statistic FWE-corrected p map <muscle>_<stat>_pfwe (typical 1000)")(
+      "bootstrap", po::value<int>()->default_value(d.bootstrap),
+      "B > 0: resample the pulses B times; hotspot confidence region <muscle>_<stat>_region95 and its area/extent in "
+      "the summary")("seed", po::value<std::uint64_t>()->default_value(d.seed),
+                     "seed of --permutations and --bootstrap")(
+      "confidence", po::value<double>()->default_value(d.confidence), "of the bootstrap hotspot region")(
+      "metric-fraction", po::value<double>()->default_value(d.metric_fraction),
+      "map metrics (summary): area, volume, CoG and regions of the part of the map >= this fraction of its maximum")(
+      "out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")(
+      "summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
+  add_map_field_options(opts);
   add_head_model_options(opts);
   po::variables_map vm;
-  if (parse_options(args, "corticomap map (--cortex MESH | --grid SPEC) --stimuli STIM.csv --coil COIL [--stat kendall] "
-                          "[--quantity magnitude] [--field grid] [--response-kind amplitude] [--device auto] "
-                          "[--permutations N] [--bootstrap B] [--seed S] "
-                          "[--head-model sphere --field exact (--scalp MESH | --sphere-centre x,y,z --sphere-radius R)] "
-                          "--out MAP.vtp [--summary S.json]", opts, vm))
+  if (parse_options(args,
+                    "corticomap map (--cortex MESH | --grid SPEC) --stimuli STIM.csv --coil COIL [--stat kendall] "
+                    "[--quantity magnitude] [--field grid] [--response-kind amplitude] [--device auto] "
+                    "[--permutations N] [--bootstrap B] [--seed S] "
+                    "[--head-model sphere --field exact (--scalp MESH | --sphere-centre x,y,z --sphere-radius R)] "
+                    "--out MAP.vtp [--summary S.json]",
+                    opts, vm))
     return 0;
   if (vm.count("cortex") == vm.count("grid")) throw InputError("give exactly one of --cortex and --grid");
   OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil", "scalp"}), option_paths(vm, {"out", "summary"}));
   mapping::MapOptions o;
   o.statistics = mapping::parse_statistics(vm["stat"].as<std::string>());
-  o.quantity = mapping::parse_field_quantity(vm["quantity"].as<std::string>());
-  o.field = mapping::parse_field_mode(vm["field"].as<std::string>());
-  o.grid_spacing = vm["grid-spacing"].as<double>();
-  if (!(o.grid_spacing > 0)) throw InputError("--grid-spacing must be positive");
-  o.kind = stats::parse_response_kind(vm["response-kind"].as<std::string>());
-  o.device = field::parse_device(vm["device"].as<std::string>());
+  map_field_options(vm, o);
   o.field_summary = vm["field-summary"].as<bool>();
   o.no_response_value = vm["no-response-value"].as<double>();
   if (!std::isfinite(o.no_response_value)) throw InputError("--no-response-value must be a finite number");
@@ -90,11 +88,13 @@ int run_map(const std::vector<std::string>& args) {
     if (!ends_with(out_path, ".nii") && !ends_with(out_path, ".nii.gz"))
       throw InputError("--out: a --grid map is written as NIfTI (.nii or .nii.gz), got '" + out_path + "'");
     if (o.quantity != mapping::FieldQuantity::Magnitude)
-      throw InputError("--quantity " + mapping::field_quantity_name(o.quantity) + " needs surface normals: use --cortex");
+      throw InputError("--quantity " + mapping::field_quantity_name(o.quantity) +
+                       " needs surface normals: use --cortex");
     grid = mapping::parse_regular_grid(vm["grid"].as<std::string>());
     cortex = mapping::regular_grid_cortex(grid);
   } else {
-    if (!ends_with(out_path, ".vtp")) throw InputError("--out: a surface map is written as .vtp, got '" + out_path + "'");
+    if (!ends_with(out_path, ".vtp"))
+      throw InputError("--out: a surface map is written as .vtp, got '" + out_path + "'");
     cortex = io::read_mesh(vm["cortex"].as<std::string>());
   }
   mapping::StimulationRecords records = mapping::read_stimulation_records(vm["stimuli"].as<std::string>());
@@ -108,7 +108,7 @@ int run_map(const std::vector<std::string>& args) {
   for (const auto& w : map.warnings) std::cerr << "corticomap map: warning: " << w << "\n";
   if (on_grid) {
     io::write_nifti(out_path, map.layers[0].values, {grid.min.x(), grid.min.y(), grid.min.z()},
-                {grid.spacing, grid.spacing, grid.spacing}, {grid.nx, grid.ny, grid.nz});
+                    {grid.spacing, grid.spacing, grid.spacing}, {grid.nx, grid.ny, grid.nz});
   } else {
     mapping::write_map_vtp(out_path, cortex, map);
   }

@@ -32,14 +32,15 @@ ArtificialZeros artificial_zeros(const StimulationRecords& records, const Artifi
   mean_z.normalize();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(A);
   const double lmin = es.eigenvalues().minCoeff(), lmax = es.eigenvalues().maxCoeff();
-  Eigen::Vector3d c = lmax > 0 && lmin > 1e-6 * lmax ? Eigen::Vector3d(A.ldlt().solve(b)) : Eigen::Vector3d(mean_p + 80.0 * mean_z);
+  Eigen::Vector3d c =
+      lmax > 0 && lmin > 1e-6 * lmax ? Eigen::Vector3d(A.ldlt().solve(b)) : Eigen::Vector3d(mean_p + 80.0 * mean_z);
   double r = 0;
   for (const auto& T : records.poses) r += (T.topRightCorner<3, 1>() - c).norm();
   r /= double(n);
   if (!(r > 0)) c = mean_p + 80.0 * mean_z, r = 80.0;
   if (o.radius_mm >= M_PI * r)
-    throw InputError("--artificial-radius " + std::to_string(o.radius_mm) + " mm reaches past the far side of the head sphere (pi r = " +
-                     std::to_string(M_PI * r) + " mm)");
+    throw InputError("--artificial-radius " + std::to_string(o.radius_mm) +
+                     " mm reaches past the far side of the head sphere (pi r = " + std::to_string(M_PI * r) + " mm)");
   z.sphere_centre = c;
   z.sphere_radius = r;
   // Ring around the direction u of the stimulated region, at polar angle theta = radius / r.

@@ -23,18 +23,18 @@
 namespace cm::mapping {
 
 struct ArtificialZeroOptions {
-  int count = 0;                       // N sites; 0 adds nothing
-  double radius_mm = 60.0;             // geodesic distance of the ring from the stimulated region's centre
+  int count = 0;            // N sites; 0 adds nothing
+  double radius_mm = 60.0;  // geodesic distance of the ring from the stimulated region's centre
   stats::ResponseKind kind = stats::ResponseKind::Amplitude;
-  double no_response_value = 111.0;    // the response of every artificial site for threshold data
+  double no_response_value = 111.0;  // the response of every artificial site for threshold data
 };
 
 struct ArtificialZeros {
-  std::vector<Eigen::Matrix4d> poses;  // ^M T_C of the added sites
-  double value = 0;                    // their response (every muscle)
-  double radius_mm = 0;                // the ring's geodesic distance (the option)
+  std::vector<Eigen::Matrix4d> poses;                       // ^M T_C of the added sites
+  double value = 0;                                         // their response (every muscle)
+  double radius_mm = 0;                                     // the ring's geodesic distance (the option)
   Eigen::Vector3d sphere_centre = Eigen::Vector3d::Zero();  // mm
-  double sphere_radius = 0;            // mm
+  double sphere_radius = 0;                                 // mm
 };
 
 // The sites for a session (records only supplies poses and didt). Throws InputError for count < 0,

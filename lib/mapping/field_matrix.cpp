@@ -68,8 +68,10 @@ void field_matrix_cpu(const FieldMatrixInput& in, const PointsRef& vertices, con
   const cm_grid g = in.grid ? field::kernel_grid(*in.grid) : cm_grid{};
   const int kind = static_cast<int>(in.quantity);
   const bool sphere = !in.spheres.empty();
-  const std::vector<double> centres = sphere ? field::sphere_centres_in_coil(in.spheres, in.poses) : std::vector<double>();
-#pragma omp parallel for schedule(static)
+  const std::vector<double> centres =
+      sphere ? field::sphere_centres_in_coil(in.spheres, in.poses) : std::vector<double>();
+  // Small matrices on one thread: OpenMP's fork and join cost milliseconds on a loaded machine.
+#pragma omp parallel for schedule(static) if (V * n >= 65536)
   for (long v = 0; v < V; ++v) {
     cm_vec3 p = cm_v(vertices(v, 0), vertices(v, 1), vertices(v, 2));
     cm_vec3 nrm = cm_v(normals(v, 0), normals(v, 1), normals(v, 2));

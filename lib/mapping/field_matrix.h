@@ -35,7 +35,7 @@ struct FieldMatrixInput {
   std::vector<Eigen::Matrix4d> poses;        // ^M T_C per pulse
   std::vector<double> didt;                  // A/s per pulse
   FieldQuantity quantity = FieldQuantity::Magnitude;
-  std::vector<field::Sphere> spheres;        // per pulse for the sphere model (exact only); empty: air
+  std::vector<field::Sphere> spheres;  // per pulse for the sphere model (exact only); empty: air
 };
 
 // Fills X (n_pulses * n_vertices doubles, pulse-major) for the given vertices and unit normals.

@@ -10,6 +10,17 @@
 #include "stats/stats_cpu.h"
 
 namespace cm::mapping {
+
+void FieldMatrixSource::permutation_maxima(stats::Statistic s, size_t,
+                                           const std::vector<stats::PreparedResponses>& permuted, size_t n_vertices,
+                                           double* maxima) {
+  std::vector<double> buffer(n_vertices);
+  for (size_t q = 0; q < permuted.size(); ++q) {
+    resampled_map(s, permuted[q], {}, buffer.data());
+    maxima[q] = *std::max_element(buffer.begin(), buffer.end());
+  }
+}
+
 namespace {
 
 class CpuSource : public FieldMatrixSource {
@@ -113,8 +124,14 @@ class OpenCLSource : public FieldMatrixSource {
   void compute(const PointsRef& vertices, const PointsRef& normals) override {
     cv_ = static_cast<size_t>(vertices.rows());
     if (cv_ == 0) return;
-    const PulseArgs pulses{poses_, didt_, static_cast<cl_int>(n_), opencl::upload_points(vertices),
-                           opencl::upload_points(normals), static_cast<cl_int>(cv_), kind_, X_};
+    const PulseArgs pulses{poses_,
+                           didt_,
+                           static_cast<cl_int>(n_),
+                           opencl::upload_points(vertices),
+                           opencl::upload_points(normals),
+                           static_cast<cl_int>(cv_),
+                           kind_,
+                           X_};
     if (grid_) {
       // Grid entries first; those outside the grid (NaN) are then filled from the exact elements.
       opencl::run("field_matrix.cl", "field_matrix_grid", GridMatrixArgs{field::device_grid(*grid_), pulses}, cv_);
@@ -154,6 +171,14 @@ class OpenCLSource : public FieldMatrixSource {
     }
     stats::statistic_map_opencl(s, dy, *X, cv_, map_, 0, o_);
     opencl::read_floats(map_, cv_, values, "reading a map");
+  }
+  void permutation_maxima(stats::Statistic s, size_t muscle, const std::vector<stats::PreparedResponses>& permuted,
+                          size_t n_vertices, double* maxima) override {
+    std::vector<int> orders;
+    orders.reserve(permuted.size() * n_);
+    for (const auto& p : permuted) orders.insert(orders.end(), p.order.begin(), p.order.end());
+    if (!stats::permutation_maxima_opencl(s, y_[muscle], orders, permuted.size(), X_, n_vertices, o_, maxima))
+      FieldMatrixSource::permutation_maxima(s, muscle, permuted, n_vertices, maxima);
   }
   const double* field() override {
     host_.resize(cv_ * n_);

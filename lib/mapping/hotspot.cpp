@@ -27,8 +27,7 @@ Hotspot find_hotspot(const std::vector<double>& values, const TriangleMesh& mesh
   auto [lo, hi] = std::minmax_element(values.begin(), values.end());
   const double margin = best_is_maximum ? within * std::abs(h.value) : within * (*hi - *lo);
   std::vector<char> near(n);
-  for (int v = 0; v < n; ++v)
-    near[v] = best_is_maximum ? values[v] >= h.value - margin : values[v] <= h.value + margin;
+  for (int v = 0; v < n; ++v) near[v] = best_is_maximum ? values[v] >= h.value - margin : values[v] <= h.value + margin;
   h.n_max_regions = count_regions(near, mesh);
   return h;
 }

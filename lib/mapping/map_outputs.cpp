@@ -40,7 +40,8 @@ std::vector<stats::Statistic> parse_statistics(const std::string& list) {
   std::string item;
   while (std::getline(in, item, ',')) out.push_back(stats::parse_statistic(item));
   if (out.empty())
-    throw InputError("--stat: expected kendall, pearson, ratio, nmi, cog, r2-linear, r2-exp, r2-sigmoid, all or a comma list");
+    throw InputError(
+        "--stat: expected kendall, pearson, ratio, nmi, cog, r2-linear, r2-exp, r2-sigmoid, all or a comma list");
   return out;
 }
 
@@ -61,16 +62,17 @@ nlohmann::json layer_summary_json(const MapLayer& layer, const Hotspot& h, std::
   e["metrics"] = to_json(layer.metrics);
   if (!layer.parameter_names.empty() && h.vertex >= 0) {
     nlohmann::json p;
-    for (size_t k = 0; k < layer.parameter_names.size(); ++k) p[layer.parameter_names[k]] = layer.parameters[k][h.vertex];
+    for (size_t k = 0; k < layer.parameter_names.size(); ++k)
+      p[layer.parameter_names[k]] = layer.parameters[k][h.vertex];
     e["parameters_at_hotspot"] = p;
   }
   if (!layer.null_maxima.empty()) {
-    e["permutations"] = {
-        {"n", layer.null_maxima.size()},
-        {"seed", seed},
-        {"fwe_threshold_05", fwe_threshold(layer.null_maxima, 0.05)},
-        {"hotspot_p_fwe", h.vertex >= 0 ? layer.p_fwe[h.vertex] : 1.0},
-        {"n_significant_05", std::count_if(layer.p_fwe.begin(), layer.p_fwe.end(), [](double q) { return q <= 0.05; })}};
+    e["permutations"] = {{"n", layer.null_maxima.size()},
+                         {"seed", seed},
+                         {"fwe_threshold_05", fwe_threshold(layer.null_maxima, 0.05)},
+                         {"hotspot_p_fwe", h.vertex >= 0 ? layer.p_fwe[h.vertex] : 1.0},
+                         {"n_significant_05",
+                          std::count_if(layer.p_fwe.begin(), layer.p_fwe.end(), [](double q) { return q <= 0.05; })}};
   }
   if (!layer.region.mask.empty()) {
     e["bootstrap"] = to_json(layer.region);
@@ -91,13 +93,14 @@ void write_map_vtp(const std::string& path, const TriangleMesh& cortex, const Mo
 }
 
 void to_json(nlohmann::json& j, const Hotspot& h) {
-  j = {{"muscle", h.muscle},   {"stat", h.stat},   {"hotspot_vertex", h.vertex}, {"hotspot_mm", h.position_mm},
-       {"value", h.value}, {"n_max_regions", h.n_max_regions}};
+  j = {{"muscle", h.muscle},          {"stat", h.stat},   {"hotspot_vertex", h.vertex},
+       {"hotspot_mm", h.position_mm}, {"value", h.value}, {"n_max_regions", h.n_max_regions}};
 }
 
 void to_json(nlohmann::json& j, const MapResult& r) {
   nlohmann::json maps = nlohmann::json::array();
-  for (size_t k = 0; k < r.hotspots.size(); ++k) maps.push_back(layer_summary_json(r.map.layers[k], r.hotspots[k], r.options.seed));
+  for (size_t k = 0; k < r.hotspots.size(); ++k)
+    maps.push_back(layer_summary_json(r.map.layers[k], r.hotspots[k], r.options.seed));
   j = {{"maps", maps},
        {"timing_s", r.map.timing_s},
        {"device", r.map.device},

@@ -25,7 +25,7 @@ struct MapResult {
   MotorMap map;
   std::vector<Hotspot> hotspots;  // one per layer, in layer order
   size_t n_vertices = 0, n_pulses = 0;
-  MapOptions options;             // what the run used
+  MapOptions options;  // what the run used
 };
 
 // compute_motor_map + one hotspot per layer.

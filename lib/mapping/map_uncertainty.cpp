@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
-#include <map>
 
 namespace cm::mapping {
 
@@ -63,27 +63,26 @@ HotspotRegion hotspot_region(const TriangleMesh& mesh, int h, const std::vector<
   const Eigen::Index V = mesh.vertices.rows();
   r.mask.assign(V, 0.0);
   if (h < 0 || h >= V || hotspots.empty()) return r;
-  const Eigen::Vector3d ph = mesh.vertices.row(h);
-  std::vector<double> d;
-  for (int b : hotspots) d.push_back((mesh.vertices.row(b).transpose() - ph).norm());
-  std::sort(d.begin(), d.end());
-  const size_t k = static_cast<size_t>(std::ceil(confidence * static_cast<double>(d.size()) - 1e-9));
-  r.radius_mm = d[std::min(d.size(), std::max<size_t>(k, 1)) - 1];
-  r.hotspot_frequency = static_cast<double>(std::count(hotspots.begin(), hotspots.end(), h)) / hotspots.size();
   std::map<int, int> counts;
   for (int b : hotspots) ++counts[b];
+  r.hotspot_frequency = static_cast<double>(std::count(hotspots.begin(), hotspots.end(), h)) / hotspots.size();
   r.n_distinct_hotspots = static_cast<int>(counts.size());
   r.hotspot_counts.assign(counts.begin(), counts.end());
   std::stable_sort(r.hotspot_counts.begin(), r.hotspot_counts.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
   const std::vector<double> area = vertex_areas(mesh);
+  const double needed = confidence * static_cast<double>(hotspots.size()) - 1e-9;
+  const Eigen::Vector3d ph = mesh.vertices.row(h);
   std::vector<int> inside;
-  for (Eigen::Index v = 0; v < V; ++v)
-    if ((mesh.vertices.row(v).transpose() - ph).norm() <= r.radius_mm) {
-      r.mask[v] = 1.0;
-      r.area_mm2 += area[v];
-      inside.push_back(static_cast<int>(v));
-    }
+  int held = 0;
+  for (const auto& [v, count] : r.hotspot_counts) {
+    if (held >= needed) break;
+    held += count;
+    r.mask[v] = 1.0;
+    r.area_mm2 += area[v];
+    r.radius_mm = std::max(r.radius_mm, (mesh.vertices.row(v).transpose() - ph).norm());
+    inside.push_back(v);
+  }
   if (inside.size() > kExactExtentVertices) {
     r.extent_mm = 2 * r.radius_mm;
     return r;

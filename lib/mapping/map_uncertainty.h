@@ -5,10 +5,10 @@
 //   p value of vertex v is (1 + #{permutations with max >= S_v}) / (N + 1), exact under
 //   exchangeability of the pulses (no relation between field and responses).
 // - Bootstrap: the pulses (field column and response together) are resampled with replacement B
-//   times and the hotspot (best vertex) of each resampled map kept. With h the hotspot of the data
-//   and d_b the distance (mm) of replicate b's hotspot from h, the region of confidence c is the
-//   set of vertices within r_c of h, r_c the ceil(c B)-th smallest d_b: the bootstrap distribution
-//   of d_b stands in for the distribution of the hotspot's localisation error.
+//   times and the hotspot (best vertex) of each resampled map kept. The region of confidence c is
+//   the smallest set of vertices holding at least c B of the replicate hotspots: the most frequent
+//   replicate hotspots, in descending count (ties: lower vertex index first), until they hold c B.
+//   (Coverage on simulated sessions: docs/mapping.md, "Bootstrap hotspot region".)
 // Resamples are deterministic for a seed (mt19937_64, Fisher-Yates with r() % (i + 1)).
 #include <cstdint>
 #include <vector>
@@ -33,13 +33,13 @@ struct HotspotRegion {
   double confidence = 0.95;
   int n_bootstrap = 0;
   int hotspot_vertex = -1;
-  double radius_mm = 0;     // r_c
-  double area_mm2 = 0;      // sum of the region's vertex areas (a third of each adjacent face)
-  double extent_mm = 0;     // largest distance between two region vertices (2 r_c above kExactExtentVertices)
+  double radius_mm = 0;  // largest distance of a region vertex from the hotspot h
+  double area_mm2 = 0;   // sum of the region's vertex areas (a third of each adjacent face)
+  double extent_mm = 0;  // largest distance between two region vertices (2 radius_mm above kExactExtentVertices)
   double hotspot_frequency = 0;  // share of replicates whose hotspot is h itself
   int n_distinct_hotspots = 0;
   std::vector<std::pair<int, int>> hotspot_counts;  // (vertex, replicates), most frequent first
-  std::vector<double> mask;  // per vertex: 1 inside the region, 0 outside
+  std::vector<double> mask;                         // per vertex: 1 inside the region, 0 outside
 };
 // {"confidence", "n_bootstrap", "radius_mm", "area_mm2", "extent_mm", "n_vertices", ...,
 //  "hotspot_counts": [[vertex, replicates], ...]} (no mask).

@@ -5,13 +5,13 @@
 
 #include "core/input_error.h"
 #include "core/progress.h"
-#include "mapping/hotspot.h"
-#include "stats/regression.h"
 #include "field/sampled_grid.h"
+#include "mapping/hotspot.h"
 #include "mapping/internal/field_matrix_source.h"
 #include "opencl/opencl_runtime.h"
 #include "stats/centre_of_gravity.h"
 #include "stats/prepared_responses.h"
+#include "stats/regression.h"
 
 namespace cm::mapping {
 namespace {
@@ -48,6 +48,14 @@ void check_options(const MapOptions& o, int n) {
   };
   count(o.permutations, "permutations");
   count(o.bootstrap, "bootstrap");
+  auto slice = [](std::pair<int, int> r, int total, const char* name) {
+    const int end = r.second < 0 ? total : r.second;
+    if (r.first < 0 || r.first > end || end > total)
+      throw InputError(std::string(name) + ": expected 0 <= begin <= end <= " + std::to_string(total) + ", got [" +
+                       std::to_string(r.first) + ", " + std::to_string(r.second) + ")");
+  };
+  slice(o.permutation_slice, o.permutations, "permutation_slice");
+  slice(o.bootstrap_slice, o.bootstrap, "bootstrap_slice");
   if (!(o.confidence > 0 && o.confidence < 1))
     throw InputError("confidence: expected a value in (0, 1), got " + std::to_string(o.confidence));
   if (!(o.metric_fraction > 0 && o.metric_fraction <= 1))
@@ -55,8 +63,10 @@ void check_options(const MapOptions& o, int n) {
   for (auto st : o.statistics)
     if (stats::is_regression(st)) {
       if (o.kind != stats::ResponseKind::Amplitude)
-        throw InputError(stats::statistic_name(st) + " fits MEP amplitudes (rising with the field): use --response-kind amplitude");
-      stats::check_regression_pulses(stats::regression_model(st), n, "stimulation records (" + stats::statistic_name(st) + ")");
+        throw InputError(stats::statistic_name(st) +
+                         " fits MEP amplitudes (rising with the field): use --response-kind amplitude");
+      stats::check_regression_pulses(stats::regression_model(st), n,
+                                     "stimulation records (" + stats::statistic_name(st) + ")");
     }
 }
 
@@ -72,6 +82,12 @@ void running_best(const std::vector<double>& map, size_t v0, double& best, int& 
 }  // namespace
 
 // Metrics and the bootstrap region of every layer, from its hotspot.
+// Resamples [begin, end) of a whole sequence (MapOptions::permutation_slice; end -1 = to the last).
+static std::vector<std::vector<int>> resample_slice(std::vector<std::vector<int>> all, std::pair<int, int> r) {
+  const auto end = r.second < 0 ? all.end() : all.begin() + r.second;
+  return {std::make_move_iterator(all.begin() + r.first), std::make_move_iterator(end)};
+}
+
 static void finish_layers(MotorMap& out, const TriangleMesh& cortex, const MapOptions& o) {
   for (MapLayer& layer : out.layers) {
     const bool best_max = stats::hotspot_is_maximum(layer.statistic);
@@ -97,11 +113,13 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   const StimulationRecords records = with_artificial_zeros(session, out.artificial);
   if (o.head_model.kind == field::HeadModelKind::Sphere) {
     if (o.field == FieldMode::Grid)
-      throw InputError("head model sphere needs --field exact: the grid tabulates the coil's field in its own frame, "
-                       "which cannot hold the sphere's surface charges (they depend on the pose)");
+      throw InputError(
+          "head model sphere needs --field exact: the grid tabulates the coil's field in its own frame, "
+          "which cannot hold the sphere's surface charges (they depend on the pose)");
   }
   const std::vector<field::Sphere> spheres = field::pose_spheres(o.head_model, records.poses);
-  const size_t uncovered = field::check_sphere_geometry(o.head_model, spheres, coil, cortex.vertices, records.poses, false);
+  const size_t uncovered =
+      field::check_sphere_geometry(o.head_model, spheres, coil, cortex.vertices, records.poses, false);
   if (uncovered > 0)
     out.warnings.push_back(std::to_string(uncovered) + " of " + std::to_string(cortex.vertices.rows()) +
                            " vertices lie outside the sphere model's domain for at least one pulse (explicit sphere: "
@@ -161,12 +179,11 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
     return out;
   }
   // Resamples, the same for every muscle and statistic; per layer the running maxima over chunks.
-  const auto perms = permutation_samples(n, o.permutations, o.seed);
-  const auto boots = bootstrap_samples(n, o.bootstrap, o.seed);
+  const auto perms = resample_slice(permutation_samples(n, o.permutations, o.seed), o.permutation_slice);
+  const auto boots = resample_slice(bootstrap_samples(n, o.bootstrap, o.seed), o.bootstrap_slice);
   std::vector<std::vector<double>> null_max(out.layers.size(), std::vector<double>(perms.size(), 0.0)),
       boot_best(out.layers.size(), std::vector<double>(boots.size(), 0.0));
-  std::vector<std::vector<int>> null_vertex(out.layers.size(), std::vector<int>(perms.size(), -1)),
-      boot_vertex(out.layers.size(), std::vector<int>(boots.size(), -1));
+  std::vector<std::vector<int>> boot_vertex(out.layers.size(), std::vector<int>(boots.size(), -1));
   double resampling_s = 0;
 
   Progress progress("mapping " + std::to_string(V) + " vertices x " + std::to_string(n) + " pulses", double(V));
@@ -214,21 +231,27 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
         }
       }
     const auto t_resample = Clock::now();
-    std::vector<double> buffer(cv);
+    std::vector<double> buffer(cv), maxima(perms.size());
     for (int m = 0; m < n_muscles; ++m) {
       const std::vector<double>& y = prepared[m].y;
-      for (size_t r = 0; r < perms.size() + boots.size(); ++r) {
-        const bool boot = r >= perms.size();
-        const std::vector<int>& idx = boot ? boots[r - perms.size()] : perms[r];
+      auto resampled = [&](const std::vector<int>& idx) {
         std::vector<double> yr(n);
         for (int i = 0; i < n; ++i) yr[i] = y[idx[i]];
-        const stats::PreparedResponses pr = stats::prepare_responses(yr, "resampled responses");
-        for (size_t s = 0; s < n_stats; ++s) {
-          if (o.statistics[s] == stats::Statistic::CoG) continue;
-          source->resampled_map(o.statistics[s], pr, boot ? idx : std::vector<int>{}, buffer.data());
-          const size_t l = m * n_stats + s;
-          if (boot) running_best(buffer, v0, boot_best[l][r - perms.size()], boot_vertex[l][r - perms.size()]);
-          else running_best(buffer, v0, null_max[l][r], null_vertex[l][r]);
+        return stats::prepare_responses(yr, "resampled responses");
+      };
+      std::vector<stats::PreparedResponses> permuted;
+      for (const auto& p : perms) permuted.push_back(resampled(p));
+      for (size_t s = 0; s < n_stats; ++s) {
+        if (o.statistics[s] == stats::Statistic::CoG) continue;
+        const size_t l = m * n_stats + s;
+        if (!perms.empty()) {
+          source->permutation_maxima(o.statistics[s], m, permuted, cv, maxima.data());
+          for (size_t r = 0; r < perms.size(); ++r)
+            null_max[l][r] = v0 == 0 ? maxima[r] : std::max(null_max[l][r], maxima[r]);
+        }
+        for (size_t b = 0; b < boots.size(); ++b) {
+          source->resampled_map(o.statistics[s], resampled(boots[b]), boots[b], buffer.data());
+          running_best(buffer, v0, boot_best[l][b], boot_vertex[l][b]);
         }
       }
     }

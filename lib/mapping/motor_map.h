@@ -7,12 +7,13 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coil/coil.h"
+#include "core/triangle_mesh.h"
 #include "field/field_request.h"
 #include "field/head_model.h"
-#include "core/triangle_mesh.h"
 #include "mapping/artificial_zeros.h"
 #include "mapping/field_matrix.h"
 #include "mapping/map_metrics.h"
@@ -29,18 +30,23 @@ struct MapOptions {
   double grid_spacing = 1.5;  // mm, for FieldMode::Grid
   stats::ResponseKind kind = stats::ResponseKind::Amplitude;
   field::Device device = field::Device::Auto;
-  bool field_summary = false;       // also return the per-vertex mean and max of x over pulses
+  bool field_summary = false;  // also return the per-vertex mean and max of x over pulses
   // Threshold data: responses at or above this code are non-responders ([Matthaeus2008] 111 %); used by
   // CoG (Eq. 4.18) and as the response of artificial zero sites.
   double no_response_value = 111.0;
-  int artificial_zeros = 0;          // sites added far from the stimulated region (artificial_zeros.h)
-  double artificial_radius = 60.0;   // mm, geodesic distance of their ring
+  int artificial_zeros = 0;            // sites added far from the stimulated region (artificial_zeros.h)
+  double artificial_radius = 60.0;     // mm, geodesic distance of their ring
   size_t max_chunk_entries = 1 << 24;  // vertices x pulses per chunk (64 MB of floats)
   // Resampling (map_uncertainty.h), for the statistics that read the field (not CoG); 0 = off.
-  int permutations = 0;       // responses permuted this many times: max-statistic FWE p map
-  int bootstrap = 0;          // pulses resampled with replacement this many times: hotspot region
-  std::uint64_t seed = 1;     // of both; results are deterministic for a seed
-  double confidence = 0.95;   // of the bootstrap hotspot region
+  int permutations = 0;    // responses permuted this many times: max-statistic FWE p map
+  int bootstrap = 0;       // pulses resampled with replacement this many times: hotspot region
+  std::uint64_t seed = 1;  // of both; results are deterministic for a seed
+  // Only resamples [begin, end) of each seeded sequence are evaluated (end -1: to the last): one shard
+  // of a Dask study (issue 16, corticomap/study_map.py). The sequences do not depend on the slice, so
+  // the slices' null maxima / bootstrap hotspots joined in order are those of the whole run; a layer's
+  // p_fwe and region then describe the slice only, and the caller recomputes them from the joined parts.
+  std::pair<int, int> permutation_slice{0, -1}, bootstrap_slice{0, -1};
+  double confidence = 0.95;      // of the bootstrap hotspot region
   double metric_fraction = 0.5;  // map metrics (map_metrics.h): the part of the map >= this x max
   // air, or the sphere E is computed in (mesh frame): needs field Exact (InputError with Grid); the
   // coil must lie outside an explicit sphere at every pulse; vertices outside the model's domain
@@ -68,14 +74,14 @@ struct MapLayer {
 };
 
 struct MotorMap {
-  std::vector<MapLayer> layers;         // muscles x statistics, muscle-major
+  std::vector<MapLayer> layers;               // muscles x statistics, muscle-major
   std::vector<double> field_mean, field_max;  // when field_summary (V/m or the chosen quantity)
-  std::vector<std::string> warnings;    // constant responses etc.
-  std::map<std::string, double> timing_s;  // seconds: grid_tabulation, field_and_statistics, total
-  long grid_nodes = 0;                  // FieldMode::Grid: nodes of the tabulated grid (else 0)
-  double grid_spacing_mm = 0;           // FieldMode::Grid: its spacing (coarsened for large boxes)
-  std::string device;                   // "opencl: <name>" or "cpu"
-  ArtificialZeros artificial;           // the sites added (empty poses when none)
+  std::vector<std::string> warnings;          // constant responses etc.
+  std::map<std::string, double> timing_s;     // seconds: grid_tabulation, field_and_statistics, total
+  long grid_nodes = 0;                        // FieldMode::Grid: nodes of the tabulated grid (else 0)
+  double grid_spacing_mm = 0;                 // FieldMode::Grid: its spacing (coarsened for large boxes)
+  std::string device;                         // "opencl: <name>" or "cpu"
+  ArtificialZeros artificial;                 // the sites added (empty poses when none)
 };
 
 // With options.artificial_zeros > 0 the records are extended by artificial_zeros.h first (the

@@ -21,7 +21,9 @@ RegularGrid parse_regular_grid(const std::string& spec) {
       throw InputError("--grid: '" + item + "' is not a number (expected xmin,xmax,ymin,ymax,zmin,zmax,spacing)");
     }
   }
-  if (v.size() != 7) throw InputError("--grid: expected 7 numbers xmin,xmax,ymin,ymax,zmin,zmax,spacing, got " + std::to_string(v.size()));
+  if (v.size() != 7)
+    throw InputError("--grid: expected 7 numbers xmin,xmax,ymin,ymax,zmin,zmax,spacing, got " +
+                     std::to_string(v.size()));
   RegularGrid g;
   g.spacing = v[6];
   if (!(g.spacing > 0)) throw InputError("--grid: spacing must be positive");
@@ -40,7 +42,9 @@ TriangleMesh regular_grid_cortex(const RegularGrid& g) {
   const long n = static_cast<long>(g.nx) * g.ny * g.nz;
   m.vertices.resize(n, 3);
   m.normals = PointMatrix::Zero(n, 3);
-  auto index = [&](int x, int y, int z) { return static_cast<int>(x + static_cast<long>(g.nx) * (y + static_cast<long>(g.ny) * z)); };
+  auto index = [&](int x, int y, int z) {
+    return static_cast<int>(x + static_cast<long>(g.nx) * (y + static_cast<long>(g.ny) * z));
+  };
   std::vector<Eigen::Vector3i> faces;
   for (int z = 0; z < g.nz; ++z)
     for (int y = 0; y < g.ny; ++y)

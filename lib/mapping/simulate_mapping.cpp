@@ -104,8 +104,10 @@ StimulationRecords simulate_mapping(const TriangleMesh& cortex, const TriangleMe
   if (!(s.spread > 0) || !std::isfinite(s.spread)) throw InputError("--spread must be a positive radius in mm");
   if (!(s.yaw_jitter >= 0) || !std::isfinite(s.yaw_jitter)) throw InputError("--yaw-jitter must be >= 0 degrees");
   if (s.muscle.find_first_of(",\"\r\n") != std::string::npos)
-    throw InputError("--muscle: one response column name without commas or quotes (the simulator plants one "
-                     "muscle), got '" + s.muscle + "'");
+    throw InputError(
+        "--muscle: one response column name without commas or quotes (the simulator plants one "
+        "muscle), got '" +
+        s.muscle + "'");
   check_muscle_names({s.muscle}, "--muscle");
   require_count(s.n_pulses, limits::kMaxSimulatedSamples, "simulate mapping: --n", 3);
   require_magnitude(s.didt, limits::kMaxDidt, "simulate mapping: --didt", "A/s");
@@ -145,9 +147,9 @@ StimulationRecords simulate_mapping(const TriangleMesh& cortex, const TriangleMe
     req.device = field::Device::Cpu;
     Eigen::Vector3d E = field::coil_field_cpu(coil, hp, T, req).row(0).transpose();
     Eigen::Vector3d nc = hn;
-    double x = s.quantity == FieldQuantity::Normal ? E.dot(nc)
+    double x = s.quantity == FieldQuantity::Normal       ? E.dot(nc)
                : s.quantity == FieldQuantity::Tangential ? (E - E.dot(nc) * nc).norm()
-                                                          : E.norm();
+                                                         : E.norm();
     field_at_hotspot.push_back(x);
   }
   const double x50 = quantile(field_at_hotspot, 0.5);

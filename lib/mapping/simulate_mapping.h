@@ -5,8 +5,8 @@
 // projection, each projected back onto the scalp); the coil tangential there (+z along the inward
 // scalp normal), its handle 45 degrees to the midline pointing backwards and laterally (the usual
 // motor-mapping orientation: yaw gamma = +45 deg on the left, -45 on the right hemisphere, the pose
-// from planning::tangential_pose, the planner's convention), with a uniform yaw jitter. The response of pulse i is a sigmoid of
-// the field quantity at h,
+// from planning::tangential_pose, the planner's convention), with a uniform yaw jitter. The response of pulse i is a
+// sigmoid of the field quantity at h,
 //   y_i = mep_max / (1 + exp(-(x_i(h) - x50) / slope)) * exp(noise * N(0, 1)),
 // with x50 the median of x_i(h) and slope a quarter of its interquartile range, so responses span
 // the sigmoid; multiplicative log-normal noise. Deterministic for a given seed.

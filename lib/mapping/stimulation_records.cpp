@@ -9,8 +9,8 @@
 namespace cm::mapping {
 
 const std::vector<std::string>& pose_columns() {
-  static const std::vector<std::string> cols = {"pos_x", "pos_y", "pos_z", "x_x", "x_y", "x_z", "y_x",
-                                                "y_y",   "y_z",   "z_x", "z_y", "z_z"};
+  static const std::vector<std::string> cols = {"pos_x", "pos_y", "pos_z", "x_x", "x_y", "x_z",
+                                                "y_x",   "y_y",   "y_z",   "z_x", "z_y", "z_z"};
   return cols;
 }
 
@@ -25,10 +25,10 @@ std::string row_name(const std::string& path, const std::vector<long>& lines, si
 void check(const StimulationRecords& r, const std::string& path, double tol) {
   check_muscle_names(r.muscles, path);
   const size_t n = r.poses.size();
-  if (n < 3)
-    throw InputError(located(path, 0, "need at least 3 pulses to map, found " + std::to_string(n)));
+  if (n < 3) throw InputError(located(path, 0, "need at least 3 pulses to map, found " + std::to_string(n)));
   if (r.muscles.empty())
-    throw InputError(located(path, 0, "no response column: add one column per muscle (e.g. APB) next to the pose columns"));
+    throw InputError(
+        located(path, 0, "no response column: add one column per muscle (e.g. APB) next to the pose columns"));
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Matrix4d& T = r.poses[i];
     if (!T.allFinite()) throw InputError(row_name(path, r.lines, i) + ": pose has non-finite values");
@@ -51,8 +51,9 @@ void check_muscle_names(const std::vector<std::string>& muscles, const std::stri
     bool reserved = name == "didt";
     for (const auto& p : pose_columns()) reserved |= (p == name);
     if (reserved)
-      throw InputError(located(where, 0, "response column name '" + name +
-                                             "' is reserved for the pose and didt columns; name the muscle (e.g. APB)"));
+      throw InputError(located(
+          where, 0,
+          "response column name '" + name + "' is reserved for the pose and didt columns; name the muscle (e.g. APB)"));
     for (size_t k = 0; k < m; ++k)
       if (muscles[k] == name) throw InputError(located(where, 0, "response column name '" + name + "' is given twice"));
   }
@@ -106,7 +107,8 @@ StimulationRecords make_stimulation_records(const std::vector<Eigen::Matrix4d>& 
                      std::to_string(poses.size()) + " poses");
   r.responses = responses;
   if (muscles.empty())
-    for (Eigen::Index m = 0; m < responses.cols(); ++m) muscles.push_back(responses.cols() == 1 ? "response" : "muscle" + std::to_string(m + 1));
+    for (Eigen::Index m = 0; m < responses.cols(); ++m)
+      muscles.push_back(responses.cols() == 1 ? "response" : "muscle" + std::to_string(m + 1));
   if (static_cast<Eigen::Index>(muscles.size()) != responses.cols())
     throw InputError("got " + std::to_string(muscles.size()) + " muscle names for " + std::to_string(responses.cols()) +
                      " response columns");
@@ -125,8 +127,8 @@ void write_stimulation_records(const std::string& path, const StimulationRecords
   std::vector<std::vector<double>> rows;
   for (size_t i = 0; i < r.poses.size(); ++i) {
     const auto& T = r.poses[i];
-    std::vector<double> row = {T(0, 3), T(1, 3), T(2, 3), T(0, 0), T(1, 0), T(2, 0),
-                               T(0, 1), T(1, 1), T(2, 1), T(0, 2), T(1, 2), T(2, 2), r.didt[i]};
+    std::vector<double> row = {T(0, 3), T(1, 3), T(2, 3), T(0, 0), T(1, 0), T(2, 0),  T(0, 1),
+                               T(1, 1), T(2, 1), T(0, 2), T(1, 2), T(2, 2), r.didt[i]};
     for (Eigen::Index m = 0; m < r.responses.cols(); ++m) row.push_back(r.responses(i, m));
     rows.push_back(row);
   }

@@ -24,9 +24,9 @@ struct StimulationRecords {
 StimulationRecords read_stimulation_records(const std::string& path, double tolerance = 1e-3);
 
 // Builds records from arrays (Python): poses n x 4 x 4, responses n x m. Same checks.
-StimulationRecords make_stimulation_records(const std::vector<Eigen::Matrix4d>& poses,
-                                            const Eigen::MatrixXd& responses, std::vector<std::string> muscles,
-                                            std::vector<double> didt = {}, double tolerance = 1e-3);
+StimulationRecords make_stimulation_records(const std::vector<Eigen::Matrix4d>& poses, const Eigen::MatrixXd& responses,
+                                            std::vector<std::string> muscles, std::vector<double> didt = {},
+                                            double tolerance = 1e-3);
 
 // Writes records in the CSV format above (through a temporary file).
 // Checks the records as read_stimulation_records does before writing, so that a written file is

@@ -8,8 +8,8 @@
 
 namespace cm::stats {
 
-CentreOfGravity centre_of_gravity(const PointsRef& vertices, const PointsRef& coil_centres, const std::vector<double>& y,
-                                  ResponseKind kind, double no_response_value) {
+CentreOfGravity centre_of_gravity(const PointsRef& vertices, const PointsRef& coil_centres,
+                                  const std::vector<double>& y, ResponseKind kind, double no_response_value) {
   const Eigen::Index n = coil_centres.rows();
   if (static_cast<size_t>(n) != y.size())
     throw InputError("centre_of_gravity: " + std::to_string(n) + " coil centres but " + std::to_string(y.size()) +

@@ -32,8 +32,8 @@ constexpr double kDefaultNoResponseValue = 111.0;
 // Throws cm::InputError for mismatched sizes, fewer than 3 pulses, non-finite values or negative
 // amplitudes (naming the pulse). Threshold data where no site or all responders share one
 // threshold give constant_responses (the weights of Eq. 4.18 all vanish).
-CentreOfGravity centre_of_gravity(const PointsRef& vertices, const PointsRef& coil_centres, const std::vector<double>& y,
-                                  ResponseKind kind = ResponseKind::Amplitude,
+CentreOfGravity centre_of_gravity(const PointsRef& vertices, const PointsRef& coil_centres,
+                                  const std::vector<double>& y, ResponseKind kind = ResponseKind::Amplitude,
                                   double no_response_value = kDefaultNoResponseValue);
 
 }  // namespace cm::stats

@@ -13,7 +13,7 @@ namespace cm::stats {
 // Pulse counts from which Auto uses the O(n log n) merge sort, measured on this machine
 // (docs/statistics.md): below them the O(n^2) pair loop is faster.
 constexpr int kKendallMergeFromCpu = 40;
-constexpr int kKendallMergeFromOpenCL = 1024;
+constexpr int kKendallMergeFromOpenCL = 200;
 
 // The OpenCL pair kernel keeps a vertex's values in private memory (kernels/stats_map.cl); above
 // this many pulses OpenCL always uses the merge (CM_KENDALL_PAIRS_MAX_N of kernels/stats_kendall.h).
@@ -26,7 +26,6 @@ double kendall_tau_b(const double* x, std::ptrdiff_t stride, const PreparedRespo
                      std::vector<double>& scratch);
 
 // Convenience for one pair of samples (prepares y each call). Throws cm::InputError on size mismatch.
-double kendall_tau_b(const std::vector<double>& x, const std::vector<double>& y,
-                     KendallMethod m = KendallMethod::Auto);
+double kendall_tau_b(const std::vector<double>& x, const std::vector<double>& y, KendallMethod m = KendallMethod::Auto);
 
 }  // namespace cm::stats

@@ -13,9 +13,12 @@ namespace {
 
 int model_code(RegressionModel m) {
   switch (m) {
-    case RegressionModel::Linear: return CM_REG_LINEAR;
-    case RegressionModel::Exponential: return CM_REG_EXP;
-    case RegressionModel::Sigmoid4: return CM_REG_SIGMOID4;
+    case RegressionModel::Linear:
+      return CM_REG_LINEAR;
+    case RegressionModel::Exponential:
+      return CM_REG_EXP;
+    case RegressionModel::Sigmoid4:
+      return CM_REG_SIGMOID4;
   }
   return CM_REG_SIGMOID4;
 }
@@ -63,9 +66,12 @@ struct LinearArgs {
 
 std::string regression_model_name(RegressionModel m) {
   switch (m) {
-    case RegressionModel::Linear: return "linear";
-    case RegressionModel::Exponential: return "exp";
-    case RegressionModel::Sigmoid4: return "sigmoid4";
+    case RegressionModel::Linear:
+      return "linear";
+    case RegressionModel::Exponential:
+      return "exp";
+    case RegressionModel::Sigmoid4:
+      return "sigmoid4";
   }
   return "?";
 }
@@ -78,19 +84,26 @@ RegressionModel parse_regression_model(const std::string& name) {
 
 RegressionModel regression_model(Statistic s) {
   switch (s) {
-    case Statistic::R2Linear: return RegressionModel::Linear;
-    case Statistic::R2Exp: return RegressionModel::Exponential;
-    case Statistic::R2Sigmoid: return RegressionModel::Sigmoid4;
-    default: break;
+    case Statistic::R2Linear:
+      return RegressionModel::Linear;
+    case Statistic::R2Exp:
+      return RegressionModel::Exponential;
+    case Statistic::R2Sigmoid:
+      return RegressionModel::Sigmoid4;
+    default:
+      break;
   }
   throw std::invalid_argument("regression_model: " + statistic_name(s) + " is not a regression statistic");
 }
 
 std::vector<std::string> regression_parameter_names(RegressionModel m) {
   switch (m) {
-    case RegressionModel::Linear: return {"slope", "intercept"};
-    case RegressionModel::Exponential: return {"x0", "r", "y0"};
-    case RegressionModel::Sigmoid4: return {"x0", "r", "amp", "y0"};
+    case RegressionModel::Linear:
+      return {"slope", "intercept"};
+    case RegressionModel::Exponential:
+      return {"x0", "r", "y0"};
+    case RegressionModel::Sigmoid4:
+      return {"x0", "r", "amp", "y0"};
   }
   return {};
 }
@@ -134,7 +147,7 @@ RegressionMap regression_map_cpu(RegressionModel m, const PreparedResponses& y, 
   if (y.constant) return r;
   const long long nv = static_cast<long long>(X.n_vertices);
   const size_t np = r.parameter_names.size();
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if (nv >= 256)  // small maps: one thread (stats_cpu.cpp)
   for (long long v = 0; v < nv; ++v) {
     double p[CM_REG_MAX_PARAMS];
     r.r2[v] = regression_value(m, X.data + v * X.vertex_stride, X.pulse_stride, y, p);
@@ -160,10 +173,10 @@ void regression_map_opencl(RegressionModel m, const DeviceResponses& y, const cl
                 LinearArgs{X, V, y.centred, y.syy, y.ymean, y.yscale, y.n, out, off, params}, n_vertices);
     return;
   }
-  opencl::run("stats_regression.cl", "stats_regression_lanes",
-              RegressionArgs{X, V, y.centred, y.syy, y.ymean, y.yscale, y.tmin, y.tmax, y.n, model_code(m), out, off,
-                             params},
-              (n_vertices + 15) / 16);
+  opencl::run(
+      "stats_regression.cl", "stats_regression_lanes",
+      RegressionArgs{X, V, y.centred, y.syy, y.ymean, y.yscale, y.tmin, y.tmax, y.n, model_code(m), out, off, params},
+      (n_vertices + 15) / 16);
 }
 
 RegressionMap regression_map_opencl(RegressionModel m, const PreparedResponses& y, const HostMatrix& X) {

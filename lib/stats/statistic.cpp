@@ -7,14 +7,22 @@ namespace cm::stats {
 
 std::string statistic_name(Statistic s) {
   switch (s) {
-    case Statistic::Kendall: return "kendall";
-    case Statistic::Pearson: return "pearson";
-    case Statistic::Ratio: return "ratio";
-    case Statistic::NMI: return "nmi";
-    case Statistic::CoG: return "cog";
-    case Statistic::R2Linear: return "r2-linear";
-    case Statistic::R2Exp: return "r2-exp";
-    case Statistic::R2Sigmoid: return "r2-sigmoid";
+    case Statistic::Kendall:
+      return "kendall";
+    case Statistic::Pearson:
+      return "pearson";
+    case Statistic::Ratio:
+      return "ratio";
+    case Statistic::NMI:
+      return "nmi";
+    case Statistic::CoG:
+      return "cog";
+    case Statistic::R2Linear:
+      return "r2-linear";
+    case Statistic::R2Exp:
+      return "r2-exp";
+    case Statistic::R2Sigmoid:
+      return "r2-sigmoid";
   }
   return "?";
 }
@@ -54,7 +62,9 @@ const EnumNames<KendallMethod> kKendallMethods = {
 }
 
 std::string kendall_method_name(KendallMethod m) { return enum_name(kKendallMethods, m); }
-KendallMethod parse_kendall_method(const std::string& name) { return parse_enum(kKendallMethods, name, "Kendall method"); }
+KendallMethod parse_kendall_method(const std::string& name) {
+  return parse_enum(kKendallMethods, name, "Kendall method");
+}
 
 bool hotspot_is_maximum(Statistic s) { return s != Statistic::CoG; }
 

@@ -31,15 +31,18 @@ double statistic_value(Statistic s, const double* x, std::ptrdiff_t stride, cons
       const double r = pearson(x, stride, y);
       return abs_value ? std::fabs(r) : r;
     }
-    case Statistic::Ratio: return correlation_ratio(x, stride, y);
-    case Statistic::NMI: return normalized_mutual_information(x, stride, y);
+    case Statistic::Ratio:
+      return correlation_ratio(x, stride, y);
+    case Statistic::NMI:
+      return normalized_mutual_information(x, stride, y);
     case Statistic::R2Linear:
     case Statistic::R2Exp:
     case Statistic::R2Sigmoid: {
       double params[4];
       return regression_value(regression_model(s), x, stride, y, params);
     }
-    case Statistic::CoG: break;
+    case Statistic::CoG:
+      break;
   }
   throw std::invalid_argument("statistic_value: cog uses coil centres, not the field (see centre_of_gravity.h)");
 }
@@ -55,7 +58,9 @@ std::vector<double> statistic_map_cpu(Statistic s, const PreparedResponses& y, c
   std::vector<double> out(X.n_vertices, 0.0);
   if (y.constant) return out;
   const long long nv = static_cast<long long>(X.n_vertices);
-#pragma omp parallel
+  // Small maps run on one thread: OpenMP's fork and join cost milliseconds on a loaded machine (a
+  // 492-vertex x 30-pulse tau map inside a 200-resample bootstrap: 25 ms with 2 threads, 3 ms with 1).
+#pragma omp parallel if (nv >= 2048)
   {
     std::vector<double> scratch;
 #pragma omp for schedule(dynamic, 256)

@@ -1,6 +1,8 @@
 #include "stats/stats_opencl.h"
 
 #include <algorithm>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "opencl/internal/kernel_args.h"
@@ -19,7 +21,7 @@ constexpr size_t kMergeScratchBytes = size_t(64) << 20;
 constexpr size_t kLanes = CM_KENDALL_LANES;
 
 // The arguments of the kernels of kernels/stats_map.cl, in their parameter order.
-struct KendallPairsArgs {
+struct KendallLanesArgs {
   cl::Buffer X;
   cl_int V;
   cl::Buffer order, group_start;
@@ -73,7 +75,52 @@ struct NmiArgs {
   auto fields() const { return std::tie(X, V, bin_order, bin_start, ky, kx, hy, n, out, out_offset); }
 };
 
+struct KendallPermutedArgs {
+  cl::Buffer X;
+  cl_int V;
+  cl::Buffer orders, group_start;
+  cl_int n;
+  cl_long n2;
+  cl_int take_abs, P;
+  cl::Buffer maxima;
+  auto fields() const { return std::tie(X, V, orders, group_start, n, n2, take_abs, P, maxima); }
+};
+
+// The float of an order-preserving int (kendall_ordered_int of kernels/stats_map.cl).
+float from_ordered_int(cl_int i) {
+  const cl_int bits = i >= 0 ? i : (i ^ 0x7FFFFFFF);
+  float f;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
 }  // namespace
+
+bool permutation_maxima_opencl(Statistic s, const DeviceResponses& y, const std::vector<int>& orders, size_t count,
+                               const cl::Buffer& X, size_t n_vertices, const StatOptions& o, double* maxima) {
+  if (s != Statistic::Kendall || y.n > CM_KENDALL_PERMUTED_MAX_N ||
+      resolve_kendall_method(o.kendall, y.n, true) != KendallMethod::Pairs)
+    return false;
+  if (orders.size() != count * static_cast<size_t>(y.n))
+    throw std::invalid_argument("permutation_maxima_opencl: orders hold " + std::to_string(orders.size()) +
+                                " entries, expected " + std::to_string(count) + " x " + std::to_string(y.n));
+  if (count == 0 || n_vertices == 0) return true;
+  if (y.constant) {
+    std::fill(maxima, maxima + count, 0.0);
+    return true;
+  }
+  const cl::Buffer bmax = opencl::upload(std::vector<cl_int>(count, std::numeric_limits<cl_int>::min()));
+  const cl_int take_abs = o.kind == ResponseKind::Threshold ? 1 : 0;
+  opencl::run("stats_map.cl", "stats_kendall_pairs_permuted_max",
+              KendallPermutedArgs{X, static_cast<cl_int>(n_vertices), opencl::upload(orders), y.group_start, y.n, y.n2,
+                                  take_abs, static_cast<cl_int>(count), bmax},
+              (n_vertices + kLanes - 1) / kLanes);
+  std::vector<cl_int> m(count);
+  opencl::check(opencl::runtime().queue.enqueueReadBuffer(bmax, CL_TRUE, 0, sizeof(cl_int) * count, m.data()),
+                "reading the permutation maxima");
+  for (size_t q = 0; q < count; ++q) maxima[q] = from_ordered_int(m[q]);
+  return true;
+}
 
 DeviceResponses upload_responses(const PreparedResponses& y) {
   DeviceResponses d;
@@ -125,19 +172,27 @@ void statistic_map_opencl(Statistic s, const DeviceResponses& y, const cl::Buffe
   switch (s) {
     case Statistic::Kendall: {
       if (resolve_kendall_method(o.kendall, y.n, true) == KendallMethod::Pairs) {
-        opencl::run(file, "stats_kendall_pairs", KendallPairsArgs{X, V, y.order, y.group_start, y.n, y.n2, take_abs, out, off},
+        opencl::run(file, "stats_kendall_pairs",
+                    KendallLanesArgs{X, V, y.order, y.group_start, y.n, y.n2, take_abs, out, off},
                     (n_vertices + kLanes - 1) / kLanes);
+        return;
+      }
+      if (y.n <= CM_KENDALL_SORT_MAX_N) {
+        opencl::run(file, "stats_kendall_sort",
+                    KendallLanesArgs{X, V, y.order, y.group_start, y.n, y.n2, take_abs, out, off},
+                    (n_vertices + CM_KENDALL_SORT_LANES - 1) / CM_KENDALL_SORT_LANES);
         return;
       }
       cl::Kernel k = opencl::kernel(file, "stats_kendall_merge");
       const size_t local = opencl::local_size(k);
       const size_t per_item = sizeof(float) * 2 * static_cast<size_t>(y.n);
-      const size_t batch = std::min(opencl::round_up(n_vertices, local),
-                                    std::max(local, kMergeScratchBytes / per_item / local * local));
+      const size_t batch =
+          std::min(opencl::round_up(n_vertices, local), std::max(local, kMergeScratchBytes / per_item / local * local));
       const cl::Buffer scratch = opencl::device_buffer<float>(2 * static_cast<size_t>(y.n) * batch);
       for (size_t v0 = 0; v0 < n_vertices; v0 += batch) {
-        opencl::set_args(k, KendallMergeArgs{X, V, static_cast<cl_int>(v0), y.order, y.group_start, y.n, y.n2, take_abs,
-                                             scratch, out, off},
+        opencl::set_args(k,
+                         KendallMergeArgs{X, V, static_cast<cl_int>(v0), y.order, y.group_start, y.n, y.n2, take_abs,
+                                          scratch, out, off},
                          "stats_kendall_merge");
         opencl::launch(k, batch, "stats_kendall_merge");
       }
@@ -155,7 +210,8 @@ void statistic_map_opencl(Statistic s, const DeviceResponses& y, const cl::Buffe
       opencl::run(file, "stats_nmi", NmiArgs{X, V, y.bin_order, y.bin_start, y.bins, y.bins, y.hy, y.n, out, off},
                   n_vertices);
       return;
-    default: break;
+    default:
+      break;
   }
 }
 

@@ -74,12 +74,12 @@ def test_planted_hotspot_is_significant_at_the_demo_settings(anatomy):
     assert r.maps[e["muscle"] + "_kendall_pfwe"][h] == e["permutations"]["hotspot_p_fwe"]
 
 
-@pytest.mark.xfail(strict=True, reason="the distance-percentile region over-covers: 50/50 sessions, median radius "
-                   "12 mm (issue 14 asks 90-99 %; docs/mapping.md)")
 def test_bootstrap_region_covers_the_planted_hotspot(anatomy):
+    """The region (the most frequent replicate hotspots holding 95 % of the replicates) was designed on
+    100 sessions of other seeds (1100-1199: 99/100); these test seeds gave 47/50 (docs/mapping.md)."""
     pv, pf, hv, hf, coil = anatomy
     near = np.where(np.linalg.norm(pv - KNOB, axis=1) <= 8.0)[0]
-    covered, radii = 0, []
+    covered, radii, areas = 0, [], []
     for k in range(50):
         h = int(near[k % len(near)])
         s = corticomap.mapping.simulate(pv, pf, hv, hf, coil, h, n=30, seed=100 + k, noise=0.6)
@@ -88,7 +88,9 @@ def test_bootstrap_region_covers_the_planted_hotspot(anatomy):
         e = r.to_dict()["maps"][0]
         covered += r.maps[e["muscle"] + "_kendall_region95"][h] == 1.0
         radii.append(e["bootstrap"]["radius_mm"])
-    print(f"bootstrap 95 % region coverage: {covered}/50, median radius {np.median(radii):.1f} mm")
+        areas.append(e["bootstrap"]["area_mm2"])
+    print(f"bootstrap 95 % region coverage: {covered}/50, median radius {np.median(radii):.1f} mm, "
+          f"median area {np.median(areas):.0f} mm2")
     assert 45 <= covered <= 49
 
 

@@ -74,8 +74,6 @@ def session():
     return X, y, int(np.searchsorted(sample, h)), ref
 
 
-@pytest.mark.xfail(strict=True, reason="issue 14's 'every vertex within 1e-3 of SciPy or higher' does not hold at "
-                   "noise vertices: worst -0.0145 at R^2 0.10 (docs/mapping.md)")
 def test_sigmoid_r2_at_every_vertex_within_1e3_of_scipy_or_higher(session):
     X, y, h, ref = session
     assert (corticomap.stats.regression(X, y, "sigmoid4", device="cpu").r2 - ref).min() >= -1e-3
@@ -93,14 +91,8 @@ def test_sigmoid_r2_matches_scipy_on_a_2000_vertex_sample(session, device):
     d = r.r2 - ref
     print(f"{device}: R^2 - SciPy: min {d.min():.2e}, max {d.max():.2e}, {np.sum(d > 1e-3)} vertices better by > 1e-3")
     assert np.all(np.isfinite(r.r2))
-    # Where the fit explains something (SciPy R^2 >= 0.2): measured within 1e-3 of SciPy or better
-    # at all but one vertex (shortfall 0.0022); asserted at 3e-3.
-    signal = ref >= 0.2
-    assert signal.sum() >= 10
-    assert d[signal].min() >= -3e-3, f"vertex {int(np.argmin(np.where(signal, d, 1)))}"
-    # Noise vertices (R^2 ~ 0.01-0.1) have many local optima of nearly equal cost; measured on this
-    # session: worst shortfall 0.0145 (at R^2 0.10), better than SciPy by > 1e-3 at 112 of 2000 vertices.
-    assert d.min() >= -0.02
+    # Measured: min -3e-4 on both devices (docs/mapping.md), better than SciPy by > 1e-3 at 136 vertices.
+    assert d.min() >= -1e-3, f"vertex {int(np.argmin(d))}"
     assert int(np.argmax(r.r2)) == int(np.argmax(ref)) == h
     # The planted sigmoid's half-maximum field is the median field at the hotspot (simulate_mapping.h).
     x50 = float(np.median(X[h]))

@@ -27,6 +27,12 @@ class FieldMatrixSource {
   // with non-empty `pulses` the field column pulses[k] in place of column k (a bootstrap resample).
   virtual void resampled_map(stats::Statistic s, const stats::PreparedResponses& y, const std::vector<int>& pulses,
                              double* values) = 0;
+  // The permutation test's null maxima over the last chunk (n_vertices of them): maxima[q] = max of
+  // the map of s for permuted[q] (permutations of responses[muscle]). By default one resampled_map
+  // per permutation; the OpenCL source batches what its kernels can.
+  virtual void permutation_maxima(stats::Statistic s, size_t muscle,
+                                  const std::vector<stats::PreparedResponses>& permuted, size_t n_vertices,
+                                  double* maxima);
   // The last chunk's X, pulse-major (n_pulses x chunk vertices), as double.
   virtual const double* field() = 0;
 };

@@ -31,6 +31,14 @@ DeviceResponses upload_responses(const PreparedResponses& y);
 void statistic_map_opencl(Statistic s, const DeviceResponses& y, const cl::Buffer& X, size_t n_vertices,
                           const cl::Buffer& out, size_t out_offset = 0, const StatOptions& o = {});
 
+// The permutation test's null maxima (lib/mapping/map_uncertainty.h) in one launch, where a batched
+// kernel exists: Kendall by pairs (resolve_kendall_method) with n <= CM_KENDALL_PERMUTED_MAX_N.
+// orders: count x n, permutation q's sort order of the permuted responses (PreparedResponses::order;
+// group_start and n2 are y's). maxima[q] = max over the n_vertices of that map. Returns false, doing
+// nothing, when no batched kernel applies (the caller maps each permutation).
+bool permutation_maxima_opencl(Statistic s, const DeviceResponses& y, const std::vector<int>& orders, size_t count,
+                               const cl::Buffer& X, size_t n_vertices, const StatOptions& o, double* maxima);
+
 // Regression map (stats/regression.h) over X: R^2 into out[out_offset + v], the parameters in
 // original units into params[k * n_vertices + v] (k < number of parameters). Only enqueues.
 enum class RegressionModel;

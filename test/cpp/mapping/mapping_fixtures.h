@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "coil/coil.h"
-#include "io/per_vertex_normals.h"
 #include "core/triangle_mesh.h"
+#include "io/per_vertex_normals.h"
 #include "support/meshes.h"
 
 namespace test_mapping {

@@ -93,7 +93,9 @@ TEST(FieldMatrix, EntriesEqualTheFieldModule) {
         PointMatrix E = field::coil_field_cpu(s.coil, s.cortex.vertices.topRows(V), in.poses[i], r);
         for (int v = 0; v < V; ++v) {
           Eigen::Vector3d e = E.row(v), n = s.cortex.normals.row(v);
-          double expected = q == FieldQuantity::Magnitude ? e.norm() : q == FieldQuantity::Normal ? e.dot(n) : (e - e.dot(n) * n).norm();
+          double expected = q == FieldQuantity::Magnitude ? e.norm()
+                            : q == FieldQuantity::Normal  ? e.dot(n)
+                                                          : (e - e.dot(n) * n).norm();
           EXPECT_NEAR(X[i * V + v], expected, 1e-12 * e.norm());
           if (with_sphere && q == FieldQuantity::Normal) {
             EXPECT_LT(std::abs(X[i * V + v]), 0.05 * e.norm());
@@ -139,7 +141,8 @@ TEST(MotorMap, OpenClAgreesWithCpuAwayFromTies) {
         ++excluded;
         continue;
       }
-      if (mode == FieldMode::Exact) worst = std::max(worst, std::abs(cpu.layers[0].values[v] - gpu.layers[0].values[v]));
+      if (mode == FieldMode::Exact)
+        worst = std::max(worst, std::abs(cpu.layers[0].values[v] - gpu.layers[0].values[v]));
     }
     if (mode == FieldMode::Exact) {
       EXPECT_LE(worst, 1e-5);
@@ -253,7 +256,8 @@ TEST(MapUncertainty, PermutationNullMaximaAndPValuesEqualABruteForce) {
     std::sort(maxima.begin(), maxima.end());
     EXPECT_EQ(m.layers[l].null_maxima, maxima);
     for (size_t v = 0; v < m.layers[l].values.size(); ++v) {
-      const double at_least = std::count_if(maxima.begin(), maxima.end(), [&](double x) { return x >= m.layers[l].values[v]; });
+      const double at_least =
+          std::count_if(maxima.begin(), maxima.end(), [&](double x) { return x >= m.layers[l].values[v]; });
       ASSERT_DOUBLE_EQ(m.layers[l].p_fwe[v], (1 + at_least) / 26.0);
     }
   }
@@ -282,10 +286,12 @@ TEST(MapUncertainty, BootstrapHotspotsAreTheHotspotsOfResampledSessions) {
   }
   const HotspotRegion& r = m.layers[0].region;
   EXPECT_EQ(r.n_bootstrap, 12);
-  // Radius: the ceil(0.95 * 12) = 12th smallest distance of a replicate hotspot from the hotspot.
+  // The region holds at least 0.95 * 12 of the 12 replicates, so all of them here: its radius is the
+  // largest distance of a replicate hotspot from the hotspot.
   const int h = find_hotspot(m.layers[0].values, s.cortex, true).vertex;
   std::vector<double> d;
-  for (int v : m.layers[0].bootstrap_hotspots) d.push_back((s.cortex.vertices.row(v) - s.cortex.vertices.row(h)).norm());
+  for (int v : m.layers[0].bootstrap_hotspots)
+    d.push_back((s.cortex.vertices.row(v) - s.cortex.vertices.row(h)).norm());
   EXPECT_DOUBLE_EQ(r.radius_mm, *std::max_element(d.begin(), d.end()));
   EXPECT_EQ(r.mask[h], 1.0);
 }
@@ -304,6 +310,19 @@ TEST(MapUncertainty, OpenClResamplingAgreesWithCpu) {
   for (size_t k = 0; k < c.layers[0].null_maxima.size(); ++k)
     EXPECT_NEAR(g.layers[0].null_maxima[k], c.layers[0].null_maxima[k], 1e-4);
   EXPECT_EQ(g.layers[0].bootstrap_hotspots, c.layers[0].bootstrap_hotspots);
+  // Kendall: the OpenCL source's batched permutation kernel against the CPU's map per permutation
+  // (tau counts are exact in float; threshold kind maps |tau|).
+  for (stats::ResponseKind kind : {stats::ResponseKind::Amplitude, stats::ResponseKind::Threshold}) {
+    MapOptions k = options(field::Device::Cpu, FieldMode::Exact, {stats::Statistic::Kendall});
+    k.kind = kind;
+    k.permutations = 30;
+    k.max_chunk_entries = 20 * 37;  // several chunks, the last one partial
+    MotorMap kc = compute_motor_map(s.cortex, s.records, s.coil, k);
+    k.device = field::Device::OpenCL;
+    MotorMap kg = compute_motor_map(s.cortex, s.records, s.coil, k);
+    ASSERT_EQ(kg.layers[0].null_maxima.size(), 30u);
+    for (size_t q = 0; q < 30; ++q) EXPECT_NEAR(kg.layers[0].null_maxima[q], kc.layers[0].null_maxima[q], 1e-6) << q;
+  }
 }
 
 TEST(MapUncertainty, RegionAndMetricsOnAHandMadeMap) {
@@ -330,13 +349,20 @@ TEST(MapUncertainty, RegionAndMetricsOnAHandMadeMap) {
   // CoG maps: goodness 1 - value.
   EXPECT_NEAR(map_metrics({0.0, 0.4, 0.8, 0.2}, mesh, false, 0, 0.5).area_mm2, 2.0 / 3, 1e-15);
 
+  // Replicate hotspots: vertex 0 x7, 1 x2, 3 x1. 80 %: 0 holds 7 of the 8 needed, 0 and 1 hold 9.
   HotspotRegion r = hotspot_region(mesh, 0, {0, 0, 1, 3, 0, 1, 0, 0, 0, 0}, 0.8);
-  EXPECT_DOUBLE_EQ(r.radius_mm, 1.0);  // 8th of sorted distances 0 x7, 1, 1, sqrt 2
-  EXPECT_EQ(r.mask, (std::vector<double>{1, 1, 1, 0}));
-  EXPECT_NEAR(r.area_mm2, 0.5 / 3 + 1.0 / 3 + 1.0 / 3, 1e-15);
-  EXPECT_NEAR(r.extent_mm, std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(r.mask, (std::vector<double>{1, 1, 0, 0}));
+  EXPECT_DOUBLE_EQ(r.radius_mm, 1.0);
+  EXPECT_NEAR(r.area_mm2, 0.5 / 3 + 1.0 / 3, 1e-15);
+  EXPECT_NEAR(r.extent_mm, 1.0, 1e-15);
   EXPECT_DOUBLE_EQ(r.hotspot_frequency, 0.7);
   EXPECT_EQ(r.n_distinct_hotspots, 3);
+  // 70 %: vertex 0 alone; 95 %: all three (9 of 10 are not enough).
+  EXPECT_EQ(hotspot_region(mesh, 0, {0, 0, 1, 3, 0, 1, 0, 0, 0, 0}, 0.7).mask, (std::vector<double>{1, 0, 0, 0}));
+  r = hotspot_region(mesh, 0, {0, 0, 1, 3, 0, 1, 0, 0, 0, 0}, 0.95);
+  EXPECT_EQ(r.mask, (std::vector<double>{1, 1, 0, 1}));
+  EXPECT_NEAR(r.radius_mm, std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(r.extent_mm, std::sqrt(2.0), 1e-15);
 
   EXPECT_DOUBLE_EQ(fwe_threshold({1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19}, 0.05), 19);
   const std::vector<double> p = fwe_p_values({0.5, 2, 20}, {1, 2, 3});

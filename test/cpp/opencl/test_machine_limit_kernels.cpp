@@ -51,8 +51,8 @@ TEST(MachineLimitKernels, FmaChainsAndSqrtDivisionChainsMatchTheHost) {
   cm::opencl::set_args(fma, args, "fma_peak");
   cm::opencl::launch(fma, items, "fma_peak");
   // Host: 16 chains v_k = fma(v_k, m, c) from x + k * 1e-3 (the kernel's start values), summed.
-  const float starts[16] = {0, 1e-3f, 2e-3f, 3e-3f, 4e-3f, 5e-3f, 6e-3f, 7e-3f, 8e-3f, 9e-3f, 1e-2f, 1.1e-2f, 1.2e-2f,
-                            1.3e-2f, 1.4e-2f, 1.5e-2f};
+  const float starts[16] = {0,     1e-3f, 2e-3f, 3e-3f,   4e-3f,   5e-3f,   6e-3f,   7e-3f,
+                            8e-3f, 9e-3f, 1e-2f, 1.1e-2f, 1.2e-2f, 1.3e-2f, 1.4e-2f, 1.5e-2f};
   double expected = 0;
   for (float s : starts) {
     float v = 1.25f + s;

@@ -3,8 +3,8 @@
 // independent reference, SciPy's least_squares from the same starts, is in test/python/test_regression.py.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -18,7 +18,9 @@ namespace {
 using namespace cm::stats;
 using cm::test::expect_input_error;
 
-double sigmoid4(double x, double x0, double r, double amp, double y0) { return y0 + (amp - y0) / (1 + std::exp(-r * (x - x0))); }
+double sigmoid4(double x, double x0, double r, double amp, double y0) {
+  return y0 + (amp - y0) / (1 + std::exp(-r * (x - x0)));
+}
 
 // V vertices x n pulses (vertex-major); vertex 0 drives the responses through a sigmoid.
 struct Session {
@@ -92,8 +94,8 @@ TEST(Regression, DegenerateInputGivesZerosNeverNaN) {
     EXPECT_EQ(m.r2[1], 0.0);
     for (const auto& p : m.parameters) EXPECT_EQ(p[1], 0.0);
     for (double r : m.r2) EXPECT_TRUE(std::isfinite(r) && r >= 0 && r <= 1);
-    RegressionMap c = regression_map_cpu(model, prepare_responses(std::vector<double>(s.n, 1.5)),
-                                         vertex_major(s.X.data(), s.V, s.n));
+    RegressionMap c =
+        regression_map_cpu(model, prepare_responses(std::vector<double>(s.n, 1.5)), vertex_major(s.X.data(), s.V, s.n));
     for (double r : c.r2) EXPECT_EQ(r, 0.0);
   }
 }
@@ -141,7 +143,8 @@ TEST(Regression, DISABLED_Timing) {
   for (int rep = 0; rep < 2; ++rep) {
     auto t = std::chrono::steady_clock::now();
     const RegressionMap g = regression_map_opencl(RegressionModel::Sigmoid4, y, vertex_major(s.X.data(), s.V, s.n));
-    std::printf("opencl %d vertices: %.3f s\n", s.V, std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+    std::printf("opencl %d vertices: %.3f s\n", s.V,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
 }
 }  // namespace

@@ -60,7 +60,8 @@ void compare(Statistic s, const Field& f, const std::vector<double>& y, const St
     EXPECT_NEAR(gpu[v], cpu[v], tol) << statistic_name(s) << " vertex " << v << " n=" << f.n;
   }
   EXPECT_GT(compared, f.V / 2);
-  ::testing::Test::RecordProperty(statistic_name(s) + "_n" + std::to_string(f.n) + "_max_abs_diff", std::to_string(worst));
+  ::testing::Test::RecordProperty(statistic_name(s) + "_n" + std::to_string(f.n) + "_max_abs_diff",
+                                  std::to_string(worst));
 }
 
 class StatsOpenCL : public ::testing::Test {
@@ -95,20 +96,29 @@ TEST_F(StatsOpenCL, TiesInResponsesAndConstantCases) {
   std::mt19937_64 rng(9);
   Field f = make_field(500, 40, rng);
   for (int i = 0; i < f.n; ++i) f.x[size_t(3) * f.n + i] = 1.25;  // vertex 3: constant field
-  std::vector<double> y = test_stats::sample(f.n, rng, 4);  // four levels: many ties
+  std::vector<double> y = test_stats::sample(f.n, rng, 4);        // four levels: many ties
   for (KendallMethod m : {KendallMethod::Pairs, KendallMethod::Merge}) {
     StatOptions o;
     o.kendall = m;
     compare(Statistic::Kendall, f, y, o, 1e-5, false);
-    const auto gpu = statistic_map_opencl(Statistic::Kendall, prepare_responses(y), vertex_major(f.x.data(), f.V, f.n), o);
+    const auto gpu =
+        statistic_map_opencl(Statistic::Kendall, prepare_responses(y), vertex_major(f.x.data(), f.V, f.n), o);
     EXPECT_EQ(gpu[3], 0.0);
   }
   for (Statistic s : {Statistic::Pearson, Statistic::Ratio, Statistic::NMI}) {
     const auto gpu = statistic_map_opencl(s, prepare_responses(y), vertex_major(f.x.data(), f.V, f.n));
     EXPECT_EQ(gpu[3], 0.0) << statistic_name(s);
   }
-  const auto zero =
-      statistic_map_opencl(Statistic::Pearson, prepare_responses(std::vector<double>(f.n, 2.0)), vertex_major(f.x.data(), f.V, f.n));
+  // n > CM_KENDALL_SORT_MAX_N: Merge runs the per-vertex merge kernel on global scratch, Pairs too.
+  Field big = make_field(100, 1030, rng);
+  const std::vector<double> yb = test_stats::sample(big.n, rng, 6);
+  for (KendallMethod m : {KendallMethod::Pairs, KendallMethod::Merge}) {
+    StatOptions o;
+    o.kendall = m;
+    compare(Statistic::Kendall, big, yb, o, 1e-5, false);
+  }
+  const auto zero = statistic_map_opencl(Statistic::Pearson, prepare_responses(std::vector<double>(f.n, 2.0)),
+                                         vertex_major(f.x.data(), f.V, f.n));
   EXPECT_TRUE(std::all_of(zero.begin(), zero.end(), [](double v) { return v == 0.0; }));
 }
 
