@@ -255,9 +255,13 @@ def test_version_1_store_is_migrated_keeping_its_rows(tmp_path):
     c.commit()
     c.close()
     with study.open_store(path) as s:
-        assert s.schema_version() == study.SCHEMA_VERSION == 3
+        assert s.schema_version() == study.SCHEMA_VERSION == 4
         assert s.session_keys() == ["old/one"] and s.cortex("old/one") is None and s.calibration("old/one") is None
+        assert s.sphere_registration("old/one") is None
         mesh = tmp_path / "cortex.vtp"
         mesh.write_text("a mesh")
         s.add_session("old", "two", cortex=str(mesh))  # the new columns work
         assert s.cortex("old/two") == (str(mesh), study.sha256_file(str(mesh)))
+        sphere = os.path.join(ROOT, "meshes", "fsaverage5_sphere_lh.vtp")  # schema 4: a sphere registration
+        s.add_session("old", "three", cortex=os.path.join(ROOT, "meshes", "fsaverage5_pial_lh.vtp"), sphere_reg=sphere)
+        assert s.sphere_registration("old/three") == (sphere, study.sha256_file(sphere))

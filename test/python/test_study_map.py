@@ -106,6 +106,38 @@ def test_killed_worker_is_replaced_and_the_study_completes(tmp_path, session_fil
         assert b.conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
 
 
+def test_permutation_and_bootstrap_shards_join_to_one_unsharded_run(tmp_path, session_files):
+    """Resamples as Dask tasks (shards of the seeded sequences): serial and LocalCluster runs with
+    different shard sizes store the same bytes, and these equal one `map --permutations --bootstrap`."""
+    opts = {"permutations": 11, "bootstrap": 9, "seed": 7}
+    chosen = ["s2/day2"]
+    with _store(tmp_path, session_files, "serial.db") as a, _store(tmp_path, session_files, "local.db") as b:
+        ra = study_map.map_study(a, COIL, chosen, scheduler="serial", shard_size=4, **opts)
+        rb = study_map.map_study(b, COIL, chosen, scheduler="local", workers=2, shard_size=6, **opts)
+        assert ra["tasks"] == 1 + 3 + 3 and rb["tasks"] == 1 + 2 + 2
+        names = {m["name"] for m in ra["maps"]}
+        assert names == {"APB_kendall", "APB_kendall_pfwe", "APB_kendall_region95"}
+        assert _hashes(a) == _hashes(b) and len(_hashes(a)) == 3
+        cv, cf = _mesh(CORTEX)
+        coil = cm_coil.load(COIL)
+        for key, f in (("s2/day2", session_files[3]),):
+            stim = mapping.read_stimuli(f)
+            one = mapping.map(cv, cf, stim.poses, stim.responses, coil, stat=["kendall"], muscles=stim.muscles,
+                              didt=stim.didt, **opts)
+            stored = {n: a.load_map(i)[0] for i, k, n in a.maps() if k == key}
+            for name in names:
+                np.testing.assert_array_equal(stored[name], one.maps[name], err_msg=f"{key} {name}")
+            assert 0 < stored["APB_kendall_region95"].sum() < len(cv)
+        # The shards' parts are the engine's: null maxima sorted, one replicate hotspot per bootstrap.
+        stim = mapping.read_stimuli(session_files[0])
+        part = study_map.resample_shard(CORTEX, session_files[0], COIL, ["kendall"], "permutations", 3, 9, **opts)
+        assert len(part["APB_kendall"]) == 6 and part["APB_kendall"] == sorted(part["APB_kendall"])
+        with pytest.raises(ValueError, match="shard_size 0: expected at least 1"):
+            study_map.map_study(a, COIL, chosen, scheduler="serial", shard_size=0, **opts)
+        with pytest.raises(ValueError, match=r"permutation_slice: expected 0 <= begin <= end <= 11, got \[10, 30\)"):
+            mapping.map(cv, cf, stim.poses, stim.responses, coil, permutations=11, permutation_slice=(10, 30))
+
+
 def test_unreachable_scheduler_and_bad_input_are_clear_errors(tmp_path, session_files):
     with _store(tmp_path, session_files) as s:
         with pytest.raises(ValueError, match=r"tcp://127\.0\.0\.1:9: no Dask scheduler reachable"):

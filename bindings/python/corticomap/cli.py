@@ -9,6 +9,8 @@ Verbs (same names, defaults and JSON keys as the Python API):
   session export --poses FILE --format localite|brainsight --out FILE
   study init|add-subject|add-session|import-session|add-target|targets|list|map|group-map|export STORE ...
                                               corticomap.study, .study_map, .group_map
+  simulate targeting --head H --fiducials F --cortex C [--trials N --seed S ...]
+                                              corticomap.targeting.simulate_targeting
 To add a verb: a function verb_<name>(argv) -> int registered in VERBS (and its name in
 apps/cli/python_verbs.cpp).
 """
@@ -425,6 +427,8 @@ def verb_study(argv):
         p.add_argument("--head-model", help="head model / mesh file (path + sha256 recorded)")
         p.add_argument("--cortex", help="cortex mesh the session is mapped on (path + sha256 recorded)")
         p.add_argument("--calibration", help="`corticomap calibrate` JSON the session ran with (X, Y, Z stored)")
+        p.add_argument("--sphere-reg", help="the cortex mesh's sphere registration (FreeSurfer ?h.sphere.reg), for "
+                       "group maps across cortices")
         p.add_argument("--stimuli", action="append", default=[], help="stimulation records file (repeatable)")
         a = p.parse_args(rest)
         T, rms = _registration(a.registration) if a.registration else (None, None)
@@ -432,7 +436,7 @@ def verb_study(argv):
             rms = a.residual_rms_mm
         with study.open_store(a.store) as s:
             sid = s.add_session(a.subject, a.name, T, rms, a.head_model, a.stimuli, a.date, cortex=a.cortex,
-                                calibration=a.calibration)
+                                calibration=a.calibration, sphere_reg=a.sphere_reg)
             print(json.dumps({"session": f"{a.subject}/{a.name}", "id": sid}, indent=2))
         return 0
     if sub in _STUDY_COMPUTE:
@@ -481,20 +485,27 @@ def _study_map(sub, rest):
     p.add_argument("--quantity", help="field quantity (default: corticomap map's)")
     p.add_argument("--field", help="grid or exact (default: corticomap map's)")
     p.add_argument("--device", help="auto, opencl or cpu (default: corticomap map's)")
+    p.add_argument("--permutations", type=int, help="FWE p map from this many permutations (as `corticomap map`)")
+    p.add_argument("--bootstrap", type=int, help="hotspot region from this many bootstrap replicates")
+    p.add_argument("--seed", type=int, help="of the permutations and replicates (default: corticomap map's)")
+    p.add_argument("--confidence", type=float, help="of the bootstrap region (default: corticomap map's)")
+    p.add_argument("--shard-size", type=int, default=study_map.DEFAULT_SHARD_SIZE,
+                   help="permutations or replicates per Dask task (the result does not depend on it)")
     p.add_argument("--scheduler", default="local", help="serial, local (a LocalCluster here) or tcp://HOST:PORT")
     p.add_argument("--workers", type=int, default=2, help="worker processes of --scheduler local")
     p.add_argument("--retries", type=int, default=3, help="times a task is rerun after its worker died")
     p.add_argument("--recompute", action="store_true", help="recompute maps already stored with these parameters")
     a = p.parse_args(rest)
-    options = {k: getattr(a, k) for k in ("quantity", "field", "device") if getattr(a, k) is not None}
+    options = {k: getattr(a, k) for k in ("quantity", "field", "device", "permutations", "bootstrap", "seed",
+                                          "confidence") if getattr(a, k) is not None}
 
     def progress(done, total):
-        print(f"corticomap study map: {done}/{total} sessions", file=sys.stderr, flush=True)
+        print(f"corticomap study map: {done}/{total} tasks", file=sys.stderr, flush=True)
 
     with study.open_store(a.store) as s:
         r = study_map.map_study(s, a.coil, a.session or None, a.stat.split(","),
                                 a.muscles.split(",") if a.muscles else None, a.scheduler, a.workers, a.retries,
-                                a.recompute, progress, **options)
+                                a.recompute, progress, a.shard_size, **options)
     print(json.dumps(r, indent=2))
     return 0
 
@@ -507,13 +518,17 @@ def _study_group_map(sub, rest):
     p.add_argument("--session", action="append", default=[], help="SUBJECT/SESSION (repeatable; default all)")
     p.add_argument("--floor", type=float, default=group_map.DEFAULT_FLOOR, help="hotspot region: within this "
                    "fraction of each subject's maximum")
+    p.add_argument("--template", help="template cortex mesh (e.g. meshes/fsaverage5_pial_lh.vtp); maps on other "
+                   "cortices are resampled onto it by their sphere registration (add-session --sphere-reg)")
+    p.add_argument("--template-sphere",
+                   help="the template's registration sphere (e.g. meshes/fsaverage5_sphere_lh.vtp)")
     p.add_argument("--out", required=True, help="output .vtp (template surface with the group arrays)")
     a = p.parse_args(rest)
     if not a.out.endswith(".vtp"):
         raise BadInput(f"--out {a.out}: expected a .vtp file")
-    _no_alias(a.out, [a.store])
+    _no_alias(a.out, [a.store] + [p for p in (a.template, a.template_sphere) if p])
     with study.open_store(a.store) as s:
-        g = group_map.group_map(s, a.map, a.session or None, a.floor)
+        g = group_map.group_map(s, a.map, a.session or None, a.floor, a.template, a.template_sphere)
     if g["cortex_path"] is None:
         raise BadInput(f"{a.store}: the maps '{a.map}' have no cortex mesh recorded")
     _no_alias(a.out, [a.store, g["cortex_path"]])
@@ -522,7 +537,8 @@ def _study_group_map(sub, rest):
     hv = g["hotspot_vertex"]
     print(json.dumps({"map": a.map, "n_subjects": g["n_subjects"], "subjects": g["subjects"], "sessions": g["sessions"],
                       "floor": g["floor"], "hotspot_vertex": hv, "hotspot_mm": np.asarray(vertices)[hv].tolist(),
-                      "mean_at_hotspot": float(g["mean"][hv]), "cortex": g["cortex_path"], "out": a.out}, indent=2))
+                      "mean_at_hotspot": float(g["mean"][hv]), "cortex": g["cortex_path"], "resampled": g["resampled"],
+                      "out": a.out}, indent=2))
     return 0
 
 
@@ -596,6 +612,7 @@ def _study_import_session(sub, rest):
     p.add_argument("--head-model", help="head model / mesh file")
     p.add_argument("--cortex", help="cortex mesh the session is mapped on")
     p.add_argument("--calibration", help="`corticomap calibrate` JSON the session ran with")
+    p.add_argument("--sphere-reg", help="the cortex mesh's sphere registration (FreeSurfer ?h.sphere.reg)")
     a, session_args = p.parse_known_args(rest)
     if "--out" in session_args:
         raise BadInput("study import-session: no --out (the records go to STORE.files/SUBJECT/SESSION/stimuli.csv)")
@@ -614,7 +631,7 @@ def _study_import_session(sub, rest):
             with contextlib.redirect_stdout(text):
                 _session_import([*session_args, "--out", records])
             sid = s.add_session(a.subject, a.name, T, rms, a.head_model, [records], a.date, cortex=a.cortex,
-                                calibration=a.calibration)
+                                calibration=a.calibration, sphere_reg=a.sphere_reg)
         except BaseException:
             with contextlib.suppress(OSError):
                 os.unlink(records)
@@ -630,7 +647,55 @@ def _study_import_session(sub, rest):
 _STUDY_COMPUTE = {"map": _study_map, "group-map": _study_group_map, "export": _study_export,
                   "import-session": _study_import_session}
 
-VERBS = {"emg": verb_emg, "session": verb_session, "study": verb_study}
+def _simulate_targeting(argv):
+    from . import targeting as tg
+
+    p = _Parser(
+        prog="corticomap simulate targeting",
+        description="End-to-end targeting accuracy ([Matthaeus2008] Sec. 6.1.1.3, Table 6.4): per trial a qr36 "
+        "calibration on simulated poses, a registration of simulated digitised points, then each landmark targeted "
+        "through head-marker and robot noise; prints the markdown table of docs/planning.md (median / 95th "
+        "percentile of the coil-centre error, the orientation error and the field-maximum shift on the cortex).",
+    )
+    p.add_argument("--head", required=True, help="head surface mesh (image frame, mm)")
+    p.add_argument("--fiducials", required=True, help="JSON: nasion, lpa, rpa and the landmarks (or landmarks_10_20)")
+    p.add_argument("--cortex", required=True, help="cortex mesh for the field maximum (image frame, mm)")
+    TD = tg.DEFAULTS
+    p.add_argument("--coil", default=TD["coil"], help="coil file or shipped coil name (default %(default)s)")
+    p.add_argument("--trials", type=int, default=TD["trials"], help="(default %(default)s)")
+    p.add_argument("--seed", type=int, default=TD["seed"], help="(default %(default)s)")
+    p.add_argument("--landmarks", default=tg.landmarks_name(tg.DEFAULT_LANDMARKS), help="name:yaw_deg,... "
+                   "(default %(default)s)")
+    p.add_argument("--calibration-poses", type=int, default=TD["calibration_poses"], help="(default %(default)s)")
+    p.add_argument("--digitized-points", type=int, default=TD["digitized_points"], help="(default %(default)s)")
+    p.add_argument("--head-jitter", default=_fmt_pair(TD["head_jitter"]),
+                   help="mm,deg of the head-marker reading (default %(default)s)")
+    p.add_argument("--robot-noise", default=_fmt_pair(TD["robot_noise"]),
+                   help="mm,deg of the robot pose (default %(default)s)")
+    p.add_argument("--out", help="JSON of the result (every trial) here")
+    a = p.parse_args(argv)
+    if a.out:
+        _no_alias(a.out, [a.head, a.fiducials, a.cortex, a.coil])
+    r = tg.simulate_targeting(
+        a.head, a.fiducials, a.cortex, coil=a.coil, trials=a.trials, seed=a.seed,
+        landmarks=tg.parse_landmarks(a.landmarks), calibration_poses=a.calibration_poses,
+        digitized_points=a.digitized_points, head_jitter=_pair(a.head_jitter, "head-jitter"),
+        robot_noise=_pair(a.robot_noise, "robot-noise"))
+    if a.out:
+        _emg.write_text_atomically(a.out, json.dumps(r.to_dict(), indent=2) + "\n")
+    print(r.table())
+    return 0
+
+
+def verb_simulate(argv):
+    """The simulations implemented in Python (the C++ `corticomap simulate` forwards these)."""
+    subs = {"targeting": _simulate_targeting}
+    if not argv or argv[0] not in subs:
+        raise BadInput(f"expected a sub-verb: {', '.join(subs)}")
+    return subs[argv[0]](argv[1:])
+
+
+VERBS = {"emg": verb_emg, "session": verb_session, "study": verb_study, "simulate": verb_simulate}
 
 
 def main(argv=None):

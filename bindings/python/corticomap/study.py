@@ -96,6 +96,10 @@ MIGRATIONS = [
              path TEXT NOT NULL,
              sha256 TEXT NOT NULL)""",
     ],
+    [  # 3 -> 4: the cortex mesh's sphere registration (FreeSurfer ?h.sphere.reg), for group maps across cortices
+        "ALTER TABLE cortex_meshes ADD COLUMN sphere_path TEXT",
+        "ALTER TABLE cortex_meshes ADD COLUMN sphere_sha256 TEXT",
+    ],
 ]
 SCHEMA_VERSION = len(MIGRATIONS)
 
@@ -140,6 +144,19 @@ def _matrix4(m, what):
             or np.linalg.det(R) < 0:
         raise ValueError(f"{what}: expected a rigid transform (orthonormal rotation, last row 0 0 0 1)")
     return a
+
+
+def _check_sphere_matches(sphere_path, cortex_path):
+    """A sphere registration must hold the cortex mesh's vertices (same count) on a sphere."""
+    from . import io as _io
+    from . import sphere_resample
+
+    sv, _, _ = _io.read_mesh(sphere_path)
+    cv, _, _ = _io.read_mesh(cortex_path)
+    if len(sv) != len(cv):
+        raise ValueError(f"{sphere_path}: {len(sv)} vertices, but the cortex mesh {cortex_path} has {len(cv)} (a "
+                         "sphere registration lists the same vertices)")
+    sphere_resample.check_sphere(sv, sphere_path)
 
 
 def _read_calibration(path):
@@ -298,6 +315,16 @@ class Store:
                                 "WHERE s.id = ?", (sid,)).fetchone()
         return None if row is None else (_checked_file(row[0], row[1], "cortex mesh"), row[1])
 
+    def sphere_registration(self, session):
+        """(path, sha256) of the sphere registration of the session's cortex mesh (checked against its hash),
+        or None when it has none."""
+        sid = self.session_id(session)
+        row = self.conn.execute("SELECT c.sphere_path, c.sphere_sha256 FROM sessions s JOIN cortex_meshes c ON "
+                                "c.id = s.cortex_id WHERE s.id = ?", (sid,)).fetchone()
+        if row is None or row[0] is None:
+            return None
+        return _checked_file(row[0], row[1], "sphere registration"), row[1]
+
     def stimulation_files(self, session):
         """[(path, sha256)] of the session's stimulation records, each checked against its hash."""
         sid = self.session_id(session)
@@ -385,16 +412,26 @@ class Store:
             return c.execute("INSERT INTO subjects (name, created) VALUES (?, ?)", (name, _now())).lastrowid
 
     def add_session(self, subject, name, T_image_from_head=None, residual_rms_mm=None, head_model=None,
-                    stimulations=(), date="", cortex=None, calibration=None):
+                    stimulations=(), date="", cortex=None, calibration=None, sphere_reg=None):
         """Adds a session with its registration, head model and cortex mesh references and stimulation
         records (path + sha256, hashed before the transaction) in one transaction; returns the session id.
-        `calibration`: a `corticomap calibrate` JSON file (X, Y, Z and method are stored, with its hash)."""
+        `calibration`: a `corticomap calibrate` JSON file (X, Y, Z and method are stored, with its hash).
+        `sphere_reg`: the cortex mesh's sphere registration (FreeSurfer ?h.sphere.reg: the same vertices,
+        on the registered sphere), recorded with the cortex mesh for group maps across cortices."""
         if not name or "/" in name:
             raise ValueError(f"session name '{name}': expected a non-empty name without '/'")
         T = None if T_image_from_head is None else _matrix4(T_image_from_head, f"session '{name}' T_image_from_head")
         if residual_rms_mm is not None and not (np.isfinite(residual_rms_mm) and residual_rms_mm >= 0):
             raise ValueError(f"session '{name}': residual RMS must be a finite number >= 0, got {residual_rms_mm}")
         cal = _read_calibration(calibration) if calibration else None
+        if sphere_reg is not None and not cortex:
+            raise ValueError(f"{sphere_reg}: a sphere registration needs the cortex mesh it registers (cortex=)")
+        sphere = None
+        if sphere_reg is not None:
+            if not os.path.isfile(sphere_reg):
+                raise ValueError(f"{sphere_reg}: no such file")
+            _check_sphere_matches(sphere_reg, cortex)
+            sphere = (os.path.abspath(sphere_reg), sha256_file(sphere_reg))
         files = []
         for p in ([head_model] if head_model else []) + ([cortex] if cortex else []) + list(stimulations):
             if not os.path.isfile(p):
@@ -408,6 +445,8 @@ class Store:
                 if head_model else None
             cortex_id = self._file_row(c, "cortex_meshes", "cortex mesh", subject, subject_id, files.pop(0)) \
                 if cortex else None
+            if sphere is not None:
+                self._set_sphere(c, cortex_id, sphere)
             sid = c.execute("INSERT INTO sessions (subject_id, name, date, head_model_id, cortex_id, created) "
                             "VALUES (?, ?, ?, ?, ?, ?)", (subject_id, name, date, head_id, cortex_id, _now())).lastrowid
             if T is not None:
@@ -418,6 +457,16 @@ class Store:
             for path, digest in files:
                 c.execute("INSERT INTO stimulations (session_id, path, sha256) VALUES (?, ?, ?)", (sid, path, digest))
             return sid
+
+    @staticmethod
+    def _set_sphere(c, cortex_id, sphere):
+        """Records the sphere registration of a cortex mesh row; a different one already recorded is refused."""
+        row = c.execute("SELECT path, sphere_path, sphere_sha256 FROM cortex_meshes WHERE id = ?",
+                        (cortex_id,)).fetchone()
+        if row[1] is not None and (row[1], row[2]) != sphere:
+            raise ValueError(f"{sphere[0]}: the cortex mesh {row[0]} has the sphere registration {row[1]} "
+                             f"(sha256 {row[2][:12]}...) already")
+        c.execute("UPDATE cortex_meshes SET sphere_path = ?, sphere_sha256 = ? WHERE id = ?", (*sphere, cortex_id))
 
     @staticmethod
     def _file_row(c, table, what, subject, subject_id, file):
