@@ -23,6 +23,15 @@ cm_add_module(navigator DEPS cm_mapping cm_io pugixml::pugixml nlohmann_json::nl
 cm_add_module(registration DEPS cm_io cm_meshquery nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 cm_add_module(headmodel DEPS cm_io CGAL::CGAL Eigen3::Eigen VTK::IOImage VTK::ImagingGeneral VTK::ImagingCore
   VTK::FiltersCore VTK::FiltersGeneral VTK::CommonTransforms)
+# Sanitizer builds: CGAL 5.5's Poisson_reconstruction_function.h:265 (Cell_hint::get) binds a
+# reference to *m_cell while the cell hint is still null, "reference binding to null pointer" under
+# UBSan; CGAL's header code (CGAL/cgal issue 8260, fixed upstream after 5.5), instantiated only in
+# this file. GCC has no ignore-list file, and no_sanitize on our function does not reach CGAL's
+# inlined templates, so only the null check is off, only for this file (docs/reliability.md).
+if(CM_SANITIZE OR CM_FUZZ)
+  set_property(SOURCE ${CMAKE_SOURCE_DIR}/lib/headmodel/reconstruct_poisson.cpp APPEND PROPERTY COMPILE_OPTIONS
+    -fno-sanitize=null)
+endif()
 
 cm_add_module_test(core)
 cm_add_module_test(io)

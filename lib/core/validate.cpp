@@ -40,8 +40,8 @@ void require_finite(const double* data, size_t rows, size_t cols, const std::str
 void require_magnitude(double value, double limit, const std::string& what, const std::string& unit) {
   require_finite(value, what);
   if (std::abs(value) > limit)
-    throw InputError(what + " is " + g(value) + (unit.empty() ? "" : " " + unit) + ", beyond the limit of +-" + g(limit) +
-                     (unit.empty() ? "" : " " + unit));
+    throw InputError(what + " is " + g(value) + (unit.empty() ? "" : " " + unit) + ", beyond the limit of +-" +
+                     g(limit) + (unit.empty() ? "" : " " + unit));
 }
 
 void require_range(double value, double lo, double hi, const std::string& what) {
@@ -73,15 +73,17 @@ void require_rigid(const Eigen::Matrix4d& T, const std::string& what, double tol
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   const double err = orthonormality_error(R);
   if (err > tolerance || !(R.determinant() > 0))
-    throw InputError(what + ": the rotation part is not a rotation (|R^T R - I| = " + g(err) + ", det = " +
-                     g(R.determinant()) + "; expected orthonormal within " + g(tolerance) + " and right-handed, det +1)");
+    throw InputError(what + ": the rotation part is not a rotation (|R^T R - I| = " + g(err) +
+                     ", det = " + g(R.determinant()) + "; expected orthonormal within " + g(tolerance) +
+                     " and right-handed, det +1)");
   for (int k = 0; k < 3; ++k)
     if (std::abs(T(k, 3)) > limits::kMaxCoordinateMm)
       throw InputError(what + ": translation " + std::string(1, char('x' + k)) + " is " + g(T(k, 3)) +
                        " mm, beyond the limit of +-" + g(limits::kMaxCoordinateMm) + " mm (wrong units?)");
 }
 
-size_t require_count(double count, size_t limit, const std::string& what, size_t min, const std::string& override_hint) {
+size_t require_count(double count, size_t limit, const std::string& what, size_t min,
+                     const std::string& override_hint) {
   if (std::isnan(count) || count < double(min))
     throw InputError(what + " is " + g(count) + " (expected at least " + std::to_string(min) + ")");
   if (count > double(limit))

@@ -42,7 +42,8 @@ void require_coordinates(const double* data, size_t rows, size_t cols, double li
                          long first_row = 0);
 
 template <class Derived>
-void require_coordinates(const Eigen::DenseBase<Derived>& m, double limit, const std::string& what, long first_row = 0) {
+void require_coordinates(const Eigen::DenseBase<Derived>& m, double limit, const std::string& what,
+                         long first_row = 0) {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> copy = m.derived().template cast<double>();
   require_coordinates(copy.data(), size_t(copy.rows()), size_t(copy.cols()), limit, what, first_row);
 }

@@ -55,9 +55,9 @@ TriangleMesh read_freesurfer_surface(const std::string& path) {
   const uint64_t need = 12ull * nv + 12ull * nf;
   if (nv > (1u << 30) || nf > (1u << 30) || bytes.size() - pos < need)
     throw_input_error(path, 0,
-                      "FreeSurfer surface declares " + std::to_string(nv) + " vertices and " +
-                          std::to_string(nf) + " faces but holds only " + std::to_string(bytes.size() - pos) +
-                          " data bytes (expected " + std::to_string(need) + ")");
+                      "FreeSurfer surface declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                          " faces but holds only " + std::to_string(bytes.size() - pos) + " data bytes (expected " +
+                          std::to_string(need) + ")");
   TriangleMesh mesh;
   mesh.vertices.resize(nv, 3);
   for (uint32_t i = 0; i < nv; ++i)

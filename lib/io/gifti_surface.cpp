@@ -57,8 +57,8 @@ std::vector<unsigned char> decode_base64(const std::string& text, const std::str
   }
 }
 
-std::vector<unsigned char> inflate_zlib(const std::vector<unsigned char>& in, size_t expected,
-                                        const std::string& path, const std::string& where) {
+std::vector<unsigned char> inflate_zlib(const std::vector<unsigned char>& in, size_t expected, const std::string& path,
+                                        const std::string& where) {
   std::string out;
   try {
     out = zlib_inflate(std::string(in.begin(), in.end()));
@@ -91,9 +91,21 @@ std::vector<unsigned char> read_external(vtkXMLDataElement* array, size_t expect
 double binary_value(const unsigned char* p, const ArrayLayout& a, bool swap) {
   unsigned char b[8];
   for (size_t k = 0; k < a.type_size; ++k) b[k] = swap ? p[a.type_size - 1 - k] : p[k];
-  if (a.type == "NIFTI_TYPE_FLOAT32") { float x; std::memcpy(&x, b, 4); return x; }
-  if (a.type == "NIFTI_TYPE_FLOAT64") { double x; std::memcpy(&x, b, 8); return x; }
-  if (a.type == "NIFTI_TYPE_INT32") { int32_t x; std::memcpy(&x, b, 4); return x; }
+  if (a.type == "NIFTI_TYPE_FLOAT32") {
+    float x;
+    std::memcpy(&x, b, 4);
+    return x;
+  }
+  if (a.type == "NIFTI_TYPE_FLOAT64") {
+    double x;
+    std::memcpy(&x, b, 8);
+    return x;
+  }
+  if (a.type == "NIFTI_TYPE_INT32") {
+    int32_t x;
+    std::memcpy(&x, b, 4);
+    return x;
+  }
   return b[0];  // NIFTI_TYPE_UINT8
 }
 
@@ -107,15 +119,19 @@ std::vector<double> decode_array(vtkXMLDataElement* array, const ArrayLayout& a,
   // most ~1032:1; an external file by its size).
   const double declared = double(a.rows) * double(a.cols);
   if (!(declared <= 3.0 * double(limits::kMaxMeshFaces)))
-    throw_input_error(path, 0, a.where + ": Dim0 x Dim1 = " + std::to_string((long long)declared) +
-                                   " values, more than the limit of " + std::to_string(3 * limits::kMaxMeshFaces));
+    throw_input_error(path, 0,
+                      a.where + ": Dim0 x Dim1 = " + std::to_string((long long)declared) +
+                          " values, more than the limit of " + std::to_string(3 * limits::kMaxMeshFaces));
   double can_hold = double(text.size()) + 1;
-  if (encoding == "Base64Binary") can_hold = (double(text.size()) * 3 / 4 + 3) / double(std::max<size_t>(a.type_size, 1));
-  if (encoding == "GZipBase64Binary") can_hold = 1100.0 * (double(text.size()) * 3 / 4 + 64) / double(std::max<size_t>(a.type_size, 1));
+  if (encoding == "Base64Binary")
+    can_hold = (double(text.size()) * 3 / 4 + 3) / double(std::max<size_t>(a.type_size, 1));
+  if (encoding == "GZipBase64Binary")
+    can_hold = 1100.0 * (double(text.size()) * 3 / 4 + 64) / double(std::max<size_t>(a.type_size, 1));
   if (encoding == "ExternalFileBinary") can_hold = declared;  // read_external checks the file's length
   if (declared > can_hold)
-    throw_input_error(path, 0, a.where + ": Dim0 x Dim1 = " + std::to_string((long long)declared) +
-                                   " values, more than its Data element can hold (corrupt Dim0/Dim1?)");
+    throw_input_error(path, 0,
+                      a.where + ": Dim0 x Dim1 = " + std::to_string((long long)declared) +
+                          " values, more than its Data element can hold (corrupt Dim0/Dim1?)");
   const size_t count = static_cast<size_t>(a.rows * a.cols);
   std::vector<double> values;
   values.reserve(count);
@@ -128,21 +144,27 @@ std::vector<double> decode_array(vtkXMLDataElement* array, const ArrayLayout& a,
       p = end;
     }
     if (values.size() != count)
-      throw_input_error(path, 0, a.where + ": ASCII data holds " + std::to_string(values.size()) +
-                                     " numbers, expected Dim0 x Dim1 = " + std::to_string(count));
+      throw_input_error(path, 0,
+                        a.where + ": ASCII data holds " + std::to_string(values.size()) +
+                            " numbers, expected Dim0 x Dim1 = " + std::to_string(count));
   } else {
     std::vector<unsigned char> bytes;
     const size_t n_bytes = count * a.type_size;
-    if (encoding == "Base64Binary") bytes = decode_base64(text, path, a.where);
-    else if (encoding == "GZipBase64Binary") bytes = inflate_zlib(decode_base64(text, path, a.where), n_bytes, path, a.where);
-    else if (encoding == "ExternalFileBinary") bytes = read_external(array, n_bytes, path, a.where);
+    if (encoding == "Base64Binary")
+      bytes = decode_base64(text, path, a.where);
+    else if (encoding == "GZipBase64Binary")
+      bytes = inflate_zlib(decode_base64(text, path, a.where), n_bytes, path, a.where);
+    else if (encoding == "ExternalFileBinary")
+      bytes = read_external(array, n_bytes, path, a.where);
     else
-      throw_input_error(path, 0, a.where + ": unsupported Encoding \"" + encoding +
-                                     "\" (expected ASCII, Base64Binary, GZipBase64Binary or ExternalFileBinary)");
+      throw_input_error(path, 0,
+                        a.where + ": unsupported Encoding \"" + encoding +
+                            "\" (expected ASCII, Base64Binary, GZipBase64Binary or ExternalFileBinary)");
     if (bytes.size() != n_bytes)
-      throw_input_error(path, 0, a.where + ": binary data holds " + std::to_string(bytes.size()) +
-                                     " bytes, expected Dim0 x Dim1 x " + std::to_string(a.type_size) + " = " +
-                                     std::to_string(n_bytes));
+      throw_input_error(path, 0,
+                        a.where + ": binary data holds " + std::to_string(bytes.size()) +
+                            " bytes, expected Dim0 x Dim1 x " + std::to_string(a.type_size) + " = " +
+                            std::to_string(n_bytes));
     const std::string endian = attribute(array, "Endian");
     uint16_t probe = 1;
     const bool host_little = *reinterpret_cast<unsigned char*>(&probe) == 1;
@@ -162,18 +184,23 @@ ArrayLayout layout_of(vtkXMLDataElement* array, int index, const std::string& in
   ArrayLayout a;
   a.where = "DataArray " + std::to_string(index) + " (" + intent + ")";
   a.type = attribute(array, "DataType");
-  if (a.type == "NIFTI_TYPE_FLOAT32" || a.type == "NIFTI_TYPE_INT32") a.type_size = 4;
-  else if (a.type == "NIFTI_TYPE_FLOAT64") a.type_size = 8;
-  else if (a.type == "NIFTI_TYPE_UINT8") a.type_size = 1;
+  if (a.type == "NIFTI_TYPE_FLOAT32" || a.type == "NIFTI_TYPE_INT32")
+    a.type_size = 4;
+  else if (a.type == "NIFTI_TYPE_FLOAT64")
+    a.type_size = 8;
+  else if (a.type == "NIFTI_TYPE_UINT8")
+    a.type_size = 1;
   else
-    throw_input_error(path, 0, a.where + ": unsupported DataType \"" + a.type +
-                                   "\" (expected NIFTI_TYPE_FLOAT32, FLOAT64, INT32 or UINT8)");
+    throw_input_error(
+        path, 0,
+        a.where + ": unsupported DataType \"" + a.type + "\" (expected NIFTI_TYPE_FLOAT32, FLOAT64, INT32 or UINT8)");
   const int dims = std::atoi(attribute(array, "Dimensionality").c_str());
   a.rows = std::atol(attribute(array, "Dim0").c_str());
   a.cols = dims >= 2 ? std::atol(attribute(array, "Dim1").c_str()) : 1;
   if (dims != 2 || a.cols != 3 || a.rows < 0)
-    throw_input_error(path, 0, a.where + ": expected Dimensionality=\"2\" and Dim1=\"3\", got Dimensionality=\"" +
-                                   attribute(array, "Dimensionality") + "\" Dim1=\"" + attribute(array, "Dim1") + "\"");
+    throw_input_error(path, 0,
+                      a.where + ": expected Dimensionality=\"2\" and Dim1=\"3\", got Dimensionality=\"" +
+                          attribute(array, "Dimensionality") + "\" Dim1=\"" + attribute(array, "Dim1") + "\"");
   return a;
 }
 
@@ -227,8 +254,7 @@ TriangleMesh read_gifti_surface(const std::string& path, bool apply_transform) {
   }
   if (!have_points)
     throw_input_error(path, 0, "GIFTI file has no NIFTI_INTENT_POINTSET array (expected a surface, not data)");
-  if (!have_faces)
-    throw_input_error(path, 0, "GIFTI file has no NIFTI_INTENT_TRIANGLE array (mesh has no faces)");
+  if (!have_faces) throw_input_error(path, 0, "GIFTI file has no NIFTI_INTENT_TRIANGLE array (mesh has no faces)");
   return mesh;
 }
 

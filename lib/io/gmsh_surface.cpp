@@ -1,7 +1,7 @@
 #include "io/gmsh_surface.h"
 
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -15,11 +15,10 @@ namespace {
 
 // Nodes per element of the gmsh element types (gmsh reference manual, "MSH file format").
 int nodes_of_type(int type) {
-  static const std::map<int, int> n = {{1, 2},   {2, 3},   {3, 4},   {4, 4},   {5, 8},   {6, 6},  {7, 5},
-                                       {8, 3},   {9, 6},   {10, 9},  {11, 10}, {12, 27}, {13, 18}, {14, 14},
-                                       {15, 1},  {16, 8},  {17, 20}, {18, 15}, {19, 13}, {20, 9}, {21, 10},
-                                       {22, 12}, {23, 15}, {24, 15}, {25, 21}, {26, 4},  {27, 5}, {28, 6},
-                                       {29, 20}, {30, 35}, {31, 56}, {92, 64}, {93, 125}};
+  static const std::map<int, int> n = {
+      {1, 2},   {2, 3},   {3, 4},   {4, 4},  {5, 8},  {6, 6},   {7, 5},   {8, 3},   {9, 6},   {10, 9},  {11, 10},
+      {12, 27}, {13, 18}, {14, 14}, {15, 1}, {16, 8}, {17, 20}, {18, 15}, {19, 13}, {20, 9},  {21, 10}, {22, 12},
+      {23, 15}, {24, 15}, {25, 21}, {26, 4}, {27, 5}, {28, 6},  {29, 20}, {30, 35}, {31, 56}, {92, 64}, {93, 125}};
   auto it = n.find(type);
   return it == n.end() ? -1 : it->second;
 }
@@ -46,14 +45,16 @@ class Reader {
     int file_type = -1, data_size = 0;
     if (!(f >> version >> file_type >> data_size)) fail("$MeshFormat: expected 'version file-type data-size'");
     if (version.compare(0, 2, "2.") != 0)
-      fail("gmsh format " + version + " is not supported: save it as version 2.2 (gmsh -format msh22, or meshio "
+      fail("gmsh format " + version +
+           " is not supported: save it as version 2.2 (gmsh -format msh22, or meshio "
            "file_format='gmsh22'; SimNIBS writes 2.2)");
     if (data_size != 8) fail("$MeshFormat: data-size " + std::to_string(data_size) + " (expected 8, doubles)");
     binary_ = file_type == 1;
     if (binary_) {
       int32_t one = 0;
       raw(&one, 4);
-      if (one != 1) fail("binary marker is not 1 in this machine's byte order (a file from a machine of the other endianness)");
+      if (one != 1)
+        fail("binary marker is not 1 in this machine's byte order (a file from a machine of the other endianness)");
       line();  // rest of that line
     }
     expect_line("$EndMeshFormat");
@@ -176,9 +177,10 @@ class Reader {
         const int type = static_cast<int>(v[1]), ntags = static_cast<int>(v[2]);
         const int nn = nodes_of_type(type);
         if (nn < 0) fail("$Elements: unknown element type " + std::to_string(type));
-        if (ntags < 0 || v.size() != size_t(3 + ntags + nn))
+        const long needed = 3L + ntags + nn;  // in long: a huge tag count must not overflow int
+        if (ntags < 0 || v.size() != static_cast<size_t>(needed))
           fail("$Elements: element " + std::to_string(v[0]) + " of type " + std::to_string(type) + " needs " +
-               std::to_string(3 + ntags + nn) + " numbers, found " + std::to_string(v.size()));
+               std::to_string(needed) + " numbers, found " + std::to_string(v.size()));
         std::vector<int> tags(v.begin() + 3, v.begin() + 3 + ntags);
         add(t, type, tags.data(), ntags, v.data() + 3 + ntags);
       }
@@ -219,7 +221,8 @@ class Reader {
 std::string tag_list(const std::map<int, size_t>& tags) {
   if (tags.empty()) return "none (the file has no triangles)";
   std::string s;
-  for (const auto& [t, n] : tags) s += (s.empty() ? "" : ", ") + std::to_string(t) + " (" + std::to_string(n) + " triangles)";
+  for (const auto& [t, n] : tags)
+    s += (s.empty() ? "" : ", ") + std::to_string(t) + " (" + std::to_string(n) + " triangles)";
   return s;
 }
 
@@ -237,8 +240,9 @@ TriangleMesh read_gmsh_surface(const std::string& path, int tag) {
   std::map<int, size_t> tags;
   for (int g : t.tag) ++tags[g];
   if (!tags.count(tag))
-    throw_input_error(path, 0, "no triangles with tag " + std::to_string(tag) + "; triangle tags present: " + tag_list(tags) +
-                                   " (SimNIBS: 1001 white matter, 1002 grey matter, 1005 skin)");
+    throw_input_error(path, 0,
+                      "no triangles with tag " + std::to_string(tag) + "; triangle tags present: " + tag_list(tags) +
+                          " (SimNIBS: 1001 white matter, 1002 grey matter, 1005 skin)");
   std::unordered_map<long, int> index;  // node id -> vertex, in node file order
   std::vector<char> used;
   std::unordered_map<long, size_t> pos;
@@ -249,7 +253,9 @@ TriangleMesh read_gmsh_surface(const std::string& path, int tag) {
     for (long id : t.tri[f]) {
       auto it = pos.find(id);
       if (it == pos.end())
-        throw_input_error(path, 0, "triangle " + std::to_string(f + 1) + " uses node " + std::to_string(id) + ", which $Nodes does not define");
+        throw_input_error(path, 0,
+                          "triangle " + std::to_string(f + 1) + " uses node " + std::to_string(id) +
+                              ", which $Nodes does not define");
       used[it->second] = 1;
     }
   }
@@ -274,7 +280,8 @@ TriangleMesh read_gmsh_surface(const std::string& path, int tag) {
 }
 
 int parse_gmsh_tag(const std::string& name) {
-  static const std::map<std::string, int> named = {{"wm", 1001}, {"gm", 1002}, {"csf", 1003}, {"bone", 1004}, {"skin", 1005}};
+  static const std::map<std::string, int> named = {
+      {"wm", 1001}, {"gm", 1002}, {"csf", 1003}, {"bone", 1004}, {"skin", 1005}};
   auto it = named.find(name);
   if (it != named.end()) return it->second;
   char* end = nullptr;

@@ -9,8 +9,8 @@
 
 #include <algorithm>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "io/vtk_polydata.h"
 
 namespace cm::io {
@@ -21,8 +21,8 @@ void write_nifti(const std::string& path, const std::vector<double>& values, con
   if (spacing[0] <= 0 || spacing[1] <= 0 || spacing[2] <= 0) throw_input_error(path, 0, "grid spacing must be > 0 mm");
   const size_t n = size_t(dims[0]) * dims[1] * dims[2];
   if (values.size() != n)
-    throw_input_error(path, 0, "grid holds " + std::to_string(values.size()) + " values, expected nx*ny*nz = " +
-                                   std::to_string(n));
+    throw_input_error(
+        path, 0, "grid holds " + std::to_string(values.size()) + " values, expected nx*ny*nz = " + std::to_string(n));
   vtkNew<vtkImageData> image;
   image->SetDimensions(dims[0], dims[1], dims[2]);
   image->SetSpacing(spacing[0], spacing[1], spacing[2]);

@@ -64,7 +64,7 @@ NiftiGrid nifti_grid(const NiftiHeader& h, const std::string& path) {
   const double a = std::sqrt(std::max(0.0, 1.0 - (b * b + c * c + d * d)));
   Eigen::Matrix3d R;
   R << a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c),  //
-      2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b),    //
+      2 * (b * c + a * d), a * a + c * c - b * b - d * d, 2 * (c * d - a * b),   //
       2 * (b * d - a * c), 2 * (c * d + a * b), a * a + d * d - c * c - b * b;
   const double qfac = h.pixdim[0] < 0 ? -1.0 : 1.0;
   g.qform.setIdentity();

@@ -15,13 +15,13 @@
 namespace cm::io {
 
 struct NiftiGrid {
-  std::array<long, 3> dims{0, 0, 0};        // voxels along i, j, k
-  std::array<double, 3> pixdim{1, 1, 1};    // mm
+  std::array<long, 3> dims{0, 0, 0};      // voxels along i, j, k
+  std::array<double, 3> pixdim{1, 1, 1};  // mm
   Eigen::Matrix4d qform = Eigen::Matrix4d::Identity(), sform = Eigen::Matrix4d::Identity();
   int qform_code = 0, sform_code = 0;
 
-  Eigen::Matrix4d world() const;            // voxel index (i, j, k, 1) -> world mm
-  NiftiGrid to_ras() const;                 // axes reordered (world() describes the same voxels)
+  Eigen::Matrix4d world() const;  // voxel index (i, j, k, 1) -> world mm
+  NiftiGrid to_ras() const;       // axes reordered (world() describes the same voxels)
 };
 
 // From a parsed header; throws InputError naming `path` for fewer than 3 dimensions.

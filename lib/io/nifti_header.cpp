@@ -37,11 +37,22 @@ class Fields {
 // Bits per value of the scalar datatypes (nifti1.h); 0 for the others (complex, RGB, unknown).
 int scalar_bitpix(int datatype) {
   switch (datatype) {
-    case 2: case 256: return 8;     // uint8, int8
-    case 4: case 512: return 16;    // int16, uint16
-    case 8: case 768: case 16: return 32;  // int32, uint32, float32
-    case 64: case 1024: case 1280: return 64;  // float64, int64, uint64
-    default: return 0;
+    case 2:
+    case 256:
+      return 8;  // uint8, int8
+    case 4:
+    case 512:
+      return 16;  // int16, uint16
+    case 8:
+    case 768:
+    case 16:
+      return 32;  // int32, uint32, float32
+    case 64:
+    case 1024:
+    case 1280:
+      return 64;  // float64, int64, uint64
+    default:
+      return 0;
   }
 }
 
@@ -61,8 +72,9 @@ double NiftiHeader::data_bytes() const {
 
 NiftiHeader parse_nifti_header(const std::string& bytes, const std::string& path) {
   if (bytes.size() < kHeaderSize)
-    throw_input_error(path, 0, "NIfTI header truncated: " + std::to_string(bytes.size()) +
-                                   " bytes (expected a 348-byte NIfTI-1 header)");
+    throw_input_error(
+        path, 0,
+        "NIfTI header truncated: " + std::to_string(bytes.size()) + " bytes (expected a 348-byte NIfTI-1 header)");
   NiftiHeader h;
   int32_t size_field;
   std::memcpy(&size_field, bytes.data(), 4);
@@ -70,8 +82,9 @@ NiftiHeader parse_nifti_header(const std::string& bytes, const std::string& path
     h.byte_swapped = true;
     if (Fields(bytes, true).i32(0) != int32_t(kHeaderSize)) {
       const bool nifti2 = size_field == 540 || Fields(bytes, true).i32(0) == 540;
-      throw_input_error(path, 0, nifti2 ? "NIfTI-2 files are not supported (expected NIfTI-1)"
-                                        : "not a NIfTI-1 file (sizeof_hdr is not 348)");
+      throw_input_error(
+          path, 0,
+          nifti2 ? "NIfTI-2 files are not supported (expected NIfTI-1)" : "not a NIfTI-1 file (sizeof_hdr is not 348)");
     }
   }
   const Fields f(bytes, h.byte_swapped);
@@ -85,26 +98,31 @@ NiftiHeader parse_nifti_header(const std::string& bytes, const std::string& path
     throw_input_error(path, 0, "NIfTI header: dim[0] = " + std::to_string(h.dim[0]) + " (expected 1..7 dimensions)");
   for (int64_t i = 1; i <= h.dim[0]; ++i)
     if (h.dim[size_t(i)] < 1)
-      throw_input_error(path, 0, "NIfTI header: dim[" + std::to_string(i) + "] = " + std::to_string(h.dim[size_t(i)]) +
-                                     " (expected >= 1)");
+      throw_input_error(
+          path, 0,
+          "NIfTI header: dim[" + std::to_string(i) + "] = " + std::to_string(h.dim[size_t(i)]) + " (expected >= 1)");
   h.datatype = f.i16(70);
   h.bitpix = f.i16(72);
   const int bits = scalar_bitpix(h.datatype);
   if (bits == 0)
-    throw_input_error(path, 0, "NIfTI header: datatype " + std::to_string(h.datatype) +
-                                   " is not a scalar integer or float type (expected an intensity image)");
+    throw_input_error(path, 0,
+                      "NIfTI header: datatype " + std::to_string(h.datatype) +
+                          " is not a scalar integer or float type (expected an intensity image)");
   if (h.bitpix != bits)
-    throw_input_error(path, 0, "NIfTI header: bitpix " + std::to_string(h.bitpix) + " does not match datatype " +
-                                   std::to_string(h.datatype) + " (expected " + std::to_string(bits) + ")");
+    throw_input_error(path, 0,
+                      "NIfTI header: bitpix " + std::to_string(h.bitpix) + " does not match datatype " +
+                          std::to_string(h.datatype) + " (expected " + std::to_string(bits) + ")");
   for (size_t i = 0; i < 8; ++i) h.pixdim[i] = f.f32(76 + 4 * i);
   for (int64_t i = 1; i <= std::min<int64_t>(h.dim[0], 3); ++i)
     if (!std::isfinite(h.pixdim[size_t(i)]) || h.pixdim[size_t(i)] == 0)
-      throw_input_error(path, 0, "NIfTI header: pixdim[" + std::to_string(i) + "] = " +
-                                     std::to_string(h.pixdim[size_t(i)]) + " (expected a finite, non-zero voxel size)");
+      throw_input_error(path, 0,
+                        "NIfTI header: pixdim[" + std::to_string(i) + "] = " + std::to_string(h.pixdim[size_t(i)]) +
+                            " (expected a finite, non-zero voxel size)");
   h.vox_offset = f.f32(108);
   if (!std::isfinite(h.vox_offset) || h.vox_offset < 352)
-    throw_input_error(path, 0, "NIfTI header: vox_offset = " + std::to_string(h.vox_offset) +
-                                   " (expected >= 352 in a single-file image)");
+    throw_input_error(
+        path, 0,
+        "NIfTI header: vox_offset = " + std::to_string(h.vox_offset) + " (expected >= 352 in a single-file image)");
   h.qform_code = f.i16(252);
   h.sform_code = f.i16(254);
   auto finite = [&](size_t at, int n) {

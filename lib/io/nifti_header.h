@@ -16,13 +16,13 @@ struct NiftiHeader {
   std::array<double, 8> pixdim{};  // pixdim[1..3]: voxel size (finite, non-zero), units per xyzt_units
   double vox_offset = 0;           // byte offset of the voxel data (>= 352)
   int qform_code = 0, sform_code = 0;
-  std::array<double, 3> quatern{};   // quatern_b, quatern_c, quatern_d
-  std::array<double, 3> qoffset{};   // qoffset_x, qoffset_y, qoffset_z (mm)
+  std::array<double, 3> quatern{};              // quatern_b, quatern_c, quatern_d
+  std::array<double, 3> qoffset{};              // qoffset_x, qoffset_y, qoffset_z (mm)
   std::array<std::array<double, 4>, 3> srow{};  // srow_x, srow_y, srow_z
-  bool byte_swapped = false;       // the file's byte order differs from the host's
+  bool byte_swapped = false;                    // the file's byte order differs from the host's
 
-  double spatial_voxels() const;   // dim[1] dim[2] dim[3] (those present), as double: never overflows
-  double data_bytes() const;       // vox_offset + all values x bitpix / 8: the file size the header implies
+  double spatial_voxels() const;  // dim[1] dim[2] dim[3] (those present), as double: never overflows
+  double data_bytes() const;      // vox_offset + all values x bitpix / 8: the file size the header implies
 };
 
 // Parses the first 348 bytes of `bytes`; throws InputError naming `path` and the field that is

@@ -54,8 +54,9 @@ TriangleMesh read_obj_surface(const std::string& path) {
       std::vector<std::string> tokens;
       for (std::string t; in >> t;) tokens.push_back(t);
       if (tokens.size() != 3 && tokens.size() != 4)
-        throw_input_error(path, line, "expected 'v x y z' (3 coordinates, optionally w), found " +
-                                          std::to_string(tokens.size()) + " values");
+        throw_input_error(
+            path, line,
+            "expected 'v x y z' (3 coordinates, optionally w), found " + std::to_string(tokens.size()) + " values");
       for (int k = 0; k < 3; ++k) xyz.push_back(coordinate(tokens[k], path, line));
       if (xyz.size() / 3 > limits::kMaxMeshVertices)
         throw_input_error(path, line, "more than " + std::to_string(limits::kMaxMeshVertices) + " vertices");

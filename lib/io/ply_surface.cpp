@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <limits>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -72,11 +72,31 @@ class PlyData {
   static double decode(const unsigned char* b, const std::string& t) {
     if (t == "char" || t == "int8") return static_cast<int8_t>(b[0]);
     if (t == "uchar" || t == "uint8") return b[0];
-    if (t == "short" || t == "int16") { int16_t x; std::memcpy(&x, b, 2); return x; }
-    if (t == "ushort" || t == "uint16") { uint16_t x; std::memcpy(&x, b, 2); return x; }
-    if (t == "int" || t == "int32") { int32_t x; std::memcpy(&x, b, 4); return x; }
-    if (t == "uint" || t == "uint32") { uint32_t x; std::memcpy(&x, b, 4); return x; }
-    if (t == "float" || t == "float32") { float x; std::memcpy(&x, b, 4); return x; }
+    if (t == "short" || t == "int16") {
+      int16_t x;
+      std::memcpy(&x, b, 2);
+      return x;
+    }
+    if (t == "ushort" || t == "uint16") {
+      uint16_t x;
+      std::memcpy(&x, b, 2);
+      return x;
+    }
+    if (t == "int" || t == "int32") {
+      int32_t x;
+      std::memcpy(&x, b, 4);
+      return x;
+    }
+    if (t == "uint" || t == "uint32") {
+      uint32_t x;
+      std::memcpy(&x, b, 4);
+      return x;
+    }
+    if (t == "float" || t == "float32") {
+      float x;
+      std::memcpy(&x, b, 4);
+      return x;
+    }
     double x;
     std::memcpy(&x, b, 8);
     return x;
@@ -136,10 +156,13 @@ TriangleMesh read_ply_surface(const std::string& path) {
       Property p;
       std::string first;
       words >> first;
-      if (first == "list") words >> p.count_type >> p.type >> p.name;
-      else p.type = first, words >> p.name;
+      if (first == "list")
+        words >> p.count_type >> p.type >> p.name;
+      else
+        p.type = first, words >> p.name;
       if (p.name.empty() || !type_size(p.type) || (!p.count_type.empty() && !type_size(p.count_type)))
-        throw_input_error(path, line_no, "expected \"property <type> <name>\" or \"property list <type> <type> <name>\"");
+        throw_input_error(path, line_no,
+                          "expected \"property <type> <name>\" or \"property list <type> <type> <name>\"");
       elements.back().properties.push_back(p);
     } else if (key == "end_header") {
       ended = true;
@@ -160,13 +183,16 @@ TriangleMesh read_ply_surface(const std::string& path) {
   }
   const double have = double(bytes.size() - std::min(pos, bytes.size())) + (format == "ascii" ? 1.0 : 0.0);
   if (need > have)
-    throw_input_error(path, 0, "PLY file ends early (truncated, or a corrupt count): the header declares elements "
-                               "needing at least " + std::to_string((long long)need) + " bytes, the data part has " +
-                                   std::to_string((long long)have));
+    throw_input_error(path, 0,
+                      "PLY file ends early (truncated, or a corrupt count): the header declares elements "
+                      "needing at least " +
+                          std::to_string((long long)need) + " bytes, the data part has " +
+                          std::to_string((long long)have));
   for (const Element& e : elements)
     if (e.name == "vertex" && size_t(e.count) > limits::kMaxMeshVertices)
-      throw_input_error(path, 0, "PLY declares " + std::to_string(e.count) + " vertices, more than the limit of " +
-                                     std::to_string(limits::kMaxMeshVertices));
+      throw_input_error(path, 0,
+                        "PLY declares " + std::to_string(e.count) + " vertices, more than the limit of " +
+                            std::to_string(limits::kMaxMeshVertices));
 
   PlyData data(path, std::move(bytes), pos, format);
   TriangleMesh mesh;
@@ -204,7 +230,8 @@ TriangleMesh read_ply_surface(const std::string& path) {
         if (k == il) {
           for (double c : corners)
             if (!(c >= 0 && c <= double(std::numeric_limits<int>::max()) && c == std::floor(c)))
-              throw_input_error(path, 0, "PLY " + what + ": vertex index " + std::to_string(c) + " is not a valid index");
+              throw_input_error(path, 0,
+                                "PLY " + what + ": vertex index " + std::to_string(c) + " is not a valid index");
           for (size_t j = 2; j < corners.size(); ++j)
             tris.insert(tris.end(), {int(corners[0]), int(corners[j - 1]), int(corners[j])});
         }

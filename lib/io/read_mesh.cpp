@@ -1,12 +1,9 @@
 #include "io/read_mesh.h"
 
-#include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,10 +12,11 @@
 #include "core/input_error.h"
 #include "io/freesurfer_surface.h"
 #include "io/gifti_surface.h"
-#include "io/obj_surface.h"
 #include "io/gmsh_surface.h"
+#include "io/obj_surface.h"
 #include "io/per_vertex_normals.h"
 #include "io/ply_surface.h"
+#include "io/stl_surface.h"
 #include "io/vtk_legacy_surface.h"
 #include "io/vtk_polydata.h"
 
@@ -39,35 +37,6 @@ TriangleMesh read_with_vtk(const std::string& path, const std::string& format) {
   reader->Update();
   errors.throw_if_failed(path, "cannot read " + format + " file (expected a triangle surface)");
   return mesh_from_polydata(reader->GetOutput(), path);
-}
-
-// A binary STL is an 80-byte header, a uint32 triangle count and 50 bytes per triangle; VTK reads
-// whatever is there, so a truncated file (or a header declaring 2e9 triangles) would be half-read.
-// ASCII STL ("solid" ... "facet") is left to VTK, which reports its syntax errors.
-void check_stl_size(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  char head[84] = {};
-  f.read(head, sizeof head);
-  const std::streamsize got = f.gcount();
-  f.seekg(0, std::ios::end);
-  const unsigned long long size = static_cast<unsigned long long>(f.tellg());
-  const std::string start(head, size_t(std::min<std::streamsize>(got, 80)));
-  if (start.compare(0, 5, "solid") == 0) {
-    // "solid" also opens many binary files' headers: ASCII only when "facet" follows soon.
-    std::ifstream t(path, std::ios::binary);
-    std::string text(1024, '\0');
-    t.read(&text[0], 1024);
-    text.resize(size_t(t.gcount()));
-    if (text.find("facet") != std::string::npos || text.find("endsolid") != std::string::npos) return;
-  }
-  if (got < 84) throw_input_error(path, 0, "STL file of " + std::to_string(size) + " bytes: too short for a binary STL header (84 bytes) and not ASCII STL");
-  uint32_t count = 0;
-  std::memcpy(&count, head + 80, 4);  // little-endian, as the format defines (hosts here are little-endian)
-  const unsigned long long need = 84ULL + 50ULL * count;
-  if (need != size)
-    throw_input_error(path, 0, "binary STL declares " + std::to_string(count) + " triangles (" + std::to_string(need) +
-                                   " bytes) but the file has " + std::to_string(size) + " bytes" +
-                                   (size < need ? " (truncated?)" : " (trailing data or a wrong count)"));
 }
 
 // "FILE.msh", "FILE.msh:TAG", "m2m_<subject>" or "m2m_<subject>:TAG" -> (file, tag or ""); false
@@ -112,9 +81,12 @@ TriangleMesh read_gmsh_name(const std::string& name, const std::string& file, co
     const std::map<int, size_t> tags = gmsh_triangle_tags(file);
     if (tags.size() != 1) {
       std::string list;
-      for (const auto& [k, n] : tags) list += (list.empty() ? "" : ", ") + std::to_string(k) + " (" + std::to_string(n) + ")";
-      throw_input_error(file, 0, "holds triangles with several tags (" + (list.empty() ? std::string("none") : list) +
-                                     "): name the surface as '" + name + ":TAG', TAG a number or wm, gm, skin (SimNIBS 1001, 1002, 1005)");
+      for (const auto& [k, n] : tags)
+        list += (list.empty() ? "" : ", ") + std::to_string(k) + " (" + std::to_string(n) + ")";
+      throw_input_error(file, 0,
+                        "holds triangles with several tags (" + (list.empty() ? std::string("none") : list) +
+                            "): name the surface as '" + name +
+                            ":TAG', TAG a number or wm, gm, skin (SimNIBS 1001, 1002, 1005)");
     }
     t = tags.begin()->first;
   } else {
@@ -140,17 +112,20 @@ TriangleMesh read_mesh(const std::string& path, const MeshReadOptions& options) 
   std::string lower = path;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
   TriangleMesh mesh;
-  if (ends_with(lower, ".vtp")) mesh = read_with_vtk<vtkXMLPolyDataReader>(path, "VTK XML polydata");
-  else if (ends_with(lower, ".vtk")) mesh = read_vtk_legacy_surface(path);
-  else if (ends_with(lower, ".stl")) {
-    check_stl_size(path);
-    mesh = read_with_vtk<vtkSTLReader>(path, "STL");
-  }
-  else if (ends_with(lower, ".ply")) mesh = read_ply_surface(path);
-  else if (ends_with(lower, ".obj")) mesh = read_obj_surface(path);
+  if (ends_with(lower, ".vtp"))
+    mesh = read_with_vtk<vtkXMLPolyDataReader>(path, "VTK XML polydata");
+  else if (ends_with(lower, ".vtk"))
+    mesh = read_vtk_legacy_surface(path);
+  else if (ends_with(lower, ".stl"))
+    mesh = read_stl_surface(path);
+  else if (ends_with(lower, ".ply"))
+    mesh = read_ply_surface(path);
+  else if (ends_with(lower, ".obj"))
+    mesh = read_obj_surface(path);
   else if (ends_with(lower, ".gii") || ends_with(lower, ".gii.gz"))
     mesh = read_gifti_surface(path, options.apply_gifti_transform);
-  else if (is_freesurfer_surface(path) || has_freesurfer_extension(lower)) mesh = read_freesurfer_surface(path);
+  else if (is_freesurfer_surface(path) || has_freesurfer_extension(lower))
+    mesh = read_freesurfer_surface(path);
   else
     throw_input_error(path, 0,
                       "unknown mesh format (expected .vtp .vtk .stl .ply .obj .gii .gii.gz or a FreeSurfer "

@@ -26,9 +26,9 @@ namespace {
 // Bytes per value of the legacy type names (lower case); 0 for unknown ones.
 size_t type_size(const std::string& t) {
   static const std::map<std::string, size_t> sizes = {
-      {"unsigned_char", 1}, {"char", 1},  {"unsigned_short", 2}, {"short", 2},          {"unsigned_int", 4},
-      {"int", 4},           {"float", 4}, {"unsigned_long", 8},  {"long", 8},           {"double", 8},
-      {"vtktypeint64", 8},  {"vtktypeuint64", 8},                {"vtkidtype", 8}};
+      {"unsigned_char", 1}, {"char", 1},          {"unsigned_short", 2}, {"short", 2}, {"unsigned_int", 4},
+      {"int", 4},           {"float", 4},         {"unsigned_long", 8},  {"long", 8},  {"double", 8},
+      {"vtktypeint64", 8},  {"vtktypeuint64", 8}, {"vtkidtype", 8}};
   const auto it = sizes.find(t);
   return it == sizes.end() ? 0 : it->second;
 }
@@ -167,7 +167,8 @@ struct Cells {
 };
 
 int64_t as_index(double v, Reader& r, const std::string& what) {
-  if (!(v >= 0 && v < 9.2e18) || v != std::floor(v)) r.fail(what + ": expected an index >= 0, found " + std::to_string(v));
+  if (!(v >= 0 && v < 9.2e18) || v != std::floor(v))
+    r.fail(what + ": expected an index >= 0, found " + std::to_string(v));
   return int64_t(v);
 }
 
@@ -204,7 +205,8 @@ Cells read_cells(Reader& r, const std::string& keyword) {
   const std::vector<double> v = r.values(size, "int", keyword + " cells");
   size_t at = 0;
   for (size_t c = 0; c < n; ++c) {
-    if (at >= v.size()) r.fail(keyword + ": " + std::to_string(n) + " cells do not fit in size " + std::to_string(size));
+    if (at >= v.size())
+      r.fail(keyword + ": " + std::to_string(n) + " cells do not fit in size " + std::to_string(size));
     const int64_t k = as_index(v[at++], r, keyword + " cell " + std::to_string(c) + " corner count");
     if (double(k) > double(v.size() - at))
       r.fail(keyword + ": cell " + std::to_string(c) + " has " + std::to_string(k) + " corners, more than size " +
@@ -292,7 +294,8 @@ TriangleMesh read_vtk_legacy_surface(const std::string& path) {
   pts->SetNumberOfPoints(vtkIdType(n_points));
   for (size_t i = 0; i < n_points; ++i) pts->SetPoint(vtkIdType(i), &points[3 * i]);
   vtkNew<vtkCellArray> polys, strips;
-  for (const auto& [keyword, cells] : cell_lists) add_cells(keyword == "POLYGONS" ? polys : strips, cells, n_points, r, keyword);
+  for (const auto& [keyword, cells] : cell_lists)
+    add_cells(keyword == "POLYGONS" ? polys : strips, cells, n_points, r, keyword);
   vtkNew<vtkPolyData> polydata;
   polydata->SetPoints(pts);
   polydata->SetPolys(polys);

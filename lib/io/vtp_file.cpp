@@ -8,8 +8,8 @@
 
 #include <fstream>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "io/per_vertex_normals.h"
 #include "io/vtk_polydata.h"
 
@@ -23,11 +23,13 @@ void write_vtp(const std::string& path, const TriangleMesh& mesh, const PointArr
   vtkSmartPointer<vtkPolyData> polydata = polydata_from_mesh(with_normals);
   const size_t n = static_cast<size_t>(mesh.vertices.rows());
   for (const auto& [name, values] : arrays) {
-    if (name == "Normals") throw_input_error(path, 0, "point array name \"Normals\" is reserved for the vertex normals");
+    if (name == "Normals")
+      throw_input_error(path, 0, "point array name \"Normals\" is reserved for the vertex normals");
     if (values.size() != n && values.size() != 3 * n)
-      throw_input_error(path, 0, "point array \"" + name + "\" has " + std::to_string(values.size()) +
-                                     " values (expected one or three per vertex: " + std::to_string(n) + " or " +
-                                     std::to_string(3 * n) + ")");
+      throw_input_error(path, 0,
+                        "point array \"" + name + "\" has " + std::to_string(values.size()) +
+                            " values (expected one or three per vertex: " + std::to_string(n) + " or " +
+                            std::to_string(3 * n) + ")");
     vtkNew<vtkDoubleArray> array;
     array->SetName(name.c_str());
     array->SetNumberOfComponents(values.size() == n ? 1 : 3);

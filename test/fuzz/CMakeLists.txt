@@ -1,9 +1,11 @@
 # libFuzzer harnesses, one per parser (configured only with -DCM_FUZZ=ON, see the top-level file and
 # docs/reliability.md). `cmake --build build-fuzz --target fuzzers` builds them and only the modules
 # they link. Modules too heavy to build whole for one reader (registration: CGAL and embree;
-# headmodel: CGAL) contribute just the reader's sources.
+# headmodel: CGAL; mapping: field, stats, OpenCL) contribute just the reader's sources.
 add_library(cm_fuzz_landmark_file STATIC ${CMAKE_SOURCE_DIR}/lib/registration/landmark_file.cpp)
 target_link_libraries(cm_fuzz_landmark_file PUBLIC cm_core)
+add_library(cm_fuzz_candidate_sites STATIC ${CMAKE_SOURCE_DIR}/lib/mapping/candidate_sites.cpp)
+target_link_libraries(cm_fuzz_candidate_sites PUBLIC cm_core)
 add_library(cm_fuzz_head_from_mri STATIC ${CMAKE_SOURCE_DIR}/lib/headmodel/head_from_mri.cpp
   ${CMAKE_SOURCE_DIR}/lib/headmodel/otsu_threshold.cpp ${CMAKE_SOURCE_DIR}/lib/headmodel/surface_cleanup.cpp)
 target_link_libraries(cm_fuzz_head_from_mri PUBLIC cm_io VTK::IOImage VTK::ImagingGeneral VTK::ImagingCore
@@ -38,3 +40,4 @@ cm_add_fuzzer(nifti cm_fuzz_head_from_mri)
 cm_add_fuzzer(localite cm_navigator)
 cm_add_fuzzer(brainsight cm_navigator)
 cm_add_fuzzer(gmsh cm_io)
+cm_add_fuzzer(candidates cm_fuzz_candidate_sites)

@@ -1,8 +1,8 @@
 // libFuzzer harness: NIfTI-1 images (.nii, gzip data as .nii.gz) through head_from_mri
 // (headmodel/head_from_mri.h): header, voxels, surface (see fuzz_support.h; seeds in
 // test/fuzz/corpus/nifti/).
-#include "headmodel/head_from_mri.h"
 #include "fuzz_support.h"
+#include "headmodel/head_from_mri.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const bool gz = size >= 2 && data[0] == 0x1f && data[1] == 0x8b;

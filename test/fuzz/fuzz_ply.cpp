@@ -1,7 +1,7 @@
 // libFuzzer harness: PLY meshes through read_mesh (io/read_mesh.h: reader, validation, normals) (see
 // fuzz_support.h; seeds in test/fuzz/corpus/ply/).
-#include "io/read_mesh.h"
 #include "fuzz_support.h"
+#include "io/read_mesh.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = cm::fuzz::write_temp(data, size, ".ply");

@@ -114,6 +114,18 @@ def seeds():
         "nasion,0,90,0,1,91,2\nlpa,-70,0,0,-69,1,2\nrpa,70,0,0,71,1,2\n"
     )
     s["landmarks/seed-points.csv"] = "x,y,z\n0,90,0\n-70,0,0\n70,0,0\n"
+    # next-site candidates: a `plan grid` output (targets with 4x4 poses and the planner's other keys).
+    s["candidates/seed-grid.json"] = json.dumps(
+        {
+            "head": "head.vtp",
+            "base": {"pose": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 85], [0, 0, 0, 1]]},
+            "targets": [
+                {"pose": [[1, 0, 0, x], [0, -1, 0, 0], [0, 0, -1, 85], [0, 0, 0, 1]], "i": k, "j": 0}
+                for k, x in enumerate((-8, 0, 8))
+            ],
+            "spacing_mm": [8, 8],
+        }
+    )
     # 4x4 pose files.
     s["pose/seed-identity.txt"] = "1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n"
     s["pose/seed-commas.txt"] = "# ^A T_B\n0,-1,0,10.5\n1,0,0,-2\n\n0;0;1;3e2\n0\t0\t0\t1\n"

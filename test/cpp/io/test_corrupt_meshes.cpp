@@ -91,9 +91,10 @@ TEST(CorruptMeshes, ZeroAreaMeshesAreRejected) {
 
 TEST(CorruptMeshes, PlyCountsAreCheckedAgainstTheFileSize) {
   const std::string dir = cm::test::temp_dir();
-  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\n"
-                           "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                           "end_header\n";
+  const std::string head =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "end_header\n";
   cm::test::write_text(dir + "/huge.ply", head + std::string(100, '\0'));
   expect_error(dir + "/huge.ply", {"huge.ply", "declares elements needing at least 24000000001 bytes"});
   cm::test::write_text(dir + "/ascii.ply",

@@ -190,14 +190,15 @@ TEST(GiftiSurface, ExternalFileBinaryRelativeToTheGiftiFile) {
     return std::string("<DataArray Intent=\"") + intent + "\" DataType=\"" + type +
            "\" ArrayIndexingOrder=\"RowMajorOrder\" Dimensionality=\"2\" Dim0=\"" + std::to_string(rows) +
            "\" Dim1=\"3\" Encoding=\"ExternalFileBinary\" Endian=\"" + endian +
-           "\" ExternalFileName=\"ext.dat\" ExternalFileOffset=\"" + std::to_string(offset) + "\"><Data/></DataArray>\n";
+           "\" ExternalFileName=\"ext.dat\" ExternalFileOffset=\"" + std::to_string(offset) +
+           "\"><Data/></DataArray>\n";
   };
-  test::write_text(dir + "/ext.gii",
-                   "<?xml version=\"1.0\"?>\n<GIFTI Version=\"1.0\" NumberOfDataArrays=\"2\">\n" +
-                       array("NIFTI_INTENT_POINTSET", "NIFTI_TYPE_FLOAT32", m.vertices.rows(), 16, "LittleEndian") +
-                       array("NIFTI_INTENT_TRIANGLE", "NIFTI_TYPE_INT32", m.faces.rows(), 16 + vbytes.size(),
-                             "BigEndian") +
-                       "</GIFTI>\n");
+  test::write_text(
+      dir + "/ext.gii",
+      "<?xml version=\"1.0\"?>\n<GIFTI Version=\"1.0\" NumberOfDataArrays=\"2\">\n" +
+          array("NIFTI_INTENT_POINTSET", "NIFTI_TYPE_FLOAT32", m.vertices.rows(), 16, "LittleEndian") +
+          array("NIFTI_INTENT_TRIANGLE", "NIFTI_TYPE_INT32", m.faces.rows(), 16 + vbytes.size(), "BigEndian") +
+          "</GIFTI>\n");
   expect_same(io::read_mesh(dir + "/ext.gii"), m, "external");
 }
 

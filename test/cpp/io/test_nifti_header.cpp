@@ -100,7 +100,7 @@ TEST(NiftiHeader, CorruptFieldsAreInputErrors) {
   expect_error(with(40, int16_t(0)), "dim[0]");
   expect_error(with(40, int16_t(8)), "dim[0]");
   expect_error(with(44, int16_t(-5)), "dim[2]");
-  expect_error(with(70, int16_t(128)), "datatype 128");     // RGB
+  expect_error(with(70, int16_t(128)), "datatype 128");  // RGB
   expect_error(with(72, int16_t(0)), "bitpix 0");
   expect_error(with(80, std::nanf("")), "pixdim[1]");
   expect_error(with(84, 0.0f), "pixdim[2]");

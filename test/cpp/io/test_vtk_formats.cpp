@@ -51,8 +51,7 @@ std::vector<std::array<double, 9>> sorted_triangles(const TriangleMesh& m) {
 TriangleMesh sample_mesh() {
   TriangleMesh m = test::icosphere(2, 75.0);
   // values exactly representable in float so every format round-trips without rounding
-  for (long i = 0; i < m.vertices.size(); ++i)
-    m.vertices.data()[i] = std::round(m.vertices.data()[i] * 256) / 256;
+  for (long i = 0; i < m.vertices.size(); ++i) m.vertices.data()[i] = std::round(m.vertices.data()[i] * 256) / 256;
   return m;
 }
 

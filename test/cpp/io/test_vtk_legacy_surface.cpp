@@ -83,24 +83,29 @@ TEST(VtkLegacySurface, ClassicCellLayoutStripsAndIgnoredSections) {
 
 TEST(VtkLegacySurface, MalformedFilesAreInputErrors) {
   const std::string dir = test::temp_dir();
-  const std::string head = "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
-                           "0 0 0 10 0 0 0 10 0 0 0 10\n";
+  const std::string head =
+      "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+      "0 0 0 10 0 0 0 10 0 0 0 10\n";
   auto file = [&](const std::string& name, const std::string& text) {
     test::write_text(dir + "/" + name, text);
     return dir + "/" + name;
   };
   // These three crashed vtkPolyDataReader (null pointer read in vtkDataReader::ReadString).
   expect_error(file("short.vtk", head + "POLYGONS 2 8\n3 0 1 2\n3 1 2\nPOINT_DATA 4\n"), "POLYGONS");
-  expect_error(file("byte.vtk", head + "POLYGONS 1 4\n3 1\xb4" "2 3\n"), "expected a number");
+  expect_error(file("byte.vtk", head + "POLYGONS 1 4\n3 1\xb4"
+                                       "2 3\n"),
+               "expected a number");
   expect_error(file("cut.vtk", head + "POLYGONS 2 8\n3 0 1 2\n3 1"), "ends early");
   expect_error(file("index.vtk", head + "POLYGONS 1 4\n3 0 1 4\n"), "uses point 4");
   expect_error(file("corners.vtk", head + "POLYGONS 1 3\n2 0 1\n"), "2 corners");
   expect_error(file("huge.vtk", head + "POLYGONS 2000000000 2000000000\n3 0 1 2\n"), "holds only");
-  expect_error(file("points.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 9e9 float\n"), "POINTS");
+  expect_error(file("points.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 9e9 float\n"),
+               "POINTS");
   expect_error(file("grid.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET STRUCTURED_GRID\n"), "not POLYDATA");
   expect_error(file("nohead.vtk", "solid x\n"), "not a legacy VTK file");
-  expect_error(file("offsets.vtk", head + "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
-               "offsets");
+  expect_error(
+      file("offsets.vtk", head + "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2\n"),
+      "offsets");
   expect_error(file("type.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 1 quad\n0 0 0\n"),
                "unsupported data type");
   // Through read_mesh the reader serves .vtk files.

@@ -1,11 +1,11 @@
 // write_vtp / read_vtp_arrays round trips, and write_nifti read back with VTK's NIfTI reader.
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNIFTIImageHeader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkPointData.h>
-#include <vtkDataArray.h>
 
 #include <filesystem>
 #include <fstream>
