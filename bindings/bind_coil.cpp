@@ -2,7 +2,6 @@
 // Arrays are float64 numpy: segments (n, 7) [ax, ay, az, bx, by, bz, weight], rings (n, 8)
 // [cx, cy, cz, nx, ny, nz, radius, weight], dipoles (n, 6) [px, py, pz, mx, my, mz]; mm,
 // A*m^2 per ampere, weights in ampere-turns per ampere.
-#include <cmath>
 #include <optional>
 
 #include "coil/coil_info.h"
@@ -15,12 +14,13 @@ namespace cm::py_bindings {
 namespace {
 
 using coil::Coil;
-using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Rows = RowMatrix;
 
 // Rows of an (n, cols) array; None or an empty array give 0 rows.
 Rows rows(const std::optional<Rows>& a, long cols, const char* name) {
   if (!a || a->size() == 0) return Rows(0, cols);
-  if (a->cols() != cols) throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(cols) + ")");
+  if (a->cols() != cols)
+    throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(cols) + ")");
   if (!a->allFinite()) throw py::value_error(std::string(name) + " contains a non-finite value");
   return *a;
 }
@@ -62,22 +62,31 @@ py::array element_rows(const std::vector<E>& elements, long cols, F row) {
   return out;
 }
 
+// A generator: the naming overrides and the keyword options of its parameter struct P (and of P's bases).
+template <class P, class... Bases, class F>
+auto generator(F make) {
+  return [make](const std::optional<std::string>& name, const std::optional<std::string>& source,
+                std::optional<double> didt_max, const py::kwargs& kw) {
+    P p;
+    set_options(kw, static_cast<Bases&>(p)..., p);
+    return finish(make(p), name, source, didt_max);
+  };
+}
 #define CM_NAMING py::arg("name") = py::none(), py::arg("source") = py::none(), py::arg("didt_max") = py::none()
-using Name = std::optional<std::string>;
 
 }  // namespace
 
 void bind_coil(py::module_& m) {
   auto mod = m.def_submodule("coil", "coil models: files (.json, .ccd, .tcd), parametric generators, summaries");
   using CI = coil::CoilInfo;
-  fields(result_class<CI>(mod, "CoilInfo",
-                          "coil summary (CLI `coil info --json`): name, source, element counts segments, rings, "
-                          "dipoles, wire_length_mm (filaments), ampere_turn_length_mm (|weight| * length), bbox_min, "
-                          "bbox_max (mm), dipole_moment_sum (A*m^2 per A), didt_max (A/s, None when unknown), notes"),
-         "name", &CI::name, "source", &CI::source, "segments", &CI::segments, "rings", &CI::rings, "dipoles",
-         &CI::dipoles, "wire_length_mm", &CI::wire_length, "ampere_turn_length_mm", &CI::ampere_turn_length, "bbox_min",
-         &CI::bbox_min, "bbox_max", &CI::bbox_max, "dipole_moment_sum", &CI::dipole_moment_sum, "didt_max",
-         &CI::didt_max, "notes", &CI::notes);
+  fields(CM_MEMBERS(result_class<CI>(
+                        mod, "CoilInfo",
+                        "coil summary (CLI `coil info --json`): name, source, element counts segments, rings, "
+                        "dipoles, wire_length_mm (filaments), ampere_turn_length_mm (|weight| * length), bbox_min, "
+                        "bbox_max (mm), dipole_moment_sum (A*m^2 per A), didt_max (A/s, None when unknown), notes"),
+                    def_readonly, CI, name, source, segments, rings, dipoles, bbox_min, bbox_max, dipole_moment_sum,
+                    didt_max, notes),
+         "wire_length_mm", &CI::wire_length, "ampere_turn_length_mm", &CI::ampere_turn_length);
   py::class_<Coil> cls(mod, "Coil",
                        "A TMS coil as current elements in the coil frame (mm; +z into the head). "
                        "Weights are ampere-turns per ampere; dipole moments A*m^2 per ampere.");
@@ -93,86 +102,83 @@ void bind_coil(py::module_& m) {
           py::arg("path"), py::arg("stimulator") = py::none(),
           "Loads .json (corticomap), .ccd, .tcd or .nii[.gz] A field (SimNIBS); stimulator selects one .tcd "
           "stimulator.")
-      .def("save", [](const Coil& c, const std::string& path) { coil::save_coil(path, c); }, py::arg("path"),
-           "Saves as corticomap .json (or .ccd when the coil has only dipoles; a sampled coil as .nii[.gz]).")
+      .def(
+          "save", [](const Coil& c, const std::string& path) { coil::save_coil(path, c); }, py::arg("path"),
+          "Saves as corticomap .json (or .ccd when the coil has only dipoles; a sampled coil as .nii[.gz]).")
       .def_static("from_elements", &from_elements, py::arg("segments") = py::none(), py::arg("rings") = py::none(),
                   py::arg("dipoles") = py::none(), py::arg("name") = "", py::arg("source") = "",
                   py::arg("didt_max") = py::none(),
                   "segments (n, 7) [ax, ay, az, bx, by, bz, w], rings (n, 8) [cx, cy, cz, nx, ny, nz, radius, w], "
                   "dipoles (n, 6) [px, py, pz, mx, my, mz]; mm, A*m^2.")
-      .def_property_readonly("segments", [](const Coil& c) {
-        return element_rows(c.segments, 7, [](const auto& s) { Eigen::Matrix<double, 1, 7> r; r << s.a.transpose(), s.b.transpose(), s.weight; return r; });
-      }, "(n, 7) [ax, ay, az, bx, by, bz, weight], a copy")
-      .def_property_readonly("rings", [](const Coil& c) {
-        return element_rows(c.rings, 8, [](const auto& g) { Eigen::Matrix<double, 1, 8> r; r << g.centre.transpose(), g.normal.transpose(), g.radius, g.weight; return r; });
-      }, "(n, 8) [cx, cy, cz, nx, ny, nz, radius, weight], a copy")
-      .def_property_readonly("dipoles", [](const Coil& c) {
-        return element_rows(c.dipoles, 6, [](const auto& d) { Eigen::Matrix<double, 1, 6> r; r << d.position.transpose(), d.moment.transpose(); return r; });
-      }, "(n, 6) [px, py, pz, mx, my, mz], a copy")
+      .def_property_readonly(
+          "segments",
+          [](const Coil& c) {
+            return element_rows(c.segments, 7, [](const auto& s) {
+              Eigen::Matrix<double, 1, 7> r;
+              r << s.a.transpose(), s.b.transpose(), s.weight;
+              return r;
+            });
+          },
+          "(n, 7) [ax, ay, az, bx, by, bz, weight], a copy")
+      .def_property_readonly(
+          "rings",
+          [](const Coil& c) {
+            return element_rows(c.rings, 8, [](const auto& g) {
+              Eigen::Matrix<double, 1, 8> r;
+              r << g.centre.transpose(), g.normal.transpose(), g.radius, g.weight;
+              return r;
+            });
+          },
+          "(n, 8) [cx, cy, cz, nx, ny, nz, radius, weight], a copy")
+      .def_property_readonly(
+          "dipoles",
+          [](const Coil& c) {
+            return element_rows(c.dipoles, 6, [](const auto& d) {
+              Eigen::Matrix<double, 1, 6> r;
+              r << d.position.transpose(), d.moment.transpose();
+              return r;
+            });
+          },
+          "(n, 6) [px, py, pz, mx, my, mz], a copy")
       .def_readwrite("name", &Coil::name)
       .def_readwrite("source", &Coil::source)
       .def_readwrite("didt_max", &Coil::didt_max, "A/s, or None when unknown")
       .def_readonly("notes", &Coil::notes, "what the reader did to the data")
       .def_property_readonly("element_count", &Coil::element_count)
       .def("info", &coil::coil_info, "element counts, wire length (mm), bounding box (mm), didt_max (A/s), notes")
-      .def("transformed", &coil::transformed, py::arg("T"), "the coil moved by the rigid transform T (coil frame -> new frame)")
+      .def("transformed", &coil::transformed, py::arg("T"),
+           "the coil moved by the rigid transform T (coil frame -> new frame)")
       .def("__repr__", [](const Coil& c) {
         return "<corticomap.Coil '" + c.name + "': " + std::to_string(c.segments.size()) + " segments, " +
                std::to_string(c.rings.size()) + " rings, " + std::to_string(c.dipoles.size()) + " dipoles>";
       });
 
-  // Generators: the parameter defaults come from the C++ structs, as for the CLI.
-  const coil::ConcentricParams cd;
+  // Generators: the parameters and their defaults are the C++ structs', as for the CLI.
+  using namespace coil;
+  CM_MEMBERS(Options<ConcentricParams>(mod, "ConcentricParams", "concentric rings (mm)"), rw, ConcentricParams, layers,
+             turns, inner_radius, outer_radius, layer_spacing, z);
+  CM_MEMBERS(Options<SpiralParams>(mod, "SpiralParams", "an Archimedean spiral (mm)"), rw, SpiralParams, turns,
+             inner_radius, outer_radius, points_per_turn, layers, layer_spacing, z);
+  CM_MEMBERS(Options<Figure8Params>(mod, "Figure8Params", "a figure-of-eight (mm), wing 'rings' or 'spiral'"), rw,
+             Figure8Params, wing, layers, turns, inner_radius, outer_radius, layer_spacing, separation, points_per_turn,
+             z);
+  Options<AngledFigure8Params>(mod, "AngledFigure8Params", "the wing inclination (deg)")
+      .rw("inclination", &AngledFigure8Params::inclination);
   mod.def(
-      "concentric",
-      [](int layers, int turns, double inner_radius, double outer_radius, double layer_spacing, double z, Name name,
-         Name source, std::optional<double> didt_max) {
-        return finish(coil::concentric_coil({layers, turns, inner_radius, outer_radius, layer_spacing, z}), name,
-                      source, didt_max);
-      },
-      py::arg("layers") = cd.layers, py::arg("turns") = cd.turns, py::arg("inner_radius") = cd.inner_radius,
-      py::arg("outer_radius") = cd.outer_radius, py::arg("layer_spacing") = cd.layer_spacing, py::arg("z") = cd.z,
-      CM_NAMING, "layers x turns concentric rings (mm), layer k at z - k * layer_spacing");
-  const coil::SpiralParams sd;
+      "concentric", generator<ConcentricParams>(concentric_coil), CM_NAMING,
+      options_doc<ConcentricParams>("layers x turns concentric rings (mm), layer k at z - k * layer_spacing").c_str());
+  mod.def("spiral", generator<SpiralParams>(spiral_coil), CM_NAMING,
+          options_doc<SpiralParams>("Archimedean spiral polyline (mm)").c_str());
+  mod.def("figure8", generator<Figure8Params>(figure8_coil), CM_NAMING,
+          options_doc<Figure8Params>(
+              "planar figure-of-eight, wings ('rings' or 'spiral') at x = -+separation/2, opposite current sense")
+              .c_str());
+  mod.def("angled_figure8", generator<AngledFigure8Params, Figure8Params>(angled_figure8_coil), CM_NAMING,
+          options_doc<Figure8Params, AngledFigure8Params>(
+              "figure-of-eight whose wing parts beyond the wing centres are inclined upwards by `inclination` degrees")
+              .c_str());
   mod.def(
-      "spiral",
-      [](double turns, double inner_radius, double outer_radius, int points_per_turn, int layers, double layer_spacing,
-         double z, Name name, Name source, std::optional<double> didt_max) {
-        return finish(coil::spiral_coil({turns, inner_radius, outer_radius, points_per_turn, layers, layer_spacing, z}),
-                      name, source, didt_max);
-      },
-      py::arg("turns") = sd.turns, py::arg("inner_radius") = sd.inner_radius, py::arg("outer_radius") = sd.outer_radius,
-      py::arg("points_per_turn") = sd.points_per_turn, py::arg("layers") = sd.layers,
-      py::arg("layer_spacing") = sd.layer_spacing, py::arg("z") = sd.z, CM_NAMING, "Archimedean spiral polyline (mm)");
-  const coil::AngledFigure8Params fd;
-  auto figure8 = [](const std::string& wing, int layers, double turns, double inner_radius, double outer_radius,
-                    double layer_spacing, double separation, int points_per_turn, double z, double inclination,
-                    Name name, Name source, std::optional<double> didt_max) {
-    coil::AngledFigure8Params p;
-    static_cast<coil::Figure8Params&>(p) = {wing, layers, turns, inner_radius, outer_radius, layer_spacing,
-                                            separation, points_per_turn, z};
-    p.inclination = inclination;
-    return finish(std::isnan(inclination) ? coil::figure8_coil(p) : coil::angled_figure8_coil(p), name, source,
-                  didt_max);
-  };
-#define CM_FIGURE8_ARGS                                                                                        \
-  py::arg("wing") = fd.wing, py::arg("layers") = fd.layers, py::arg("turns") = fd.turns,                        \
-      py::arg("inner_radius") = fd.inner_radius, py::arg("outer_radius") = fd.outer_radius,                     \
-      py::arg("layer_spacing") = fd.layer_spacing, py::arg("separation") = fd.separation,                       \
-      py::arg("points_per_turn") = fd.points_per_turn, py::arg("z") = fd.z
-  mod.def(
-      "figure8",
-      [figure8](const std::string& wing, int layers, double turns, double inner_radius, double outer_radius,
-                double layer_spacing, double separation, int points_per_turn, double z, Name name, Name source,
-                std::optional<double> didt_max) {
-        return figure8(wing, layers, turns, inner_radius, outer_radius, layer_spacing, separation, points_per_turn, z,
-                       std::nan(""), name, source, didt_max);
-      },
-      CM_FIGURE8_ARGS, CM_NAMING,
-      "planar figure-of-eight, wings ('rings' or 'spiral') at x = -+separation/2, opposite current sense");
-  mod.def("angled_figure8", figure8, CM_FIGURE8_ARGS, py::arg("inclination") = fd.inclination, CM_NAMING,
-          "figure-of-eight whose wing parts beyond the wing centres are inclined upwards by `inclination` degrees");
-  mod.def("load", [](const std::string& path) { return coil::load_coil(path); }, py::arg("path"), "Coil.load(path)");
+      "load", [](const std::string& path) { return coil::load_coil(path); }, py::arg("path"), "Coil.load(path)");
   mod.def("import_measured", &coil::read_measured_grid, py::arg("path"), py::arg("didt"),
           "A measured E grid (CSV x,y,z,Ex,Ey,Ez in mm and V/m, or a NIfTI E image) at dI/dt `didt` (A/s) as a "
           "sampled coil (CLI `coil import-measured`; save it with Coil.save('x.nii.gz')).");

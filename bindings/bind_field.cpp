@@ -1,10 +1,10 @@
 // corticomap.field: coil fields at points (CPU double or OpenCL float), exact or from a sampled grid.
 #include <optional>
 
+#include "bench/field_benchmark.h"
 #include "convert.h"
 #include "field/coil_field.h"
 #include "field/head_model.h"
-#include "bench/field_benchmark.h"
 #include "field/sampled_grid.h"
 #include "mapping/field_matrix.h"
 
@@ -13,8 +13,8 @@ namespace {
 
 // One evaluation: exact elements or the default sampled grid (exact outside it); E also in a head model.
 PointMatrix evaluate(field::Quantity q, const coil::Coil& coil, const PointMatrix& points,
-                     const std::optional<Pose>& pose, double scale, const std::string& device,
-                     const std::string& mode, const field::HeadModel& head_model = {}) {
+                     const std::optional<Pose>& pose, double scale, const std::string& device, const std::string& mode,
+                     const field::HeadModel& head_model = {}) {
   field::FieldRequest r;
   r.quantity = q;
   (q == field::Quantity::E ? r.didt : r.current) = scale;
@@ -27,9 +27,8 @@ PointMatrix evaluate(field::Quantity q, const coil::Coil& coil, const PointMatri
 }
 auto evaluate(field::Quantity q) {
   return [q](const coil::Coil& coil, const PointMatrix& points, const std::optional<Pose>& pose, double scale,
-             const std::string& device, const std::string& mode) {
-    return evaluate(q, coil, points, pose, scale, device, mode);
-  };
+             const std::string& device,
+             const std::string& mode) { return evaluate(q, coil, points, pose, scale, device, mode); };
 }
 
 }  // namespace
@@ -39,37 +38,36 @@ void bind_field(py::module_& m) {
   const field::FieldRequest d;
 #define CM_FIELD_ARGS py::arg("coil"), py::arg("points"), py::arg("pose") = py::none()
 #define CM_FIELD_WHERE py::arg("device") = field::device_name(d.device), py::arg("field") = "exact"
+  CM_MEMBERS(Options<HeadModelArgs>(f, "HeadModelArgs",
+                                    "head_model 'sphere': the total E in a homogeneous sphere (sphere_centre (3,) and "
+                                    "sphere_radius mm, or scalp vertices (N, 3) for a local fit under the coil; exact "
+                                    "field only; field/head_model.h)"),
+             rw, HeadModelArgs, head_model, sphere_centre, sphere_radius, scalp);
   f.def(
       "efield",
       [](const coil::Coil& c, const PointMatrix& p, const std::optional<Pose>& pose, double didt,
-         const std::string& device, const std::string& field, const std::string& head_model,
-         const std::optional<Eigen::Vector3d>& sphere_centre, std::optional<double> sphere_radius,
-         const std::optional<PointMatrix>& scalp) {
-        const field::HeadModel hm = field::make_head_model(field::parse_head_model(head_model), sphere_centre,
-                                                           sphere_radius, scalp ? &*scalp : nullptr);
-        return evaluate(field::Quantity::E, c, p, pose, didt, device, field, hm);
+         const std::string& device, const std::string& field, const py::kwargs& kw) {
+        return evaluate(field::Quantity::E, c, p, pose, didt, device, field, options<HeadModelArgs>(kw).model());
       },
       CM_FIELD_ARGS, py::arg("didt") = d.didt, CM_FIELD_WHERE,
-      py::arg("head_model") = field::head_model_name(d.head_model.kind), py::arg("sphere_centre") = py::none(),
-      py::arg("sphere_radius") = py::none(), py::arg("scalp") = py::none(),
-      "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame). "
-      "head_model 'sphere': the total E in a homogeneous sphere (sphere_centre (3,) and sphere_radius mm, or "
-      "scalp vertices (N, 3) for a local fit under the coil; exact field only; field/head_model.h).");
+      options_doc<HeadModelArgs>(
+          "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame).")
+          .c_str());
   f.def("bfield", evaluate(field::Quantity::B), CM_FIELD_ARGS, py::arg("current") = d.current, CM_FIELD_WHERE,
         "B (T) at points for the coil current (A).");
   f.def("afield", evaluate(field::Quantity::A), CM_FIELD_ARGS, py::arg("current") = d.current, CM_FIELD_WHERE,
         "A (T*m) at points for the coil current (A).");
-  const bench::FieldBenchmarkOptions b;
+  using FB = bench::FieldBenchmarkOptions;
+  Options<FB>(f, "FieldBenchmarkOptions", "points per call, seconds per figure, the back ends")
+      .rw("points", &FB::points, "seconds", &FB::min_seconds, "opencl", &FB::opencl, "cpu", &FB::cpu);
   f.def(
       "benchmark",
-      [](int points, double seconds) {
-        bench::FieldBenchmarkOptions o;
-        o.points = points;
-        o.min_seconds = seconds;
+      [](const py::kwargs& kw) {
+        const FB o = options<FB>(kw);
+        py::gil_scoped_release release;
         return bench::run_field_benchmark(o);
       },
-      py::arg("points") = b.points, py::arg("seconds") = b.min_seconds, py::call_guard<py::gil_scoped_release>(),
-      "native field throughput figures (see bench field)");
+      options_doc<FB>("native field throughput figures (see bench field)").c_str());
   f.def("opencl_available", [] { return field::resolve_device(field::Device::Auto) == field::Device::OpenCL; });
 }
 

@@ -17,39 +17,47 @@ MeshTuple mesh_tuple(const TriangleMesh& m) { return {m.vertices, m.faces, m.nor
 void bind_headmodel(py::module_& m) {
   auto hm = m.def_submodule("headmodel", "virtual head surface from an MRI or from digitised scalp points");
   py::class_<MriHead>(hm, "MriHead", "a head surface from an MRI (scanner mm)")
-      .def_property_readonly("vertices", [](const MriHead& h) { return h.mesh.vertices; }, "(N, 3) mm")
-      .def_property_readonly("faces", [](const MriHead& h) { return h.mesh.faces; }, "(F, 3)")
-      .def_property_readonly("normals", [](const MriHead& h) { return h.mesh.normals; }, "(N, 3) outward unit")
+      .def_property_readonly(
+          "vertices", [](const MriHead& h) { return h.mesh.vertices; }, "(N, 3) mm")
+      .def_property_readonly(
+          "faces", [](const MriHead& h) { return h.mesh.faces; }, "(F, 3)")
+      .def_property_readonly(
+          "normals", [](const MriHead& h) { return h.mesh.normals; }, "(N, 3) outward unit")
       .def_readonly("threshold", &MriHead::threshold, "the intensity threshold used")
       .def_readonly("regions", &MriHead::regions, "connected surfaces before keeping the largest")
       .def_readonly("frame", &MriHead::frame, "'sform', 'qform' or 'voxel'");
-  fields(result_class<EdgeCounts>(hm, "EdgeCounts", "boundary and non-manifold edge counts (0, 0: watertight)"),
-         "boundary", &EdgeCounts::boundary, "non_manifold", &EdgeCounts::non_manifold, "total", &EdgeCounts::total);
-  const MriHeadOptions mo;
+  CM_MEMBERS(result_class<EdgeCounts>(hm, "EdgeCounts", "boundary and non-manifold edge counts (0, 0: watertight)"),
+             def_readonly, EdgeCounts, boundary, non_manifold, total);
+  Options<MriHeadOptions>(hm, "MriHeadOptions", "threshold (None: Otsu), median kernel, smooth iterations, decimate")
+      .rw("threshold", &MriHeadOptions::threshold, "median", &MriHeadOptions::median_kernel, "smooth",
+          &MriHeadOptions::smooth_iterations, "decimate", &MriHeadOptions::decimate);
   hm.def(
       "from_mri",
-      [](const std::string& path, std::optional<double> threshold, int median, int smooth, double decimate) {
-        return head_from_mri(path, MriHeadOptions{threshold, median, smooth, decimate});
+      [](const std::string& path, const py::kwargs& kw) {
+        const auto o = options<MriHeadOptions>(kw);
+        py::gil_scoped_release release;
+        return head_from_mri(path, o);
       },
-      py::arg("path"), py::arg("threshold") = mo.threshold, py::arg("median") = mo.median_kernel,
-      py::arg("smooth") = mo.smooth_iterations, py::arg("decimate") = mo.decimate,
-      py::call_guard<py::gil_scoped_release>(),
-      "NIfTI -> median -> threshold (Otsu when None) -> flying edges -> largest surface -> smoothing/decimation.");
-  const PointsHeadOptions po;
+      py::arg("path"),
+      options_doc<MriHeadOptions>(
+          "NIfTI -> median -> threshold (Otsu when None) -> flying edges -> largest surface -> smoothing/decimation.")
+          .c_str());
+  Options<PointsHeadOptions>(hm, "PointsHeadOptions",
+                             "method (advancing-front, scale-space, poisson), smooth iterations, neighbours, max_edge")
+      .choice("method", &PointsHeadOptions::method, parse_reconstruction, reconstruction_name)
+      .rw("smooth", &PointsHeadOptions::smooth_iterations, "neighbours", &PointsHeadOptions::neighbours, "max_edge",
+          &PointsHeadOptions::max_edge);
   hm.def(
       "from_points",
-      [](const PointMatrix& points, const std::string& method, int smooth) {
-        PointsHeadOptions o;
-        o.method = parse_reconstruction(method);
-        o.smooth_iterations = smooth;
+      [](const PointMatrix& points, const py::kwargs& kw) {
+        const auto o = options<PointsHeadOptions>(kw);
         py::gil_scoped_release release;
         return mesh_tuple(head_from_points(points, o));
       },
-      py::arg("points"), py::arg("method") = reconstruction_name(po.method), py::arg("smooth") = po.smooth_iterations,
-      "CGAL reconstruction (advancing-front, scale-space or poisson) + smoothing: (vertices, faces, normals).");
-  hm.def(
-      "otsu_threshold", [](const std::vector<double>& v, int bins) { return otsu_threshold(v, bins); },
-      py::arg("values"), py::arg("bins") = 256, "Otsu's threshold over a histogram with `bins` bins.");
+      py::arg("points"),
+      options_doc<PointsHeadOptions>("CGAL reconstruction + smoothing: (vertices, faces, normals).").c_str());
+  hm.def("otsu_threshold", &otsu_threshold, py::arg("values"), py::arg("bins") = 256,
+         "Otsu's threshold over a histogram with `bins` bins.");
   hm.def(
       "smooth",
       [](const PointMatrix& v, const MeshFaces& f, int iterations, double pass_band) {

@@ -28,14 +28,15 @@ void bind_io(py::module_& m) {
         io::PointArrays point_arrays;
         for (const auto& [name, a] : arrays) {
           if (a.rows() != vertices.rows() || !(a.cols() == 1 || a.cols() == 3))
-            throw py::value_error("array \"" + name + "\" must have shape (N,) or (N, 3) with N = " +
-                                  std::to_string(vertices.rows()));
+            throw py::value_error("array \"" + name +
+                                  "\" must have shape (N,) or (N, 3) with N = " + std::to_string(vertices.rows()));
           const Eigen::Matrix<double, -1, -1, Eigen::RowMajor> r = a;
           point_arrays[name].assign(r.data(), r.data() + r.size());
         }
         io::write_vtp(path, t, point_arrays);
       },
-      py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("arrays") = std::map<std::string, Eigen::MatrixXd>{},
+      py::arg("path"), py::arg("vertices"), py::arg("faces"),
+      py::arg("arrays") = std::map<std::string, Eigen::MatrixXd>{},
       "Writes a .vtp surface (atomically) with point arrays {name: (N,) or (N,3)} and vertex normals.");
   io.def(
       "read_vtp_arrays",
@@ -45,8 +46,10 @@ void bind_io(py::module_& m) {
         std::map<std::string, std::variant<std::vector<double>, Rows>> out;
         for (auto& [name, values] : io::read_vtp_arrays(path, &n)) {
           const Eigen::Index rows = n > 0 ? n : Eigen::Index(values.size()), cols = Eigen::Index(values.size()) / rows;
-          if (cols == 1) out[name] = std::move(values);
-          else out[name] = Rows(Eigen::Map<const Rows>(values.data(), rows, cols));
+          if (cols == 1)
+            out[name] = std::move(values);
+          else
+            out[name] = Rows(Eigen::Map<const Rows>(values.data(), rows, cols));
         }
         return out;
       },

@@ -25,20 +25,21 @@ void bind_navigator(py::module_& m) {
       "TriggerMarkers/InstrumentMarkers XML or Brainsight text to world RAS mm and SimNIBS coil axes (+z into the "
       "head, +y handle; untracked pulses stay, flagged), records() gives the mappable pulses, write_targets() "
       "writes poses for a navigator.");
-  fields(result_class<NS>(nv, "NavigatorSession",
-                          "A navigator export in world RAS mm and SimNIBS coil axes: path, format "
-                          "(localite-trigger-markers, localite-instrument-markers, brainsight-samples, "
-                          "brainsight-targets), coordinate_space (as the file states it), frame (the conversion: ras, "
-                          "lps, image, nifti-world, brainsight), muscles (response names), warnings; per pulse poses "
-                          "(n, 4, 4) ^W T_C (identity where untracked), tracked, didt (A/s), stimulator_output (% "
-                          "MSO), time_ms (NaN where not recorded), names, lines (file line), responses (n, muscles; "
-                          "NaN where missing). to_dict() is `corticomap session import`'s 'navigator' object."),
-         "path", &NS::path, "format", &NS::format, "coordinate_space", &NS::coordinate_space, "frame", &NS::frame,
-         "muscles", &NS::muscles, "warnings", &NS::warnings)
+  CM_MEMBERS(
+      result_class<NS>(nv, "NavigatorSession",
+                       "A navigator export in world RAS mm and SimNIBS coil axes: path, format "
+                       "(localite-trigger-markers, localite-instrument-markers, brainsight-samples, "
+                       "brainsight-targets), coordinate_space (as the file states it), frame (the conversion: ras, "
+                       "lps, image, nifti-world, brainsight), muscles (response names), warnings; per pulse poses "
+                       "(n, 4, 4) ^W T_C (identity where untracked), tracked, didt (A/s), stimulator_output (% "
+                       "MSO), time_ms (NaN where not recorded), names, lines (file line), responses (n, muscles; "
+                       "NaN where missing). to_dict() is `corticomap session import`'s 'navigator' object."),
+      def_readonly, NS, path, format, coordinate_space, frame, muscles, warnings)
       .def_property_readonly("poses", per_pulse([](const NavigatorPulse& p) { return Pose(p.pose); }))
       .def_property_readonly("tracked", per_pulse([](const NavigatorPulse& p) { return p.tracked; }))
       .def_property_readonly("didt", per_pulse([](const NavigatorPulse& p) { return p.didt; }))
-      .def_property_readonly("stimulator_output", per_pulse([](const NavigatorPulse& p) { return p.stimulator_output; }))
+      .def_property_readonly("stimulator_output",
+                             per_pulse([](const NavigatorPulse& p) { return p.stimulator_output; }))
       .def_property_readonly("time_ms", per_pulse([](const NavigatorPulse& p) { return p.time_ms; }))
       .def_property_readonly("names", per_pulse([](const NavigatorPulse& p) { return p.name; }))
       .def_property_readonly("lines", per_pulse([](const NavigatorPulse& p) { return p.line; }))
@@ -52,29 +53,32 @@ void bind_navigator(py::module_& m) {
       .def("__len__", [](const NS& s) { return s.pulses.size(); });
 
   auto rec = [](auto f) { return [f](const TR& t) { return f(t.records); }; };
-  fields(py::class_<TR>(nv, "TrackedRecords",
-                        "The mappable pulses of a session (navigator_session.h): poses (n, 4, 4), didt (n,), muscles, "
-                        "responses (n, m); kept (session pulse index of each record), dropped ((session pulse index, "
-                        "reason) of each pulse not mapped), warnings"),
-         "kept", &TR::kept, "dropped", &TR::dropped, "warnings", &TR::warnings)
+  CM_MEMBERS(
+      py::class_<TR>(nv, "TrackedRecords",
+                     "The mappable pulses of a session (navigator_session.h): poses (n, 4, 4), didt (n,), muscles, "
+                     "responses (n, m); kept (session pulse index of each record), dropped ((session pulse index, "
+                     "reason) of each pulse not mapped), warnings"),
+      def_readonly, TR, kept, dropped, warnings)
       .def_property_readonly("poses", rec([](const mapping::StimulationRecords& r) { return r.poses; }))
       .def_property_readonly("didt", rec([](const mapping::StimulationRecords& r) { return r.didt; }))
       .def_property_readonly("muscles", rec([](const mapping::StimulationRecords& r) { return r.muscles; }))
       .def_property_readonly("responses", rec([](const mapping::StimulationRecords& r) { return r.responses; }))
-      .def("write_stimuli", [](const TR& t, const std::string& path) { mapping::write_stimulation_records(path, t.records); },
-           py::arg("path"), "writes the stimulation records CSV (the input of `corticomap map`)");
+      .def(
+          "write_stimuli",
+          [](const TR& t, const std::string& path) { mapping::write_stimulation_records(path, t.records); },
+          py::arg("path"), "writes the stimulation records CSV (the input of `corticomap map`)");
 
-  const NavigatorImportOptions d;
-  nv.attr("DEFAULT_LOCALITE_FRAME") = localite_frame_name(d.localite_frame);  // for the CLI's --localite-frame
+  using NO = NavigatorImportOptions;
+  Options<NO>(nv, "NavigatorImportOptions",
+              "localite_frame: auto, the file's coordinateSpace, or ras, lps, image; t1: the T1 NIfTI navigated on; "
+              "tolerance of the rigidity checks")
+      .choice("localite_frame", &NO::localite_frame, parse_localite_frame, localite_frame_name)
+      .rw("t1", &NO::t1, "tolerance", &NO::tolerance);
+  nv.attr("DEFAULT_LOCALITE_FRAME") = localite_frame_name(NO{}.localite_frame);  // for the CLI's --localite-frame
   nv.def(
-      "read",
-      [](const std::string& path, const std::string& localite_frame, const std::string& t1, double tolerance) {
-        return read_navigator(path, {parse_localite_frame(localite_frame), t1, tolerance});
-      },
-      py::arg("path"), py::arg("localite_frame") = localite_frame_name(d.localite_frame), py::arg("t1") = d.t1,
-      py::arg("tolerance") = d.tolerance,
-      "reads a Localite TriggerMarkers/InstrumentMarkers XML or a Brainsight text export (localite_frame: auto, the "
-      "file's coordinateSpace, or ras, lps, image; t1: the T1 NIfTI navigated on)");
+      "read", [](const std::string& path, const py::kwargs& kw) { return read_navigator(path, options<NO>(kw)); },
+      py::arg("path"),
+      options_doc<NO>("reads a Localite TriggerMarkers/InstrumentMarkers XML or a Brainsight text export").c_str());
   nv.def(
       "records",
       [](const NS& s, const std::optional<Eigen::MatrixXd>& responses, const std::vector<std::string>& muscles) {
@@ -93,8 +97,9 @@ void bind_navigator(py::module_& m) {
       "writes poses (n, 4, 4) ^W T_C (SimNIBS axes, world mm) as Localite InstrumentMarkers (format='localite') or "
       "a Brainsight target list (format='brainsight')");
   nv.def(
-      "localite_image_from_world", [](const std::string& t1) { return localite_image_from_world(io::read_nifti_grid(t1)); },
-      py::arg("t1"), "^L T_W: world (NIfTI RAS mm) -> Localite's image frame of this T1 (image_frames.h)");
+      "localite_image_from_world",
+      [](const std::string& t1) { return localite_image_from_world(io::read_nifti_grid(t1)); }, py::arg("t1"),
+      "^L T_W: world (NIfTI RAS mm) -> Localite's image frame of this T1 (image_frames.h)");
   nv.def(
       "brainsight_from_world", [](const std::string& t1) { return brainsight_from_world(io::read_nifti_grid(t1)); },
       py::arg("t1"), "^B T_W: world (NIfTI RAS mm) -> Brainsight's own frame of this T1 (image_frames.h)");

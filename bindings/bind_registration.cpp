@@ -2,7 +2,6 @@
 // (N, 3) float64 mm, surfaces as (vertices (N, 3) float64, faces (F, 3) int32), transforms 4x4
 // ^I T_H (image <- head marker).
 #include "convert.h"
-#include "core/horn_absolute_orientation.h"
 #include "core/validate.h"
 #include "registration/icp_registration.h"
 #include "registration/simulate_digitization.h"
@@ -11,51 +10,46 @@ namespace cm::py_bindings {
 namespace {
 using namespace cm::registration;
 
-py::array flags(const std::vector<char>& v) { return to_numpy(column(v, [](char c) { return c != 0; })); }
-
-IcpOptions icp_options(bool reject, double factor, double tolerance, int max_iterations) {
-  IcpOptions o;
-  o.reject_outliers = reject, o.outlier_factor = factor, o.tolerance = tolerance, o.max_iterations = max_iterations;
-  return o;
+py::array flags(const std::vector<char>& v) {
+  return to_numpy(column(v, [](char c) { return c != 0; }));
 }
 
-const IcpOptions kIcp;
-#define CM_ICP_ARGS                                                                                 \
-  py::arg("reject_outliers") = kIcp.reject_outliers, py::arg("outlier_factor") = kIcp.outlier_factor, \
-      py::arg("tolerance") = kIcp.tolerance, py::arg("max_iterations") = kIcp.max_iterations
 }  // namespace
 
 void bind_registration(py::module_& m) {
-  auto reg = m.def_submodule("registration", "head-to-image registration: Horn landmarks, ICP, 3 x RMS outlier deletion");
-  fields(result_class<LandmarkTransform>(reg, "LandmarkTransform",
-                                         "^I T_H from landmark pairs (Horn): T, residuals |image_i - T head_i| per "
-                                         "landmark and fre_rms, their RMS (mm), names of the landmarks"),
-         "T", &LandmarkTransform::T, "residuals", &LandmarkTransform::residuals, "fre_rms", &LandmarkTransform::fre_rms,
-         "names", &LandmarkTransform::names);
-  fields(result_class<IcpResult>(reg, "IcpResult",
-                                 "point-to-point ICP with 3 x RMS outlier deletion: T = ^I T_H, inlier (N,) bool, "
-                                 "distance (N,) of T p to the surface after the last run, iterations (all runs), "
-                                 "rounds (runs), outliers (deleted points), rms, mean, max of the kept points (mm)"),
-         "T", &IcpResult::T, "distance", &IcpResult::distance, "iterations", &IcpResult::iterations, "rounds",
-         &IcpResult::rounds, "outliers", &IcpResult::outliers, "rms", &IcpResult::rms, "mean", &IcpResult::mean, "max",
-         &IcpResult::max)
+  auto reg =
+      m.def_submodule("registration", "head-to-image registration: Horn landmarks, ICP, 3 x RMS outlier deletion");
+  CM_MEMBERS(result_class<LandmarkTransform>(reg, "LandmarkTransform",
+                                             "^I T_H from landmark pairs (Horn): T, residuals |image_i - T head_i| per "
+                                             "landmark and fre_rms, their RMS (mm), names of the landmarks"),
+             def_readonly, LandmarkTransform, T, residuals, fre_rms, names);
+  CM_MEMBERS(
+      result_class<IcpResult>(reg, "IcpResult",
+                              "point-to-point ICP with 3 x RMS outlier deletion: T = ^I T_H, inlier (N,) bool, "
+                              "distance (N,) of T p to the surface after the last run, iterations (all runs), "
+                              "rounds (runs), outliers (deleted points), rms, mean, max of the kept points (mm)"),
+      def_readonly, IcpResult, T, distance, iterations, rounds, outliers, rms, mean, max)
       .def_property_readonly("inlier", [](const IcpResult& r) { return flags(r.inlier); });
-  fields(result_class<HeadRegistration>(reg, "HeadRegistration", "CLI `register`: landmark transform, then ICP"),
-         "landmarks", &HeadRegistration::landmarks, "icp", &HeadRegistration::icp);
-  fields(py::class_<NamedPointPairs>(reg, "NamedPointPairs", "named points: image and head (N, 3) coordinates, mm"),
-         "names", &NamedPointPairs::names, "image", &NamedPointPairs::image, "head", &NamedPointPairs::head);
-  fields(result_class<Digitization>(reg, "Digitization",
-                                    "a simulated digitisation: points (n, 3) head-marker mm, outlier (n,) bool "
-                                    "(planted), landmarks (image = fiducial, head = noisy digitised landmark), "
-                                    "targets (true positions in both frames), T_head_from_image"),
-         "points", &Digitization::points, "landmarks", &Digitization::landmarks, "targets", &Digitization::targets,
-         "T_head_from_image", &Digitization::T_head_from_image)
+  CM_MEMBERS(result_class<HeadRegistration>(reg, "HeadRegistration", "CLI `register`: landmark transform, then ICP"),
+             def_readonly, HeadRegistration, landmarks, icp);
+  CM_MEMBERS(py::class_<NamedPointPairs>(reg, "NamedPointPairs", "named points: image and head (N, 3) coordinates, mm"),
+             def_readonly, NamedPointPairs, names, image, head);
+  CM_MEMBERS(result_class<Digitization>(reg, "Digitization",
+                                        "a simulated digitisation: points (n, 3) head-marker mm, outlier (n,) bool "
+                                        "(planted), landmarks (image = fiducial, head = noisy digitised landmark), "
+                                        "targets (true positions in both frames), T_head_from_image"),
+             def_readonly, Digitization, points, landmarks, targets, T_head_from_image)
       .def_property_readonly("outlier", [](const Digitization& d) { return flags(d.outlier); });
+  CM_MEMBERS(Options<IcpOptions>(reg, "IcpOptions",
+                                 "ICP: reject_outliers (3 x RMS deletion), outlier_factor, tolerance (relative RMS "
+                                 "change), max_iterations per run, max_rounds of deletion"),
+             rw, IcpOptions, reject_outliers, outlier_factor, tolerance, max_iterations, max_rounds);
 
-  reg.def("horn", [](const PointMatrix& P, const PointMatrix& Q) {
-        if (P.rows() != Q.rows()) throw py::value_error("P and Q need the same number of points");
+  reg.def(
+      "horn",
+      [](const PointMatrix& P, const PointMatrix& Q) {
         require_finite(P, "P"), require_finite(Q, "Q");
-        return horn_absolute_orientation(P.transpose(), Q.transpose());
+        return horn_points(P, Q);
       },
       py::arg("P"), py::arg("Q"), "Horn's closed form: rigid 4x4 T minimising sum |Q_i - T P_i|^2; (N, 3) arrays, mm.");
   using Names = std::optional<std::vector<std::string>>;
@@ -81,53 +75,59 @@ void bind_registration(py::module_& m) {
       "Exact closest points on the triangles and their distances (mm).");
   reg.def(
       "icp",
-      [](const PointMatrix& vertices, const MeshFaces& faces, const PointMatrix& points, const Pose& start, bool reject,
-         double factor, double tolerance, int max_iterations) {
+      [](const PointMatrix& vertices, const MeshFaces& faces, const PointMatrix& points, const Pose& start,
+         const py::kwargs& kw) {
         const TriangleMesh s = mesh_from_numpy(vertices, faces);
+        const auto o = options<IcpOptions>(kw);
         py::gil_scoped_release release;
-        return icp(SurfaceClosestPoint(s), points, start, icp_options(reject, factor, tolerance, max_iterations));
+        return icp(SurfaceClosestPoint(s), points, start, o);
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("start"), CM_ICP_ARGS,
-      "Point-to-point ICP (Besl-McKay accelerated) from `start`, 3 x RMS outlier deletion until none is left.");
+      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("start"),
+      options_doc<IcpOptions>(
+          "Point-to-point ICP (Besl-McKay accelerated) from `start`, 3 x RMS outlier deletion until none is left.")
+          .c_str());
   reg.def(
       "register",
-      [](const PointMatrix& vertices, const MeshFaces& faces, const PointMatrix& points, const PointMatrix& head_landmarks,
-         const PointMatrix& image_landmarks, bool reject, double factor, double tolerance, int max_iterations,
-         const Names& names) {
+      [](const PointMatrix& vertices, const MeshFaces& faces, const PointMatrix& points,
+         const PointMatrix& head_landmarks, const PointMatrix& image_landmarks, const Names& names,
+         const py::kwargs& kw) {
         const TriangleMesh s = mesh_from_numpy(vertices, faces);
+        const auto o = options<IcpOptions>(kw);
         py::gil_scoped_release release;
-        HeadRegistration r = register_head(SurfaceClosestPoint(s), points, head_landmarks, image_landmarks,
-                                           icp_options(reject, factor, tolerance, max_iterations));
+        HeadRegistration r = register_head(SurfaceClosestPoint(s), points, head_landmarks, image_landmarks, o);
         r.landmarks.names = names.value_or(std::vector<std::string>{});
         return r;
       },
       py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("head_landmarks"), py::arg("image_landmarks"),
-      CM_ICP_ARGS, py::arg("landmark_names") = py::none(), "[Matthaeus2008] §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).");
-  reg.def("target_errors", [](const Pose& T, const PointMatrix& head, const PointMatrix& image) {
+      py::arg("landmark_names") = py::none(),
+      options_doc<IcpOptions>(
+          "[Matthaeus2008] §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).")
+          .c_str());
+  reg.def(
+      "target_errors",
+      [](const Pose& T, const PointMatrix& head, const PointMatrix& image) {
         require_rigid(T, "T");
         return Eigen::VectorXd(target_errors(T, head, image));
       },
       py::arg("T"), py::arg("head"), py::arg("image"), "|T head_i - image_i| (mm).");
   reg.def("read_fiducials", &read_fiducials, py::arg("path"),
           "meshes/fsaverage_fiducials.json: {name: (3,) mm} with nasion, lpa, rpa and the 10-20 positions.");
-  const DigitizationOptions d;
+  CM_MEMBERS(Options<DigitizationOptions>(reg, "DigitizationOptions",
+                                          "n points, noise and landmark_noise (mm), the random head pose "
+                                          "(max_translation mm, max_rotation deg), face_fraction, the hat and face "
+                                          "regions (mm), outlier_fraction and its distances (mm), landmarks, targets, "
+                                          "seed (lib/registration/simulate_digitization.h)"),
+             rw, DigitizationOptions, n, noise, landmark_noise, max_translation, max_rotation, face_fraction,
+             hat_height, face_front, face_low, face_half_width, outlier_fraction, outlier_min, outlier_max, landmarks,
+             targets, seed);
   reg.def(
       "simulate_digitization",
-      [](const PointMatrix& vertices, const MeshFaces& faces, const Fiducials& fiducials, int n, double noise,
-         double landmark_noise, double max_translation, double max_rotation, double face_fraction,
-         double outlier_fraction, unsigned long long seed) {
-        DigitizationOptions o;
-        o.n = n, o.noise = noise, o.landmark_noise = landmark_noise, o.max_translation = max_translation;
-        o.max_rotation = max_rotation, o.face_fraction = face_fraction, o.outlier_fraction = outlier_fraction;
-        o.seed = seed;
-        return simulate_digitization(mesh_from_numpy(vertices, faces), fiducials, o);
+      [](const PointMatrix& vertices, const MeshFaces& faces, const Fiducials& fiducials, const py::kwargs& kw) {
+        return simulate_digitization(mesh_from_numpy(vertices, faces), fiducials, options<DigitizationOptions>(kw));
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("fiducials"), py::arg("n") = d.n, py::arg("noise") = d.noise,
-      py::arg("landmark_noise") = d.landmark_noise, py::arg("max_translation") = d.max_translation,
-      py::arg("max_rotation") = d.max_rotation, py::arg("face_fraction") = d.face_fraction,
-      py::arg("outlier_fraction") = d.outlier_fraction, py::arg("seed") = d.seed,
-      "Synthetic digitisation (hat + face points, noisy landmarks, random head pose); see "
-      "lib/registration/simulate_digitization.h.");
+      py::arg("vertices"), py::arg("faces"), py::arg("fiducials"),
+      options_doc<DigitizationOptions>("Synthetic digitisation (hat + face points, noisy landmarks, random head pose).")
+          .c_str());
 }
 
 }  // namespace cm::py_bindings

@@ -15,6 +15,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <boost/preprocessor/seq/elem.hpp>
+#include <boost/preprocessor/seq/for_each.hpp>
+#include <boost/preprocessor/stringize.hpp>
+#include <boost/preprocessor/variadic/to_seq.hpp>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -25,6 +30,7 @@
 #include "core/point_matrix.h"
 #include "core/rigid_transform.h"
 #include "core/triangle_mesh.h"
+#include "field/head_model.h"
 #include "robot/robot_model.h"
 
 namespace cm::py_bindings {
@@ -54,7 +60,7 @@ using RowMajorOf = Eigen::Matrix<typename T::Scalar, T::RowsAtCompileTime, T::Co
 // follows from pybind11), a ValueError when its shape is not `ndim` dims ending in `tail`.
 template <class T>
 py::array_t<typename T::Scalar, py::array::c_style | py::array::forcecast> load_array(py::handle src, bool convert,
-                                                                                     bool stack) {
+                                                                                      bool stack) {
   using A = py::array_t<typename T::Scalar, py::array::c_style | py::array::forcecast>;
   if (!convert && !A::check_(src)) return A();
   A a = A::ensure(src);
@@ -62,9 +68,12 @@ py::array_t<typename T::Scalar, py::array::c_style | py::array::forcecast> load_
   constexpr int R = T::RowsAtCompileTime, C = T::ColsAtCompileTime;
   const int lead = stack ? 1 : 0;
   bool ok;
-  if (C == 1) ok = a.ndim() == 1 + lead && (R < 0 || a.shape(lead) == R);
-  else if (!stack && R < 0 && a.ndim() == 1) ok = a.shape(0) == C;  // one point
-  else ok = a.ndim() == 2 + lead && (R < 0 || a.shape(lead) == R) && a.shape(lead + 1) == C;
+  if (C == 1)
+    ok = a.ndim() == 1 + lead && (R < 0 || a.shape(lead) == R);
+  else if (!stack && R < 0 && a.ndim() == 1)
+    ok = a.shape(0) == C;  // one point
+  else
+    ok = a.ndim() == 2 + lead && (R < 0 || a.shape(lead) == R) && a.shape(lead + 1) == C;
   if (!ok) {
     if (!convert) return A();
     throw py::value_error("expected an array of shape " + shape_text<T>(stack) + ", got shape " + shape_of(a));
@@ -85,16 +94,21 @@ struct returns_json<T, std::void_t<decltype(to_json(std::declval<const T&>()))>>
 template <class T>
 py::class_<T> result_class(py::handle scope, const char* name, const char* doc) {
   py::class_<T> c(scope, name, doc);
-  c.def("to_dict", [](const T& r) {
-        if constexpr (returns_json<T>::value) return nlohmann::json(to_json(r));
-        else return nlohmann::json(r);
+  c.def(
+      "to_dict",
+      [](const T& r) {
+        if constexpr (returns_json<T>::value)
+          return nlohmann::json(to_json(r));
+        else
+          return nlohmann::json(r);
       },
       "the result as plain Python values: the keys and units of the CLI's JSON");
   return c;
 }
 
 // Read-only attributes from (name, member) pairs: fields(cls, "X", &T::X, "rms", &T::rms, ...); the
-// class docstring documents them (units, frames).
+// class docstring documents them (units, frames). CM_MEMBERS(cls, def_readonly, T, a, b) is
+// cls.def_readonly("a", &T::a).def_readonly("b", &T::b), for attributes named as their members.
 template <class C>
 C fields(C c) {
   return c;
@@ -104,6 +118,119 @@ C fields(C c, const char* name, M member, Rest... rest) {
   c.def_readonly(name, member);
   return fields(c, rest...);
 }
+#define CM_MEMBER_(r, method_type, m) \
+  .BOOST_PP_SEQ_ELEM(0, method_type)(BOOST_PP_STRINGIZE(m), &BOOST_PP_SEQ_ELEM(1, method_type)::m)
+#define CM_MEMBERS(cls, method, T, ...) \
+  cls BOOST_PP_SEQ_FOR_EACH(CM_MEMBER_, (method)(T), BOOST_PP_VARIADIC_TO_SEQ(__VA_ARGS__))
+
+// Option structs as keyword arguments. An option struct T is bound once as a Python class
+// (Options<T>) whose read-write attributes are its options by their Python names (the CLI's, '-'
+// as '_'); a function takes them as **options and sets them on T's defaults with set_options, so
+// every default is the struct's own. options_doc<T...>() lists them with those defaults.
+template <class T>
+std::vector<std::string>& option_names() {
+  static std::vector<std::string> names;
+  return names;
+}
+
+template <class T>
+class Options : public py::class_<T> {
+ public:
+  Options(py::handle scope, const char* name, const char* doc) : py::class_<T>(scope, name, doc) {
+    this->def(py::init<>());
+  }
+  // Members stored as they are: rw("name", &T::member, ...).
+  Options& rw() { return *this; }
+  template <class M, class... Rest>
+  Options& rw(const char* name, M T::*member, Rest... rest) {
+    option_names<T>().push_back(name);
+    this->def_readwrite(name, member);
+    return rw(rest...);
+  }
+  // Several members as one tuple: tuple("lift", &T::lift_min_mm, &T::lift_per_deg, &T::lift_max_mm).
+  template <class... M>
+  Options& tuple(const char* name, M T::*... members) {
+    return prop(
+        name, [=](const T& t) { return std::tuple(t.*members...); },
+        [=](T& t, const std::tuple<M...>& v) { std::tie(t.*members...) = v; });
+  }
+  // An option string: the member's enum through its parse_* / *_name pair from lib.
+  template <class E, class P, class N>
+  Options& choice(const char* name, E T::*member, P parse, N to_name) {
+    return prop(
+        name, [=](const T& t) { return std::string(to_name(t.*member)); },
+        [=](T& t, const std::string& s) { t.*member = parse(s); });
+  }
+  // A member in other units: the attribute is factor * member (100: a fraction as %).
+  template <class M>
+  Options& scaled(const char* name, M T::*member, M factor) {
+    return prop(
+        name, [=](const T& t) { return t.*member * factor; }, [=](T& t, M v) { t.*member = v / factor; });
+  }
+  // Anything else (a unit, a nested member): get(t) and set(t, value).
+  template <class G, class S>
+  Options& prop(const char* name, G get, S set) {
+    option_names<T>().push_back(name);
+    this->def_property(name, get, set);
+    return *this;
+  }
+};
+
+// Sets the keyword options on the first of targets... that has each (all that have it); an
+// unknown keyword is a TypeError as for any Python function.
+template <class T>
+bool set_option(T& target, const std::string& key, py::handle value) {
+  const auto& names = option_names<T>();
+  if (std::find(names.begin(), names.end(), key) == names.end()) return false;
+  py::cast(&target, py::return_value_policy::reference).attr(key.c_str()) = value;
+  return true;
+}
+template <class... T>
+void set_options(const py::kwargs& options, T&... targets) {
+  for (const auto& [key, value] : options) {
+    const std::string k = py::str(key);
+    if (!(set_option(targets, k, value) | ...)) throw py::type_error("unexpected keyword argument '" + k + "'");
+  }
+}
+template <class T>
+T options(const py::kwargs& kw) {
+  T t;
+  set_options(kw, t);
+  return t;
+}
+
+// "\n\nOptions (keyword = default): a=1, b='x', ..." for the docstring of a function taking **options.
+template <class... T>
+std::string options_doc(const std::string& doc) {
+  std::string s = doc + "\n\nOptions (keyword = default):";
+  auto add = [&s](py::object defaults, const std::vector<std::string>& names) {
+    for (const auto& n : names) s += " " + n + "=" + std::string(py::repr(defaults.attr(n.c_str()))) + ",";
+  };
+  (add(py::cast(T{}), option_names<T>()), ...);
+  s.back() = '.';
+  return s;
+}
+
+// The head-model keywords of field.efield and mapping.map (bound in bind_field.cpp): head_model
+// ('air' or 'sphere'), the sphere (sphere_centre (3,), sphere_radius mm) or scalp vertices (N, 3).
+struct HeadModelArgs {
+  std::string head_model = field::head_model_name(field::HeadModel{}.kind);
+  std::optional<Eigen::Vector3d> sphere_centre;
+  std::optional<double> sphere_radius;
+  std::optional<PointMatrix> scalp;
+  field::HeadModel model() const {
+    return field::make_head_model(field::parse_head_model(head_model), sphere_centre, sphere_radius,
+                                  scalp ? &*scalp : nullptr);
+  }
+};
+
+// Validators shared by the bindings: ValueError naming the arguments.
+void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what);
+// A field matrix X (n_vertices, n_pulses), finite, with one column per response.
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+void require_field_matrix(const RowMatrix& X, size_t n_responses);
+// A rigid transform T with target ~ T source (Horn), from (N, 3) point arrays.
+Pose horn_points(const PointMatrix& source, const PointMatrix& target);
 
 // f(x) for every x of v (a column of a vector of structs).
 template <class T, class F>
@@ -135,8 +262,9 @@ void bind_planning(py::module_& m);
 void bind_planning_head(py::module_& m);
 void bind_planning_safety(py::module_& m);
 void bind_stats(py::module_& m);
-void bind_regression(py::module_& m);  // after bind_stats: adds to corticomap.stats
 void bind_mapping(py::module_& m);
+void bind_map_uncertainty(py::module_& m);  // after bind_mapping: adds to corticomap.mapping
+void bind_next_site(py::module_& m);        // after bind_mapping: adds to corticomap.mapping
 void bind_registration(py::module_& m);
 void bind_headmodel(py::module_& m);
 void bind_navigator(py::module_& m);

@@ -1,6 +1,8 @@
 #include "convert.h"
 #include "core/data_dir.h"
+#include "core/horn_absolute_orientation.h"
 #include "core/input_error.h"
+#include "core/validate.h"
 #include "io/per_vertex_normals.h"
 
 namespace cm::py_bindings {
@@ -14,6 +16,23 @@ TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces
   validate_mesh(m, what);
   m.normals = io::per_vertex_normals(m.vertices, m.faces);
   return m;
+}
+
+void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what) {
+  if (a != b) throw py::value_error(std::string(what) + " need the same number of rows");
+}
+
+void require_field_matrix(const RowMatrix& X, size_t n_responses) {
+  if (size_t(X.cols()) != n_responses)
+    throw py::value_error("X has " + std::to_string(X.cols()) + " pulses (columns) but y has " +
+                          std::to_string(n_responses) + " responses");
+  if (!X.allFinite()) throw py::value_error("X contains a non-finite value");
+}
+
+Pose horn_points(const PointMatrix& source, const PointMatrix& target) {
+  require_same_rows(source.rows(), target.rows(), "source and target");
+  require_finite(source, "source"), require_finite(target, "target");
+  return horn_absolute_orientation(source.transpose(), target.transpose());
 }
 
 void bind_core(py::module_& m) {
@@ -33,9 +52,9 @@ PYBIND11_MODULE(_corticomap, m) {
   namespace b = cm::py_bindings;
   m.doc() = "corticomap native core (use the corticomap package, not this module)";
   pybind11::register_exception<cm::InputError>(m, "InputError", PyExc_ValueError);
-  for (auto bind : {b::bind_core, b::bind_io, b::bind_coil, b::bind_field, b::bind_calibration, b::bind_robot,
-                    b::bind_planning, b::bind_planning_head, b::bind_planning_safety, b::bind_stats, b::bind_regression,
-                    b::bind_mapping,
-                    b::bind_registration, b::bind_headmodel, b::bind_navigator})
+  for (auto bind :
+       {b::bind_core, b::bind_io, b::bind_coil, b::bind_field, b::bind_calibration, b::bind_robot, b::bind_planning,
+        b::bind_planning_head, b::bind_planning_safety, b::bind_stats, b::bind_mapping, b::bind_map_uncertainty,
+        b::bind_next_site, b::bind_registration, b::bind_headmodel, b::bind_navigator})
     bind(m);
 }

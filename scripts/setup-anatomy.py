@@ -19,7 +19,7 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 MESHES = ROOT / "meshes"
-OUTPUTS = [f"fsaverage5_{s}_{h}.vtp" for s in ("pial", "white") for h in ("lh", "rh")] + [
+OUTPUTS = [f"fsaverage5_{s}_{h}.vtp" for s in ("pial", "white", "sphere") for h in ("lh", "rh")] + [
     "fsaverage5_pial_both.vtp", "cortex_327684.vtp", "fsaverage_head.vtp", "fsaverage_fiducials.json"]
 LANDMARKS = ["Cz", "C3", "C4", "Fz", "Pz", "Oz", "Fpz", "T7", "T8"]
 
@@ -113,7 +113,7 @@ def main():
     MESHES.mkdir(exist_ok=True)
     fs5 = pathlib.Path(nilearn.__file__).parent / "datasets" / "data" / "fsaverage5"
     surfaces = {}
-    for surf in ("pial", "white"):
+    for surf in ("pial", "white", "sphere"):
         for hemi, side in (("lh", "left"), ("rh", "right")):
             gii = nib.load(str(fs5 / f"{surf}_{side}.gii.gz"))
             v = np.asarray(gii.darrays[0].data, dtype=np.float64)

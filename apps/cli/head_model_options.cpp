@@ -8,14 +8,14 @@ namespace cm::cli {
 
 void add_head_model_options(boost::program_options::options_description& opts) {
   namespace po = boost::program_options;
-  opts.add_options()
-      ("head-model", po::value<std::string>()->default_value(field::head_model_name(field::HeadModel{}.kind)),
-       "air (E = -dA/dt of the coil) or sphere (total E in a homogeneous sphere, with the surface-charge field; "
-       "exact field only)")
-      ("sphere-centre", po::value<std::string>(), "sphere centre x,y,z (mm, world/mesh frame)")
-      ("sphere-radius", po::value<double>(), "sphere radius (mm); points must lie inside it, the coil outside")
-      ("scalp", po::value<std::string>(), "instead of --sphere-centre/--sphere-radius: the scalp surface; each pose "
-       "gets the least-squares sphere through the scalp vertices within 50 mm of the coil origin");
+  opts.add_options()(
+      "head-model", po::value<std::string>()->default_value(field::head_model_name(field::HeadModel{}.kind)),
+      "air (E = -dA/dt of the coil) or sphere (total E in a homogeneous sphere, with the surface-charge field; "
+      "exact field only)")("sphere-centre", po::value<std::string>(), "sphere centre x,y,z (mm, world/mesh frame)")(
+      "sphere-radius", po::value<double>(), "sphere radius (mm); points must lie inside it, the coil outside")(
+      "scalp", po::value<std::string>(),
+      "instead of --sphere-centre/--sphere-radius: the scalp surface; each pose "
+      "gets the least-squares sphere through the scalp vertices within 50 mm of the coil origin");
 }
 
 field::HeadModel head_model_from_options(const boost::program_options::variables_map& vm) {
@@ -29,7 +29,8 @@ field::HeadModel head_model_from_options(const boost::program_options::variables
   if (vm.count("sphere-radius")) radius = vm["sphere-radius"].as<double>();
   TriangleMesh scalp;
   const bool fit = vm.count("scalp") > 0;
-  if (fit && kind == field::HeadModelKind::Air) throw InputError("--scalp is for --head-model sphere (it fits the sphere)");
+  if (fit && kind == field::HeadModelKind::Air)
+    throw InputError("--scalp is for --head-model sphere (it fits the sphere)");
   if (fit) scalp = io::read_mesh(vm["scalp"].as<std::string>());
   return field::make_head_model(kind, centre, radius, fit ? &scalp.vertices : nullptr);
 }

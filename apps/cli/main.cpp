@@ -13,7 +13,8 @@ namespace {
 void print_usage() {
   std::cout << "corticomap: TMS coil fields, motor-cortex maps and robotized TMS\n\n"
                "usage: corticomap <verb> [options]   (corticomap <verb> --help for its options)\n\nverbs:\n";
-  for (const auto& v : cm::cli::verbs()) std::cout << "  " << v.name << std::string(12 - std::strlen(v.name), ' ') << v.summary << "\n";
+  for (const auto& v : cm::cli::verbs())
+    std::cout << "  " << v.name << std::string(12 - std::strlen(v.name), ' ') << v.summary << "\n";
   for (const auto& v : cm::cli::python_verbs())
     std::cout << "  " << v.name << std::string(12 - std::strlen(v.name), ' ') << v.summary << "\n";
   std::cout << "\nUnits: mm, V/m (E), T (B), T*m (A), A/s (dI/dt, default 1e6 = 1 A/us).\n";

@@ -43,10 +43,9 @@ int bench_field(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
   const bench::FieldBenchmarkOptions d;
-  opts.add_options()
-      ("points", po::value<int>()->default_value(d.points), "field points per call")
-      ("seconds", po::value<double>()->default_value(d.min_seconds), "minimum time per figure")
-      ("json", po::bool_switch(), "print one JSON object instead of a table");
+  opts.add_options()("points", po::value<int>()->default_value(d.points), "field points per call")(
+      "seconds", po::value<double>()->default_value(d.min_seconds), "minimum time per figure")(
+      "json", po::bool_switch(), "print one JSON object instead of a table");
   po::variables_map vm;
   if (parse_options(args, "corticomap bench field [--points N] [--seconds S] [--json]", opts, vm)) return 0;
   bench::FieldBenchmarkOptions o;
@@ -61,16 +60,19 @@ int bench_field(const std::vector<std::string>& args) {
 int bench_map(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
-  opts.add_options()
-      ("cortex", po::value<std::string>()->default_value("meshes/cortex_327684.vtp"), "full cortex (make build writes it)")
-      ("head", po::value<std::string>()->default_value("meshes/fsaverage_head.vtp"), "scalp for the simulated sessions")
-      ("coil", po::value<std::string>()->default_value(data_path("coils/MagStim-70.json")), "figure-of-eight coil")
-      ("no-cpu", po::bool_switch(), "skip the CPU reference")
-      ("no-n1000", po::bool_switch(), "skip the n = 1000 case")
-      ("no-uncertainty", po::bool_switch(), "skip the r2-sigmoid (327,684 x 100) and 1000-permutation (tau, 327,684 x 34) cases")
-      ("json", po::bool_switch(), "print one JSON object instead of a table");
+  opts.add_options()("cortex", po::value<std::string>()->default_value("meshes/cortex_327684.vtp"),
+                     "full cortex (make build writes it)")(
+      "head", po::value<std::string>()->default_value("meshes/fsaverage_head.vtp"), "scalp for the simulated sessions")(
+      "coil", po::value<std::string>()->default_value(data_path("coils/MagStim-70.json")), "figure-of-eight coil")(
+      "no-cpu", po::bool_switch(), "skip the CPU reference")("no-n1000", po::bool_switch(), "skip the n = 1000 case")(
+      "no-uncertainty", po::bool_switch(),
+      "skip the r2-sigmoid (327,684 x 100) and 1000-permutation (tau, 327,684 x 34) cases")(
+      "json", po::bool_switch(), "print one JSON object instead of a table");
   po::variables_map vm;
-  if (parse_options(args, "corticomap bench map [--cortex M] [--head H] [--coil C] [--no-cpu] [--no-n1000] [--no-uncertainty] [--json]", opts, vm))
+  if (parse_options(
+          args,
+          "corticomap bench map [--cortex M] [--head H] [--coil C] [--no-cpu] [--no-n1000] [--no-uncertainty] [--json]",
+          opts, vm))
     return 0;
   bench::MapBenchmarkOptions o;
   o.cortex = vm["cortex"].as<std::string>();

@@ -13,8 +13,8 @@
 #include "calibration/calibration_simulator.h"
 #include "calibration/convergence.h"
 #include "calibration/linear_calibration.h"
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -124,9 +124,10 @@ int run_convergence(const po::variables_map& vm) {
     source = "simulated ([Wang2018] protocol, 500 poses, seed " + std::to_string(o.seed) + ")";
   }
   const ConvergenceDefaults d;
-  const RowRange test = parse_row_range(vm.count("test") ? vm["test"].as<std::string>()
-                                                         : std::to_string(d.test.first) + ":" + std::to_string(d.test.last),
-                                        data.size(), "--test");
+  const RowRange test =
+      parse_row_range(vm.count("test") ? vm["test"].as<std::string>()
+                                       : std::to_string(d.test.first) + ":" + std::to_string(d.test.last),
+                      data.size(), "--test");
   const long n_min = vm["n-min"].as<long>(), n_max = vm["n-max"].as<long>();
   if (n_min < 3 || n_max < n_min) throw InputError("--n-min/--n-max: need 3 <= n-min <= n-max");
   const bool orthonormal = vm["orthonormal-errors"].as<bool>();
@@ -145,8 +146,8 @@ int run_convergence(const po::variables_map& vm) {
   std::ostringstream table3;
   table3 << "\nTable 3: convergence (first n below the threshold; n from which it stays below)\n";
   for (const auto& method : split_methods(vm["methods"].as<std::string>())) {
-    const auto rows = convergence_run(data, method, static_cast<size_t>(n_min), static_cast<size_t>(n_max), test,
-                                      !orthonormal);
+    const auto rows =
+        convergence_run(data, method, static_cast<size_t>(n_min), static_cast<size_t>(n_max), test, !orthonormal);
     print_table1(method, rows);
     nlohmann::json mj;
     mj["per_n"] = rows;
@@ -159,9 +160,8 @@ int run_convergence(const po::variables_map& vm) {
     for (const auto& t : thresholds) {
       const ConvergenceThreshold c = convergence_threshold(rows, t.which, t.value);
       char buf[200];
-      std::snprintf(buf, sizeof buf, "  %-8s %-8s < %-5g %-4s first n = %-6s stays below from n = %s\n",
-                    method.c_str(), t.which, t.value, t.unit,
-                    c.first_n < 0 ? "none" : std::to_string(c.first_n).c_str(),
+      std::snprintf(buf, sizeof buf, "  %-8s %-8s < %-5g %-4s first n = %-6s stays below from n = %s\n", method.c_str(),
+                    t.which, t.value, t.unit, c.first_n < 0 ? "none" : std::to_string(c.first_n).c_str(),
                     c.stays_n < 0 ? "none" : std::to_string(c.stays_n).c_str());
       table3 << buf;
       nlohmann::json x = threshold_json(c);
@@ -182,7 +182,8 @@ int run_convergence(const po::variables_map& vm) {
 int run_calibrate(const std::vector<std::string>& args) {
   po::options_description opts("calibrate options");
   const ConvergenceDefaults d;
-  opts.add_options()("method", po::value<std::string>()->default_value(kDefaultMethod), "qr36, qr24, refined or robust")(
+  opts.add_options()("method", po::value<std::string>()->default_value(kDefaultMethod),
+                     "qr36, qr24, refined or robust")(
       "data", po::value<std::string>(), "calibration CSV: A11..A34, B11..B34[, C11..C34] per robot pose (mm)")(
       "train", po::value<std::string>(), "training rows FIRST:LAST (1-based, inclusive; default all)")(
       "test", po::value<std::string>(), "test rows FIRST:LAST: report the mean errors of Eqs 8-13 on them")(
@@ -192,8 +193,7 @@ int run_calibrate(const std::vector<std::string>& args) {
       "n-min", po::value<long>()->default_value(long(d.n_min)), "--convergence: smallest n")(
       "n-max", po::value<long>()->default_value(long(d.n_max)), "--convergence: largest n")(
       "seed", po::value<std::uint64_t>()->default_value(1), "--convergence without --data: simulator seed")(
-      "orthonormal-errors", po::bool_switch(),
-      "--convergence: evaluate orthonormalised instead of raw linear X, Y, Z");
+      "orthonormal-errors", po::bool_switch(), "--convergence: evaluate orthonormalised instead of raw linear X, Y, Z");
   po::variables_map vm;
   const char* usage =
       "corticomap calibrate --method qr36|qr24|refined|robust --data cal.csv [--train 1:20] [--test 251:500] "

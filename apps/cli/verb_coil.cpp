@@ -49,9 +49,9 @@ int run_info(const std::vector<std::string>& args) {
 int run_convert(const std::vector<std::string>& args) {
   po::options_description opts("coil convert options");
   const field::GridSpec d;
-  const std::string box = std::to_string(d.min.x()) + "," + std::to_string(d.max.x()) + "," + std::to_string(d.min.y()) +
-                          "," + std::to_string(d.max.y()) + "," + std::to_string(d.min.z()) + "," +
-                          std::to_string(d.max.z());
+  const std::string box = std::to_string(d.min.x()) + "," + std::to_string(d.max.x()) + "," +
+                          std::to_string(d.min.y()) + "," + std::to_string(d.max.y()) + "," +
+                          std::to_string(d.min.z()) + "," + std::to_string(d.max.z());
   opts.add_options()("in", po::value<std::string>()->required(), "input coil file (.json, .ccd, .tcd, .nii[.gz])")(
       "out", po::value<std::string>()->required(),
       "output coil file (.json, .ccd for dipole-only coils, or .nii[.gz]: SimNIBS A field sampled on a grid)")(
@@ -77,7 +77,8 @@ int run_convert(const std::vector<std::string>& args) {
     const std::vector<double> b = option_numbers(vm, "grid-box", 6);
     spec.min = Eigen::Vector3d(b[0], b[2], b[4]);
     spec.max = Eigen::Vector3d(b[1], b[3], b[5]);
-    if (!((spec.max - spec.min).minCoeff() > 0)) throw InputError("--grid-box: expected xmin < xmax, ymin < ymax, zmin < zmax");
+    if (!((spec.max - spec.min).minCoeff() > 0))
+      throw InputError("--grid-box: expected xmin < xmax, ymin < ymax, zmin < zmax");
     const double nodes = ((spec.max - spec.min) / spec.spacing).array().ceil().cwiseMax(0).prod();
     require_count(nodes, limits::kMaxVoxels, "--grid-box / --grid-spacing: grid nodes");
     auto p = std::make_shared<coil::SampledPotential>(
@@ -107,7 +108,8 @@ int run_import_measured(const std::vector<std::string>& args) {
     return 0;
   OutputFiles outputs(option_paths(vm, {"grid"}), option_paths(vm, {"out"}));
   const std::string out = vm["out"].as<std::string>();
-  if (!coil::is_nifti_path(out)) throw InputError("--out: a measured-grid coil is written as .nii or .nii.gz, got '" + out + "'");
+  if (!coil::is_nifti_path(out))
+    throw InputError("--out: a measured-grid coil is written as .nii or .nii.gz, got '" + out + "'");
   coil::Coil c = coil::read_measured_grid(vm["grid"].as<std::string>(), vm["didt"].as<double>());
   if (vm.count("name")) c.name = vm["name"].as<std::string>();
   coil::save_coil(out, c);
@@ -135,11 +137,10 @@ struct ParamReader {
 int run_generate(const std::vector<std::string>& args) {
   po::options_description opts("coil generate options (defaults depend on --kind: see lib/coil/generators.h)");
   opts.add_options()("kind", po::value<std::string>()->required(), "concentric | spiral | figure8 | angled-figure8")(
-      "out", po::value<std::string>()->required(), "output coil file (.json)")(
-      "layers", po::value<int>(), "number of layers (default 1)")(
+      "out", po::value<std::string>()->required(), "output coil file (.json)")("layers", po::value<int>(),
+                                                                               "number of layers (default 1)")(
       "turns", po::value<double>(), "rings per layer / spiral turns per layer (default 10)")(
-      "inner-radius", po::value<double>(), "mm (default 5)")(
-      "outer-radius", po::value<double>(), "mm (default 25)")(
+      "inner-radius", po::value<double>(), "mm (default 5)")("outer-radius", po::value<double>(), "mm (default 25)")(
       "layer-spacing", po::value<double>(), "mm between layers, layer k at z - k*spacing (default 2)")(
       "z", po::value<double>(), "mm, plane of the first layer (default 0)")(
       "points-per-turn", po::value<int>(), "spiral and angled-figure8 polylines (default 64)")(
@@ -150,13 +151,14 @@ int run_generate(const std::vector<std::string>& args) {
       "source", po::value<std::string>(), "where the parameters come from (default: the generator call)")(
       "didt-max", po::value<double>(), "A/s, the stimulator's maximal dI/dt, if known");
   po::variables_map vm;
-  if (parse_options(args, "corticomap coil generate --kind concentric|spiral|figure8|angled-figure8 [parameters] --out FILE.json",
-                    opts, vm))
+  if (parse_options(
+          args, "corticomap coil generate --kind concentric|spiral|figure8|angled-figure8 [parameters] --out FILE.json",
+          opts, vm))
     return 0;
   OutputFiles outputs({}, option_paths(vm, {"out"}));
   const std::string kind = vm["kind"].as<std::string>();
-  const std::vector<std::string> params = {"layers", "turns", "inner-radius", "outer-radius", "layer-spacing", "z",
-                                           "points-per-turn", "wing", "separation", "inclination"};
+  const std::vector<std::string> params = {"layers", "turns",           "inner-radius", "outer-radius", "layer-spacing",
+                                           "z",      "points-per-turn", "wing",         "separation",   "inclination"};
   ParamReader read{vm, kind, {}};
   coil::Coil c;
   if (kind == "concentric") {
@@ -208,8 +210,10 @@ int run_coil(const std::vector<std::string>& args) {
       "usage: corticomap coil <info|generate|convert|import-measured> ...\n\n"
       "  info FILE [--json] [--stimulator K]   elements, wire length, bounding box (mm), dI/dt max\n"
       "  generate --kind KIND [...] --out F    parametric coil (concentric, spiral, figure8, angled-figure8)\n"
-      "  convert IN OUT [--stimulator K]       between .json, .ccd (dipoles), from .tcd, to and from .nii.gz (A field)\n"
-      "  import-measured --grid G --didt D --out C.nii.gz   a measured E grid (CSV x,y,z,Ex,Ey,Ez or NIfTI) as a coil\n";
+      "  convert IN OUT [--stimulator K]       between .json, .ccd (dipoles), from .tcd, to and from .nii.gz (A "
+      "field)\n"
+      "  import-measured --grid G --didt D --out C.nii.gz   a measured E grid (CSV x,y,z,Ex,Ey,Ez or NIfTI) as a "
+      "coil\n";
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << usage;
     return args.empty() ? 2 : 0;

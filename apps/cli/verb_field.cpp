@@ -16,21 +16,24 @@ namespace cm::cli {
 int run_field(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
-  opts.add_options()
-      ("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")
-      ("points", po::value<std::string>()->required(), "CSV with header x,y,z (mm, world frame)")
-      ("pose", po::value<std::string>(), "coil pose ^W T_C: 4 rows of 4 numbers (default identity: points in the coil frame)")
-      ("didt", po::value<double>()->default_value(1e6), "dI/dt in A/s for E (1e6 = 1 A/us)")
-      ("current", po::value<double>()->default_value(1.0), "coil current in A for B and A")
-      ("quantity", po::value<std::string>()->default_value("E"), "E (V/m), B (T) or A (T*m)")
-      ("field", po::value<std::string>()->default_value("exact"), "exact elements, or grid (trilinear in a 1.5 mm coil-frame grid, exact outside it)")
-      ("device", po::value<std::string>()->default_value("auto"), "auto, cpu (double) or opencl (float)")
-      ("out", po::value<std::string>()->required(), "output CSV: x,y,z,<Q>x,<Q>y,<Q>z ('-': stdout)");
+  opts.add_options()("coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")(
+      "points", po::value<std::string>()->required(), "CSV with header x,y,z (mm, world frame)")(
+      "pose", po::value<std::string>(),
+      "coil pose ^W T_C: 4 rows of 4 numbers (default identity: points in the coil frame)")(
+      "didt", po::value<double>()->default_value(1e6), "dI/dt in A/s for E (1e6 = 1 A/us)")(
+      "current", po::value<double>()->default_value(1.0), "coil current in A for B and A")(
+      "quantity", po::value<std::string>()->default_value("E"), "E (V/m), B (T) or A (T*m)")(
+      "field", po::value<std::string>()->default_value("exact"),
+      "exact elements, or grid (trilinear in a 1.5 mm coil-frame grid, exact outside it)")(
+      "device", po::value<std::string>()->default_value("auto"), "auto, cpu (double) or opencl (float)")(
+      "out", po::value<std::string>()->required(), "output CSV: x,y,z,<Q>x,<Q>y,<Q>z ('-': stdout)");
   add_head_model_options(opts);
   po::variables_map vm;
-  if (parse_options(args, "corticomap field --coil FILE --points P.csv [--pose POSE.csv] [--didt 1e6] "
-                          "[--quantity E|B|A] [--device auto|cpu|opencl] [--head-model air|sphere "
-                          "(--sphere-centre x,y,z --sphere-radius R | --scalp MESH)] --out OUT.csv", opts, vm))
+  if (parse_options(args,
+                    "corticomap field --coil FILE --points P.csv [--pose POSE.csv] [--didt 1e6] "
+                    "[--quantity E|B|A] [--device auto|cpu|opencl] [--head-model air|sphere "
+                    "(--sphere-centre x,y,z --sphere-radius R | --scalp MESH)] --out OUT.csv",
+                    opts, vm))
     return 0;
   OutputFiles outputs(option_paths(vm, {"coil", "points", "pose", "scalp"}), option_paths(vm, {"out"}, true));
   field::FieldRequest request;

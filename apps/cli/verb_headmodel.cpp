@@ -23,24 +23,25 @@ namespace cm::cli {
 int run_headmodel(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
-  opts.add_options()
-      ("mri", po::value<std::string>(), "T1 image, NIfTI-1 (.nii or .nii.gz)")
-      ("points", po::value<std::string>(), "digitised scalp points CSV x,y,z (mm)")
-      ("out", po::value<std::string>()->required(), "head surface: .vtp (with normals), .vtk, .stl, .ply or .obj")
-      ("threshold", po::value<std::string>()->default_value("auto"), "--mri: tissue threshold, or auto (Otsu)")
-      ("median", po::value<int>()->default_value(3), "--mri: median filter kernel (voxels, odd; 1 = off)")
-      ("smooth", po::value<int>(), "windowed-sinc smoothing iterations (default 0 for --mri, 10 for --points)")
-      ("decimate", po::value<double>()->default_value(0.0), "fraction of triangles to remove, [0, 1)")
-      ("method", po::value<std::string>()->default_value("advancing-front"),
-       "--points: advancing-front, scale-space or poisson")
-      ("max-edge", po::value<double>()->default_value(0.0),
-       "--points: longest triangle edge (mm) for advancing-front/scale-space; 0: 3 x mean point spacing")
-      ("compare-to", po::value<std::string>(), "reference surface: print distances and edge counts as JSON")
-      ("max-voxels", po::value<double>()->default_value(double(headmodel::MriHeadOptions{}.max_voxels)),
-       "--mri: refuse images with more voxels than this (memory guard; docs/reliability.md)");
+  opts.add_options()("mri", po::value<std::string>(), "T1 image, NIfTI-1 (.nii or .nii.gz)")(
+      "points", po::value<std::string>(), "digitised scalp points CSV x,y,z (mm)")(
+      "out", po::value<std::string>()->required(), "head surface: .vtp (with normals), .vtk, .stl, .ply or .obj")(
+      "threshold", po::value<std::string>()->default_value("auto"), "--mri: tissue threshold, or auto (Otsu)")(
+      "median", po::value<int>()->default_value(3), "--mri: median filter kernel (voxels, odd; 1 = off)")(
+      "smooth", po::value<int>(), "windowed-sinc smoothing iterations (default 0 for --mri, 10 for --points)")(
+      "decimate", po::value<double>()->default_value(0.0), "fraction of triangles to remove, [0, 1)")(
+      "method", po::value<std::string>()->default_value("advancing-front"),
+      "--points: advancing-front, scale-space or poisson")(
+      "max-edge", po::value<double>()->default_value(0.0),
+      "--points: longest triangle edge (mm) for advancing-front/scale-space; 0: 3 x mean point spacing")(
+      "compare-to", po::value<std::string>(), "reference surface: print distances and edge counts as JSON")(
+      "max-voxels", po::value<double>()->default_value(double(headmodel::MriHeadOptions{}.max_voxels)),
+      "--mri: refuse images with more voxels than this (memory guard; docs/reliability.md)");
   po::variables_map vm;
-  if (parse_options(args, "corticomap headmodel (--mri T1.nii[.gz] | --points scalp.csv) --out head.vtp "
-                          "[--threshold auto|VALUE] [--smooth N]", opts, vm))
+  if (parse_options(args,
+                    "corticomap headmodel (--mri T1.nii[.gz] | --points scalp.csv) --out head.vtp "
+                    "[--threshold auto|VALUE] [--smooth N]",
+                    opts, vm))
     return 0;
   if (vm.count("mri") == vm.count("points")) throw InputError("give exactly one of --mri and --points");
   io::mesh_output_format(vm["out"].as<std::string>(), "--out");
@@ -79,8 +80,8 @@ int run_headmodel(const std::vector<std::string>& args) {
   }
   io::write_mesh(vm["out"].as<std::string>(), mesh);
   const headmodel::EdgeCounts e = headmodel::count_edges(mesh);
-  std::cerr << "corticomap headmodel: " << mesh.vertices.rows() << " vertices, " << mesh.faces.rows()
-            << " triangles, " << e.boundary << " boundary edges" << (e.boundary ? "" : " (closed)") << "\n";
+  std::cerr << "corticomap headmodel: " << mesh.vertices.rows() << " vertices, " << mesh.faces.rows() << " triangles, "
+            << e.boundary << " boundary edges" << (e.boundary ? "" : " (closed)") << "\n";
   if (vm.count("compare-to")) {
     // Distances at the vertices and, area-weighted, at the triangle centroids (a triangle that
     // bridges a gap between digitised areas has close vertices but a distant interior).

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
 #include "core/json_eigen.h"
+#include "core/output_files.h"
 #include "core/validate.h"
 #include "planning/coil_pose_csv.h"
 #include "planning/planning_json.h"
@@ -23,8 +23,24 @@ int run_plan_target(const std::vector<std::string>& args);
 int run_plan_grid(const std::vector<std::string>& args);
 int run_plan_trajectory(const std::vector<std::string>& args);
 
-namespace {
 namespace po = boost::program_options;
+
+// The run's files: every path option of the plan sub-verbs that is given (a shipped robot name is
+// no file and is skipped); --out ("-" or absent: stdout).
+std::vector<NamedPath> plan_inputs(const po::variables_map& vm) {
+  return option_paths(vm, {"robot", "tool", "pose", "poses", "head", "image-to-robot", "target-pose", "start-pose"});
+}
+
+void emit_plan(const nlohmann::json& j, const po::variables_map& vm, OutputFiles& outputs) {
+  const std::string text = j.dump(2) + "\n";
+  if (vm.count("out"))
+    write_output_text(vm["out"].as<std::string>(), text);
+  else
+    std::cout << text;
+  outputs.commit();
+}
+
+namespace {
 using nlohmann::json;
 
 robot::Joints joints_option(const po::variables_map& vm, const std::string& name) {
@@ -48,19 +64,6 @@ Pose tool_option(const po::variables_map& vm) {
   return vm.count("tool") ? read_pose_file(vm["tool"].as<std::string>()) : Pose::Identity();
 }
 
-// The run's files: every path option of the plan sub-verbs that is given (a shipped robot name is
-// no file and is skipped); --out ("-" or absent: stdout).
-std::vector<NamedPath> plan_inputs(const po::variables_map& vm) {
-  return option_paths(vm, {"robot", "tool", "pose", "poses", "head", "image-to-robot", "target-pose", "start-pose"});
-}
-
-void emit(const json& j, const po::variables_map& vm, OutputFiles& outputs) {
-  const std::string text = j.dump(2) + "\n";
-  if (vm.count("out")) write_output_text(vm["out"].as<std::string>(), text);
-  else std::cout << text;
-  outputs.commit();
-}
-
 void add_common(po::options_description& o) {
   o.add_options()("robot", po::value<std::string>()->default_value("adept-viper-s850"),
                   "shipped robot name (robots/*.json) or a robot JSON file")(
@@ -76,7 +79,7 @@ int plan_fk(const std::vector<std::string>& args) {
   if (parse_options(args, "corticomap plan fk --robot NAME --joints q1,...,q6 [--tool FILE]", o, vm)) return 0;
   OutputFiles outputs(plan_inputs(vm), option_paths(vm, {"out"}, true));
   const auto robot = robot::Robot::load(vm["robot"].as<std::string>());
-  emit(planning::forward_report(robot, joints_option(vm, "joints"), tool_option(vm)), vm, outputs);
+  emit_plan(planning::forward_report(robot, joints_option(vm, "joints"), tool_option(vm)), vm, outputs);
   return 0;
 }
 
@@ -88,7 +91,8 @@ int plan_ik(const std::vector<std::string>& args) {
       "start", po::value<std::string>(), "current joints q1,...,q6: report the nearest solution (Eq. 3.6, Sec. 3.2.3)")(
       "alpha", po::value<std::string>()->default_value("1,1,1,1,1,1"), "joint weights of Eq. 3.6");
   po::variables_map vm;
-  if (parse_options(args, "corticomap plan ik --robot NAME (--pose FILE | --pose-values '...') [--tool FILE] [--start q]", o, vm))
+  if (parse_options(
+          args, "corticomap plan ik --robot NAME (--pose FILE | --pose-values '...') [--tool FILE] [--start q]", o, vm))
     return 0;
   OutputFiles outputs(plan_inputs(vm), option_paths(vm, {"out"}, true));
   const auto robot = robot::Robot::load(vm["robot"].as<std::string>());
@@ -98,7 +102,7 @@ int plan_ik(const std::vector<std::string>& args) {
   robot::Joints alpha;
   for (int i = 0; i < 6; ++i) alpha[i] = a[i];
   const planning::InverseReport r = planning::inverse_report(robot, pose_option(vm), tool_option(vm), start, alpha);
-  emit(r, vm, outputs);
+  emit_plan(r, vm, outputs);
   if (r.solutions.empty()) std::cerr << "corticomap plan ik: unreachable: " << r.unreachable << "\n";
   return r.solutions.empty() ? 3 : 0;
 }
@@ -110,9 +114,10 @@ int plan_path(const std::vector<std::string>& args) {
   o.add_options()("poses", po::value<std::string>()->required(),
                   "CSV of coil poses ^R T_C: columns m00..m03, m10..m13, m20..m23 (mm), optional head_distance")(
       "start", po::value<std::string>()->required(), "start joints q1,...,q6 (deg)")(
-      "objective", po::value<std::string>()->default_value(planning::objective_name(d.objective)), "coc (Eq. 3.18) or rjm (Eq. 3.10)")(
-      "solver", po::value<std::string>()->default_value(planning::solver_name(d.solver)), "optimal | dp | graph | greedy")(
-      "relax", "relax every pose by pitch (Eq. 3.26)")(
+      "objective", po::value<std::string>()->default_value(planning::objective_name(d.objective)),
+      "coc (Eq. 3.18) or rjm (Eq. 3.10)")(
+      "solver", po::value<std::string>()->default_value(planning::solver_name(d.solver)),
+      "optimal | dp | graph | greedy")("relax", "relax every pose by pitch (Eq. 3.26)")(
       "two-step", po::value<double>(), "tangential first, relax only if infeasible or value > this (deg)")(
       "pitch-min", po::value<double>()->default_value(d.relaxation.min_deg), "deg")(
       "pitch-max", po::value<double>()->default_value(d.relaxation.max_deg), "deg")(
@@ -159,7 +164,7 @@ int plan_path(const std::vector<std::string>& args) {
   req.coc_intervals = vm["intervals"].as<int>();
   std::optional<double> two_step;
   if (vm.count("two-step")) two_step = vm["two-step"].as<double>();
-  emit(planning::plan_robot_path(robot, req, two_step), vm, outputs);
+  emit_plan(planning::plan_robot_path(robot, req, two_step), vm, outputs);
   return 0;
 }
 
@@ -170,7 +175,8 @@ const std::vector<Verb>& plan_verbs() {
       {"path", plan_path, "optimal joint solutions along coil poses (rjm/coc, greedy, pitch relaxation)"},
       {"target", run_plan_target, "tangential coil pose at a head point (yaw, distance, shifts; --robot: joints)"},
       {"grid", run_plan_grid, "grid of coil targets projected from a base pose's x-y plane onto the head"},
-      {"trajectory", run_plan_trajectory, "lift-arc-lower coil trajectory, casing collision check (--robot: joint path)"},
+      {"trajectory", run_plan_trajectory,
+       "lift-arc-lower coil trajectory, casing collision check (--robot: joint path)"},
   };
   return table;
 }

@@ -13,9 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
 #include "core/json_eigen.h"
+#include "core/output_files.h"
 #include "headsurface/head_surface.h"
 #include "io/read_mesh.h"
 #include "planning/plan_trajectory.h"
@@ -26,6 +26,10 @@
 
 namespace cm::cli {
 
+// verb_plan.cpp: the files of a plan sub-verb's run, and its JSON out (--out or stdout).
+std::vector<NamedPath> plan_inputs(const boost::program_options::variables_map& vm);
+void emit_plan(const nlohmann::json& j, const boost::program_options::variables_map& vm, OutputFiles& outputs);
+
 namespace {
 namespace po = boost::program_options;
 using nlohmann::json;
@@ -35,34 +39,24 @@ Eigen::Vector3d vec3(const po::variables_map& vm, const std::string& option) {
   return {v[0], v[1], v[2]};
 }
 
-// The run's files: every path option of the plan sub-verbs that is given (a shipped robot name is
-// no file and is skipped); --out ("-" or absent: stdout).
-std::vector<NamedPath> plan_inputs(const po::variables_map& vm) {
-  return option_paths(vm, {"robot", "tool", "pose", "poses", "head", "image-to-robot", "target-pose", "start-pose"});
-}
-
-void emit(const json& j, const po::variables_map& vm, OutputFiles& outputs) {
-  const std::string text = j.dump(2) + "\n";
-  if (vm.count("out")) write_output_text(vm["out"].as<std::string>(), text);
-  else std::cout << text;
-  outputs.commit();
-}
-
 void add_head_options(po::options_description& o) {
   const planning::TargetFrame f;
   auto text = [](const Eigen::Vector3d& v) { return numbers_text({v.x(), v.y(), v.z()}); };
   o.add_options()("head", po::value<std::string>()->required(), "closed head surface mesh (image coordinates, mm)")(
-      "anterior", po::value<std::string>()->default_value(text(f.anterior)), "coronal-plane normal N in image coordinates")(
+      "anterior", po::value<std::string>()->default_value(text(f.anterior)),
+      "coronal-plane normal N in image coordinates")(
       "superior", po::value<std::string>()->default_value(text(f.superior)), "used where N is normal to the surface")(
-      "normal-radius", po::value<double>()->default_value(f.normal_radius_mm), "neighbourhood radius of the surface normal (mm)")(
-      "out", po::value<std::string>(), "write the JSON here (default: stdout)");
+      "normal-radius", po::value<double>()->default_value(f.normal_radius_mm),
+      "neighbourhood radius of the surface normal (mm)")("out", po::value<std::string>(),
+                                                         "write the JSON here (default: stdout)");
 }
 
 void add_target_options(po::options_description& o, const std::string& prefix) {
   const planning::TargetSpec d;
   o.add_options()((prefix + "point").c_str(), po::value<std::string>(), "marked point x,y,z (image, mm)")(
       "distance", po::value<double>()->default_value(d.distance_mm), "coil distance d_C from the scalp (mm)")(
-      "yaw", po::value<double>()->default_value(d.yaw_deg), "yaw gamma (deg; 0: handle along the projected anterior direction)")(
+      "yaw", po::value<double>()->default_value(d.yaw_deg),
+      "yaw gamma (deg; 0: handle along the projected anterior direction)")(
       "shift-x", po::value<double>()->default_value(d.shift_x_mm), "shift along the coil x axis (mm)")(
       "shift-y", po::value<double>()->default_value(d.shift_y_mm), "shift along the coil y axis (mm)");
 }
@@ -123,7 +117,8 @@ int run_plan_target(const std::vector<std::string>& args) {
   add_target_options(o, "");
   add_robot_options(o);
   po::variables_map vm;
-  if (parse_options(args, "corticomap plan target --head MESH --point x,y,z [--distance mm] [--yaw deg] [--robot NAME]", o, vm))
+  if (parse_options(args, "corticomap plan target --head MESH --point x,y,z [--distance mm] [--yaw deg] [--robot NAME]",
+                    o, vm))
     return 0;
   OutputFiles outputs(plan_inputs(vm), option_paths(vm, {"out"}, true));
   const auto head = load_head(vm);
@@ -140,7 +135,7 @@ int run_plan_target(const std::vector<std::string>& args) {
     j["robot"] = robot->robot.name;
     j.update(solve_target(*robot, t.pose, &why));
   }
-  emit(j, vm, outputs);
+  emit_plan(j, vm, outputs);
   if (!why.empty()) std::cerr << "corticomap plan target: unreachable: " << why << "\n";
   return why.empty() ? 0 : 3;
 }
@@ -153,11 +148,15 @@ int run_plan_grid(const std::vector<std::string>& args) {
   const planning::GridSpec gd;
   o.add_options()("spacing", po::value<std::string>()->default_value(numbers_text({gd.spacing_x_mm, gd.spacing_y_mm})),
                   "grid spacing s_x,s_y (mm)")(
-      "extent", po::value<std::string>()->default_value("1,1,1,1"), "numbers of columns/rows x+,x-,y+,y-")(
+      "extent",
+      po::value<std::string>()->default_value(
+          numbers_text({double(gd.x_plus), double(gd.x_minus), double(gd.y_plus), double(gd.y_minus)})),
+      "numbers of columns/rows x+,x-,y+,y-")(
       "projection", po::value<std::string>()->default_value(planning::grid_projection_name(gd.projection)),
       "ray (along the base z axis) or closest");
   po::variables_map vm;
-  if (parse_options(args, "corticomap plan grid --head MESH --point x,y,z [--spacing sx,sy] [--extent x+,x-,y+,y-]", o, vm))
+  if (parse_options(args, "corticomap plan grid --head MESH --point x,y,z [--spacing sx,sy] [--extent x+,x-,y+,y-]", o,
+                    vm))
     return 0;
   OutputFiles outputs(plan_inputs(vm), option_paths(vm, {"out"}, true));
   const auto head = load_head(vm);
@@ -185,10 +184,14 @@ int run_plan_grid(const std::vector<std::string>& args) {
     }
     targets.push_back(j);
   }
-  json out = {{"head", vm["head"].as<std::string>()}, {"base", grid.base}, {"targets", targets},
-              {"spacing_mm", s}, {"extent", e}, {"projection", proj}};
+  json out = {{"head", vm["head"].as<std::string>()},
+              {"base", grid.base},
+              {"targets", targets},
+              {"spacing_mm", s},
+              {"extent", e},
+              {"projection", proj}};
   if (robot) out["robot"] = robot->robot.name, out["unreachable_count"] = unreachable;
-  emit(out, vm, outputs);
+  emit_plan(out, vm, outputs);
   return unreachable ? 3 : 0;
 }
 
@@ -199,32 +202,43 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   add_head_options(o);
   add_target_options(o, "target-");
   add_robot_options(o);
-  o.add_options()("target-pose", po::value<std::string>(), "target coil pose ^I T_C^e (4x4 file) instead of --target-point")(
+  o.add_options()("target-pose", po::value<std::string>(),
+                  "target coil pose ^I T_C^e (4x4 file) instead of --target-point")(
       "start-pose", po::value<std::string>(), "start coil pose ^I T_C^s (4x4 file); without --robot")(
       "start-joints", po::value<std::string>(), "start joints q1..q6 (deg); with --robot (start pose by FK)")(
       "centre", po::value<std::string>(), "head centre m (image, mm; default the surface's area centroid)")(
-      "lift", po::value<std::string>()->default_value(numbers_text({D.heuristic.lift_min_mm, D.heuristic.lift_per_deg, D.heuristic.lift_max_mm})),
+      "lift",
+      po::value<std::string>()->default_value(
+          numbers_text({D.heuristic.lift_min_mm, D.heuristic.lift_per_deg, D.heuristic.lift_max_mm})),
       "d = min(max, min + per_deg * phi): min,per_deg,max")(
-      "arc-poses", po::value<std::string>()->default_value(numbers_text({D.heuristic.arc_deg_per_pose, double(D.heuristic.arc_poses_max)})),
+      "arc-poses",
+      po::value<std::string>()->default_value(
+          numbers_text({D.heuristic.arc_deg_per_pose, double(D.heuristic.arc_poses_max)})),
       "n_a = clamp(ceil(phi / deg), 1, max): deg,max")(
-      "lower-poses", po::value<std::string>()->default_value(numbers_text({D.heuristic.lower_deg_per_pose, double(D.heuristic.lower_poses_max)})),
+      "lower-poses",
+      po::value<std::string>()->default_value(
+          numbers_text({D.heuristic.lower_deg_per_pose, double(D.heuristic.lower_poses_max)})),
       "n_t = clamp(1 + floor(phi / deg), 1, max): deg,max")(
       "skip-lift-beyond", po::value<double>()->default_value(D.heuristic.skip_lift_beyond_mm),
       "no lift when the start is farther from the head (mm)")(
-      "casing", po::value<std::string>()->default_value(numbers_text({C.x_min, C.x_max, C.y_min, C.y_max, C.z_min, C.z_max})),
+      "casing",
+      po::value<std::string>()->default_value(numbers_text({C.x_min, C.x_max, C.y_min, C.y_max, C.z_min, C.z_max})),
       "coil casing box x_min,x_max,y_min,y_max,z_min,z_max (coil frame, mm)")(
-      "handle", po::value<std::string>()->default_value(numbers_text({C.handle_length_mm, C.handle_x_min, C.handle_x_max, C.handle_z_min, C.handle_z_max})),
+      "handle",
+      po::value<std::string>()->default_value(
+          numbers_text({C.handle_length_mm, C.handle_x_min, C.handle_x_max, C.handle_z_min, C.handle_z_max})),
       "coil handle box behind y_max: length,x_min,x_max,z_min,z_max (coil frame, mm; length 0: no handle)")(
       "casing-spacing", po::value<double>()->default_value(C.sample_spacing_mm), "casing sample spacing (mm)")(
       "contact-tolerance", po::value<double>()->default_value(C.contact_tolerance_mm),
       "casing depth inside the head still counted as contact (mm)")(
-      "max-step", po::value<std::string>()->default_value(numbers_text({D.collision.max_step_mm, D.collision.max_step_deg})),
+      "max-step",
+      po::value<std::string>()->default_value(numbers_text({D.collision.max_step_mm, D.collision.max_step_deg})),
       "with --robot: motion sampling, most mm / deg any coil point moves between checked samples")(
       "no-link-check", "with --robot: do not check the robot links (capsules of robots/*.json link_radii_mm)")(
       "no-collision-check", "skip every collision check (casing, handle, links, moves)")(
-      "objective", po::value<std::string>()->default_value(planning::objective_name(D.objective)), "with --robot: coc or rjm")(
-      "solver", po::value<std::string>()->default_value(planning::solver_name(D.solver)),
-      "with --robot: optimal, dp, graph or greedy")(
+      "objective", po::value<std::string>()->default_value(planning::objective_name(D.objective)),
+      "with --robot: coc or rjm")("solver", po::value<std::string>()->default_value(planning::solver_name(D.solver)),
+                                  "with --robot: optimal, dp, graph or greedy")(
       "relax", "with --robot: relax by pitch (Eq. 3.26, about the axis across the handle) in one step")(
       "two-step", po::value<double>(), "with --robot: relax by pitch only if infeasible or value > this (deg)");
   po::variables_map vm;
@@ -238,29 +252,37 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   const auto robot = robot_option(vm);
   const planning::TargetFrame frame = frame_option(vm);
   planning::TrajectoryRequest req;
-  if (vm.count("target-pose") && vm.count("target-point")) throw InputError("give --target-point or --target-pose, not both");
-  if (vm.count("target-pose")) req.target = read_pose_file(vm["target-pose"].as<std::string>());
-  else req.target = planning::coil_target(*head, spec_option(vm, "target-point"), frame).pose;
+  if (vm.count("target-pose") && vm.count("target-point"))
+    throw InputError("give --target-point or --target-pose, not both");
+  if (vm.count("target-pose"))
+    req.target = read_pose_file(vm["target-pose"].as<std::string>());
+  else
+    req.target = planning::coil_target(*head, spec_option(vm, "target-point"), frame).pose;
   if (robot) {
     if (!vm.count("start-joints") || vm.count("start-pose"))
-      throw InputError("with --robot give --start-joints (the start pose follows by forward kinematics), not --start-pose");
+      throw InputError(
+          "with --robot give --start-joints (the start pose follows by forward kinematics), not --start-pose");
     const auto q = option_numbers(vm, "start-joints", 6);
     for (int i = 0; i < 6; ++i) req.start_joints[i] = q[i];
   } else {
-    if (!vm.count("start-pose")) throw InputError("give the start: --start-pose FILE (or --robot NAME --start-joints q)");
+    if (!vm.count("start-pose"))
+      throw InputError("give the start: --start-pose FILE (or --robot NAME --start-joints q)");
     req.start = read_pose_file(vm["start-pose"].as<std::string>());
   }
   planning::TrajectoryHeuristic& P = req.heuristic;
-  const auto lift = option_numbers(vm, "lift", 3), arc = option_numbers(vm, "arc-poses", 2), lower = option_numbers(vm, "lower-poses", 2);
+  const auto lift = option_numbers(vm, "lift", 3), arc = option_numbers(vm, "arc-poses", 2),
+             lower = option_numbers(vm, "lower-poses", 2);
   P.lift_min_mm = lift[0], P.lift_per_deg = lift[1], P.lift_max_mm = lift[2];
   P.arc_deg_per_pose = arc[0], P.arc_poses_max = static_cast<int>(arc[1]);
   P.lower_deg_per_pose = lower[0], P.lower_poses_max = static_cast<int>(lower[1]);
   P.skip_lift_beyond_mm = vm["skip-lift-beyond"].as<double>();
   if (vm.count("centre")) req.centre = vec3(vm, "centre");
   req.check_collisions = !vm.count("no-collision-check");
-  const auto c = option_numbers(vm, "casing", 6), h = option_numbers(vm, "handle", 5), step = option_numbers(vm, "max-step", 2);
+  const auto c = option_numbers(vm, "casing", 6), h = option_numbers(vm, "handle", 5),
+             step = option_numbers(vm, "max-step", 2);
   planning::CoilCasing& casing = req.collision.casing;
-  casing.x_min = c[0], casing.x_max = c[1], casing.y_min = c[2], casing.y_max = c[3], casing.z_min = c[4], casing.z_max = c[5];
+  casing.x_min = c[0], casing.x_max = c[1], casing.y_min = c[2], casing.y_max = c[3], casing.z_min = c[4],
+  casing.z_max = c[5];
   casing.handle_length_mm = h[0], casing.handle_x_min = h[1], casing.handle_x_max = h[2], casing.handle_z_min = h[3],
   casing.handle_z_max = h[4];
   casing.sample_spacing_mm = vm["casing-spacing"].as<double>();
@@ -275,7 +297,7 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
   const auto plan = planning::plan_trajectory(*head, req, robot ? &*robot : nullptr);
   json out = planning::to_json(plan);
   out["head"] = vm["head"].as<std::string>();
-  emit(out, vm, outputs);
+  emit_plan(out, vm, outputs);
   return 0;
 }
 

@@ -4,8 +4,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "io/read_mesh.h"
 #include "registration/icp_registration.h"
 #include "registration/landmark_file.h"
@@ -16,20 +16,21 @@ namespace cm::cli {
 int run_register(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
-  opts.add_options()
-      ("surface", po::value<std::string>()->required(), "virtual head surface, image coordinates (mm)")
-      ("points", po::value<std::string>()->required(), "digitised scalp points CSV x,y,z (head-marker mm)")
-      ("landmarks", po::value<std::string>()->required(),
-       "landmarks CSV name,image_x,image_y,image_z,head_x,head_y,head_z (mm), at least 3")
-      ("targets", po::value<std::string>(), "optional true target positions, same columns: target errors")
-      ("out", po::value<std::string>()->required(), "result JSON ('-': stdout)")
-      ("no-outlier-deletion", "run ICP once on all points (no 3 x RMS deletion)")
-      ("outlier-factor", po::value<double>()->default_value(3.0), "delete points farther than this x RMS")
-      ("tolerance", po::value<double>()->default_value(1e-4), "ICP stops when no point moves more (mm)")
-      ("max-iterations", po::value<int>()->default_value(500), "ICP iterations per run");
+  opts.add_options()("surface", po::value<std::string>()->required(), "virtual head surface, image coordinates (mm)")(
+      "points", po::value<std::string>()->required(), "digitised scalp points CSV x,y,z (head-marker mm)")(
+      "landmarks", po::value<std::string>()->required(),
+      "landmarks CSV name,image_x,image_y,image_z,head_x,head_y,head_z (mm), at least 3")(
+      "targets", po::value<std::string>(), "optional true target positions, same columns: target errors")(
+      "out", po::value<std::string>()->required(), "result JSON ('-': stdout)")(
+      "no-outlier-deletion", "run ICP once on all points (no 3 x RMS deletion)")(
+      "outlier-factor", po::value<double>()->default_value(3.0), "delete points farther than this x RMS")(
+      "tolerance", po::value<double>()->default_value(1e-4), "ICP stops when no point moves more (mm)")(
+      "max-iterations", po::value<int>()->default_value(500), "ICP iterations per run");
   po::variables_map vm;
-  if (parse_options(args, "corticomap register --surface head.vtp --points digitized.csv --landmarks lm.csv "
-                          "--out reg.json [--targets targets.csv]", opts, vm))
+  if (parse_options(args,
+                    "corticomap register --surface head.vtp --points digitized.csv --landmarks lm.csv "
+                    "--out reg.json [--targets targets.csv]",
+                    opts, vm))
     return 0;
   OutputFiles outputs(option_paths(vm, {"surface", "points", "landmarks", "targets"}), option_paths(vm, {"out"}, true));
   const TriangleMesh surface = io::read_mesh(vm["surface"].as<std::string>());
@@ -66,9 +67,9 @@ int run_register(const std::vector<std::string>& args) {
   }
   write_output_text(vm["out"].as<std::string>(), j.dump(2) + "\n");
   outputs.commit();
-  std::cerr << "corticomap register: landmark FRE " << start.fre_rms << " mm; ICP " << r.iterations
-            << " iterations in " << r.rounds << " runs, " << r.outliers << " outliers deleted; inlier RMS " << r.rms
-            << " mm, max " << r.max << " mm; " << seconds << " s\n";
+  std::cerr << "corticomap register: landmark FRE " << start.fre_rms << " mm; ICP " << r.iterations << " iterations in "
+            << r.rounds << " runs, " << r.outliers << " outliers deleted; inlier RMS " << r.rms << " mm, max " << r.max
+            << " mm; " << seconds << " s\n";
   return 0;
 }
 

@@ -6,8 +6,8 @@
 #include "calibration/calibration_json.h"
 
 #include "calibration/calibration_simulator.h"
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -33,8 +33,8 @@ int run_simulate_calibration(const std::vector<std::string>& args) {
       "marker-side", po::value<double>(&o.marker_side)->default_value(50.0), "marker square side, mm")(
       "probe-side", po::value<double>(&o.probe_side)->default_value(25.0), "probe square side, mm");
   po::variables_map vm;
-  if (parse_options(args, "corticomap simulate calibration --n 500 --seed S --out cal.csv [--truth truth.json]",
-                    opts, vm))
+  if (parse_options(args, "corticomap simulate calibration --n 500 --seed S --out cal.csv [--truth truth.json]", opts,
+                    vm))
     return 0;
   if (n < 1) throw InputError("--n must be at least 1, got " + std::to_string(n));
   o.n = static_cast<size_t>(n);

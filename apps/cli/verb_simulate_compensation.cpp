@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "planning/compensation_simulation.h"
 #include "planning/force_sensor.h"
 #include "verbs.h"
@@ -23,8 +23,10 @@ namespace po = boost::program_options;
 
 void emit(const nlohmann::json& j, const po::variables_map& vm) {
   const std::string text = j.dump(2) + "\n";
-  if (vm.count("out")) write_output_text(vm["out"].as<std::string>(), text);
-  else std::cout << text;
+  if (vm.count("out"))
+    write_output_text(vm["out"].as<std::string>(), text);
+  else
+    std::cout << text;
 }
 }  // namespace
 
@@ -36,8 +38,9 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
   o.add_options()("robot", po::value<std::string>()->default_value("adept-viper-s850"),
                   "robot (needs max_joint_speed_deg_s / max_joint_acceleration_deg_s2 in its JSON)")(
       "motion", po::value<std::string>()->default_value(planning::head_motion_kind_name(H.kind)),
-      "head motion: still, drift, step, oscillation or wiggle")(
-      "amplitude", po::value<double>()->default_value(H.amplitude_mm), "step length / oscillation or wiggle amplitude (mm)")(
+      "head motion: still, drift, step, oscillation or wiggle")("amplitude",
+                                                                po::value<double>()->default_value(H.amplitude_mm),
+                                                                "step length / oscillation or wiggle amplitude (mm)")(
       "head-speed", po::value<double>()->default_value(H.speed_mm_s), "step and drift speed of the head marker (mm/s)")(
       "period", po::value<double>()->default_value(H.period_s), "oscillation / wiggle period (s)")(
       "rotation", po::value<double>()->default_value(H.rotation_deg), "rotation with the motion (deg; drift: deg/s)")(
@@ -46,25 +49,30 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
       "duration", po::value<double>()->default_value(D.duration_s), "simulated time (s)")(
       "rate", po::value<double>()->default_value(D.tracker_rate_hz), "tracker rate (Hz)")(
       "jitter", po::value<std::string>()->default_value(numbers_text({D.tracker_jitter_mm, D.tracker_jitter_deg})),
-      "tracker jitter sigma mm,deg")(
-      "tracker-latency", po::value<double>()->default_value(D.tracker_latency_s), "tracker latency (s)")(
+      "tracker jitter sigma mm,deg")("tracker-latency", po::value<double>()->default_value(D.tracker_latency_s),
+                                     "tracker latency (s)")(
       "dropout", po::value<double>()->default_value(D.dropout_probability), "probability that a reading is lost")(
-      "dropout-window", po::value<std::vector<std::string>>()->composing(), "t0,t1: no readings in [t0, t1) (repeatable)")(
-      "average", po::value<int>()->default_value(D.average), "ring-buffer pose average (readings)")(
+      "dropout-window", po::value<std::vector<std::string>>()->composing(),
+      "t0,t1: no readings in [t0, t1) (repeatable)")("average", po::value<int>()->default_value(D.average),
+                                                     "ring-buffer pose average (readings)")(
       "predict", "use the constant-velocity Kalman predictor instead of the ring-buffer mean")(
       "horizon", po::value<double>()->default_value(D.prediction_horizon_s),
       "prediction horizon (s; < 0: the reading's age + command latency + the last move's duration)")(
-      "predictor-acceleration", po::value<std::string>()->default_value(numbers_text({D.predictor.accel_sigma_mm_s2, D.predictor.accel_sigma_deg_s2})),
+      "predictor-acceleration",
+      po::value<std::string>()->default_value(
+          numbers_text({D.predictor.accel_sigma_mm_s2, D.predictor.accel_sigma_deg_s2})),
       "Kalman white-acceleration sigmas of the head: mm/s^2,deg/s^2")(
       "speed", po::value<double>()->default_value(100 * D.speed_fraction), "robot speed (% of maximum)")(
-      "acceleration", po::value<double>()->default_value(100 * D.acceleration_fraction), "robot acceleration (% of maximum)")(
-      "command-latency", po::value<double>()->default_value(D.command_latency_s), "command to motion start (s)")(
+      "acceleration", po::value<double>()->default_value(100 * D.acceleration_fraction),
+      "robot acceleration (% of maximum)")("command-latency", po::value<double>()->default_value(D.command_latency_s),
+                                           "command to motion start (s)")(
       "max-step", po::value<double>()->default_value(D.max_step_deg[0]), "per-update joint limit (deg)")(
       "max-joint-speed-fraction", po::value<double>()->default_value(L.joint_speed_fraction),
       "safety cap on the joint speed fraction ([Matthaeus2008]: 0.03 near the head)")(
       "max-coil-speed", po::value<double>()->default_value(L.max_coil_speed_mm_s), "safety: coil speed limit (mm/s)")(
       "max-marker-loss", po::value<double>()->default_value(L.max_marker_loss_s), "safety: e-stop after this loss (s)")(
-      "max-head-speed", po::value<double>()->default_value(L.max_head_speed_mm_s), "safety: e-stop above (mm/s; 0 off)")(
+      "max-head-speed", po::value<double>()->default_value(L.max_head_speed_mm_s),
+      "safety: e-stop above (mm/s; 0 off)")(
       "v-crit", po::value<double>()->default_value(L.v_crit_mm_s),
       "safety: e-stop when tracked and commanded coil velocities differ by more (mm/s; 0 off)")(
       "velocity-average", po::value<int>()->default_value(L.velocity_average), "n of Eq. 3.33 (0: Sec. 3.5.2.2 rule)")(
@@ -74,7 +82,8 @@ int run_simulate_compensation(const std::vector<std::string>& args) {
       "seed", po::value<unsigned long long>()->default_value(D.seed), "random seed")(
       "out", po::value<std::string>(), "write the JSON here (default: stdout)");
   po::variables_map vm;
-  if (parse_options(args, "corticomap simulate compensation [--motion step --amplitude 100 --speed 10 --average 5] [options]",
+  if (parse_options(args,
+                    "corticomap simulate compensation [--motion step --amplitude 100 --speed 10 --average 5] [options]",
                     o, vm))
     return 0;
   const robot::Robot robot = robot::Robot::load(vm["robot"].as<std::string>());
@@ -140,8 +149,10 @@ int run_simulate_contact(const std::vector<std::string>& args) {
   const planning::ForceSensorModel M;
   const planning::ApproachSettings A;
   po::options_description o("options");
-  o.add_options()("start-distance", po::value<double>()->default_value(A.start_distance_mm), "start above the planned point (mm)")(
-      "surface-error", po::value<double>()->default_value(A.surface_error_mm), "true scalp nearer than planned by (mm)")(
+  o.add_options()("start-distance", po::value<double>()->default_value(A.start_distance_mm),
+                  "start above the planned point (mm)")("surface-error",
+                                                        po::value<double>()->default_value(A.surface_error_mm),
+                                                        "true scalp nearer than planned by (mm)")(
       "approach-speed", po::value<double>()->default_value(A.speed_mm_s), "approach speed (mm/s)")(
       "deceleration", po::value<double>()->default_value(A.deceleration_mm_s2), "normal stop deceleration (mm/s^2)")(
       "tilt", po::value<double>()->default_value(A.tilt_deg), "coil tilt from straight down (deg)")(
@@ -157,7 +168,8 @@ int run_simulate_contact(const std::vector<std::string>& args) {
       "seed", po::value<unsigned long long>()->default_value(A.seed), "random seed")(
       "out", po::value<std::string>(), "write the JSON here (default: stdout)");
   po::variables_map vm;
-  if (parse_options(args, "corticomap simulate contact [--surface-error 2 --approach-speed 5 --tilt 30] [options]", o, vm))
+  if (parse_options(args, "corticomap simulate contact [--surface-error 2 --approach-speed 5 --tilt 30] [options]", o,
+                    vm))
     return 0;
   planning::ForceSensorModel m;
   m.rate_hz = vm["rate"].as<double>(), m.noise_N = vm["noise"].as<double>(), m.coil_mass_kg = vm["mass"].as<double>();

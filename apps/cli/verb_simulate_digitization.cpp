@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/output_files.h"
 #include "core/csv_table.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "io/read_mesh.h"
 #include "registration/simulate_digitization.h"
 #include "verbs.h"
@@ -17,27 +17,29 @@ int run_simulate_digitization(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
   const registration::DigitizationOptions d0;
-  opts.add_options()
-      ("surface", po::value<std::string>()->required(), "virtual head surface, image coordinates (mm)")
-      ("fiducials", po::value<std::string>()->required(),
-       "fiducials JSON (nasion, lpa, rpa, landmarks_10_20) in the surface's frame "
-       "(scripts/setup-anatomy.py writes meshes/fsaverage_fiducials.json)")
-      ("n", po::value<int>()->default_value(d0.n), "number of digitised points")
-      ("noise", po::value<double>()->default_value(d0.noise), "point noise sigma per axis (mm)")
-      ("landmark-noise", po::value<double>()->default_value(d0.landmark_noise), "landmark noise sigma per axis (mm)")
-      ("misplacement", po::value<std::string>()->default_value("20,20"), "max translation (mm),rotation (degrees)")
-      ("face-fraction", po::value<double>()->default_value(d0.face_fraction), "fraction of the points on the face")
-      ("outliers", po::value<double>()->default_value(d0.outlier_fraction), "fraction of gross outliers (10-30 mm off the skin)")
-      ("landmark-names", po::value<std::string>()->default_value("nasion,lpa,rpa"), "fiducials used as landmarks")
-      ("seed", po::value<unsigned long long>()->default_value(d0.seed), "random seed")
-      ("out-points", po::value<std::string>()->required(), "points CSV x,y,z (head-marker mm)")
-      ("out-landmarks", po::value<std::string>()->required(), "landmarks CSV name,image_*,head_*")
-      ("out-targets", po::value<std::string>(), "true C3, C4, Cz positions in both frames (for --targets)")
-      ("truth", po::value<std::string>()->required(), "JSON with the true T_image_from_head and outlier indices");
+  opts.add_options()("surface", po::value<std::string>()->required(), "virtual head surface, image coordinates (mm)")(
+      "fiducials", po::value<std::string>()->required(),
+      "fiducials JSON (nasion, lpa, rpa, landmarks_10_20) in the surface's frame "
+      "(scripts/setup-anatomy.py writes meshes/fsaverage_fiducials.json)")("n", po::value<int>()->default_value(d0.n),
+                                                                           "number of digitised points")(
+      "noise", po::value<double>()->default_value(d0.noise), "point noise sigma per axis (mm)")(
+      "landmark-noise", po::value<double>()->default_value(d0.landmark_noise), "landmark noise sigma per axis (mm)")(
+      "misplacement", po::value<std::string>()->default_value("20,20"), "max translation (mm),rotation (degrees)")(
+      "face-fraction", po::value<double>()->default_value(d0.face_fraction), "fraction of the points on the face")(
+      "outliers", po::value<double>()->default_value(d0.outlier_fraction),
+      "fraction of gross outliers (10-30 mm off the skin)")(
+      "landmark-names", po::value<std::string>()->default_value("nasion,lpa,rpa"), "fiducials used as landmarks")(
+      "seed", po::value<unsigned long long>()->default_value(d0.seed), "random seed")(
+      "out-points", po::value<std::string>()->required(), "points CSV x,y,z (head-marker mm)")(
+      "out-landmarks", po::value<std::string>()->required(), "landmarks CSV name,image_*,head_*")(
+      "out-targets", po::value<std::string>(), "true C3, C4, Cz positions in both frames (for --targets)")(
+      "truth", po::value<std::string>()->required(), "JSON with the true T_image_from_head and outlier indices");
   po::variables_map vm;
-  if (parse_options(args, "corticomap simulate digitization --surface head.vtp --n 500 --noise 0.5 "
-                          "--landmark-noise 3 --misplacement 20,20 --seed S --out-points p.csv --out-landmarks "
-                          "lm.csv --truth truth.json", opts, vm))
+  if (parse_options(args,
+                    "corticomap simulate digitization --surface head.vtp --n 500 --noise 0.5 "
+                    "--landmark-noise 3 --misplacement 20,20 --seed S --out-points p.csv --out-landmarks "
+                    "lm.csv --truth truth.json",
+                    opts, vm))
     return 0;
   OutputFiles outputs(option_paths(vm, {"surface", "fiducials"}),
                       option_paths(vm, {"out-points", "out-landmarks", "out-targets", "truth"}));

@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "coil/load_coil.h"
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "io/read_mesh.h"
 #include "mapping/simulate_mapping.h"
 #include "verbs.h"
@@ -14,24 +14,26 @@ namespace cm::cli {
 int run_simulate_mapping(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
-  opts.add_options()
-      ("cortex", po::value<std::string>()->required(), "cortex surface (mm)")
-      ("scalp", po::value<std::string>()->required(), "scalp surface in the same frame (mm)")
-      ("coil", po::value<std::string>()->required(), "coil model")
-      ("hotspot-vertex", po::value<int>(), "planted hotspot: a cortex vertex index")
-      ("hotspot-mm", po::value<std::string>(), "planted hotspot: the cortex vertex nearest to x,y,z (mm)")
-      ("n", po::value<int>()->default_value(40), "number of pulses")
-      ("seed", po::value<unsigned long long>()->default_value(1), "random seed")
-      ("noise", po::value<double>()->default_value(0.2), "sigma of the multiplicative log-normal response noise")
-      ("spread", po::value<double>()->default_value(20.0), "radius (mm) of the stimulated scalp area")
-      ("yaw-jitter", po::value<double>()->default_value(10.0), "uniform yaw jitter (degrees) about the 45-degree handle direction")
-      ("muscle", po::value<std::string>()->default_value("APB"), "name of the response column")
-      ("didt", po::value<double>()->default_value(1e6), "dI/dt (A/s) of every pulse")
-      ("out", po::value<std::string>()->required(), "stimulation records CSV")
-      ("truth", po::value<std::string>(), "also write the planted hotspot as JSON {hotspot_vertex, hotspot_mm}");
+  opts.add_options()("cortex", po::value<std::string>()->required(), "cortex surface (mm)")(
+      "scalp", po::value<std::string>()->required(), "scalp surface in the same frame (mm)")(
+      "coil", po::value<std::string>()->required(), "coil model")("hotspot-vertex", po::value<int>(),
+                                                                  "planted hotspot: a cortex vertex index")(
+      "hotspot-mm", po::value<std::string>(), "planted hotspot: the cortex vertex nearest to x,y,z (mm)")(
+      "n", po::value<int>()->default_value(40), "number of pulses")(
+      "seed", po::value<unsigned long long>()->default_value(1), "random seed")(
+      "noise", po::value<double>()->default_value(0.2), "sigma of the multiplicative log-normal response noise")(
+      "spread", po::value<double>()->default_value(20.0), "radius (mm) of the stimulated scalp area")(
+      "yaw-jitter", po::value<double>()->default_value(10.0),
+      "uniform yaw jitter (degrees) about the 45-degree handle direction")(
+      "muscle", po::value<std::string>()->default_value("APB"), "name of the response column")(
+      "didt", po::value<double>()->default_value(1e6), "dI/dt (A/s) of every pulse")(
+      "out", po::value<std::string>()->required(), "stimulation records CSV")(
+      "truth", po::value<std::string>(), "also write the planted hotspot as JSON {hotspot_vertex, hotspot_mm}");
   po::variables_map vm;
-  if (parse_options(args, "corticomap simulate mapping --cortex M --scalp S --coil C (--hotspot-vertex V | "
-                          "--hotspot-mm x,y,z) --n N --seed K [--noise sigma] --out stimuli.csv", opts, vm))
+  if (parse_options(args,
+                    "corticomap simulate mapping --cortex M --scalp S --coil C (--hotspot-vertex V | "
+                    "--hotspot-mm x,y,z) --n N --seed K [--noise sigma] --out stimuli.csv",
+                    opts, vm))
     return 0;
   if (vm.count("hotspot-vertex") == vm.count("hotspot-mm"))
     throw InputError("give exactly one of --hotspot-vertex and --hotspot-mm");

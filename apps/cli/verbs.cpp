@@ -14,6 +14,7 @@ int run_coil(const std::vector<std::string>& args);
 int run_bench(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
 int run_map(const std::vector<std::string>& args);
+int run_next_site(const std::vector<std::string>& args);
 int run_plan(const std::vector<std::string>& args);
 int run_calibrate(const std::vector<std::string>& args);
 int run_headmodel(const std::vector<std::string>& args);
@@ -24,12 +25,16 @@ const std::vector<Verb>& verbs() {
       {"field", run_field, "E, B or A of a coil at points (CSV in, CSV out)"},
       {"coil", run_coil, "coil models: 'coil info FILE', 'coil generate ...'"},
       {"map", run_map, "motor-cortex maps: Kendall tau-b and more per vertex, hotspots (the main job)"},
+      {"next-site", run_next_site,
+       "adaptive mapping: rank candidate coil poses by how well they separate the leading hotspots so far"},
       {"simulate", run_simulate, "synthetic data sets: 'simulate <what> --help'"},
       {"calibrate", run_calibrate, "hand/eye + coil calibration: QR36, QR24, refined, robust; --convergence"},
-      {"plan", run_plan, "robot kinematics, coil targets, grids, trajectories, optimal paths: 'plan fk|ik|path|target|grid|trajectory'"},
+      {"plan", run_plan,
+       "robot kinematics, coil targets, grids, trajectories, optimal paths: 'plan fk|ik|path|target|grid|trajectory'"},
       {"headmodel", run_headmodel, "virtual head surface from an MRI (--mri) or digitised scalp points (--points)"},
       {"register", run_register, "head-to-image registration: landmarks (Horn), ICP, 3 x RMS outlier deletion"},
-      {"bench", run_bench, "native throughput: 'bench field|map|plan|machine' (NumPy baselines: python -m corticomap.bench)"},
+      {"bench", run_bench,
+       "native throughput: 'bench field|map|plan|machine' (NumPy baselines: python -m corticomap.bench)"},
   };
   return table;
 }
@@ -55,8 +60,8 @@ std::vector<double> option_numbers(const boost::program_options::variables_map& 
   double x;
   while (in >> x) v.push_back(x);
   if (!in.eof() || v.size() != expected || !std::all_of(v.begin(), v.end(), [](double y) { return std::isfinite(y); }))
-    throw InputError("--" + option + ": expected " + std::to_string(expected) + " finite numbers separated by commas, got '" +
-                     text + "'");
+    throw InputError("--" + option + ": expected " + std::to_string(expected) +
+                     " finite numbers separated by commas, got '" + text + "'");
   return v;
 }
 

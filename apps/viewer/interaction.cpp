@@ -19,8 +19,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 
 namespace cm::viewer {
 namespace {
@@ -198,16 +198,33 @@ bool apply_key(Scene& s, PickChart& c, char key) {
   };
   const auto& d = *s.data;
   switch (key) {
-    case 'a': case 'A':
+    case 'a':
+    case 'A':
       show_array(s, (s.state.array + (key == 'a' ? 1 : -1) + static_cast<int>(d.names.size())) %
                         static_cast<int>(d.names.size()));
       break;
-    case 'm': case 'M': show_array(s, next_array(d, s.state.array, true, key == 'm' ? 1 : -1)); break;
-    case 's': case 'S': show_array(s, next_array(d, s.state.array, false, key == 's' ? 1 : -1)); break;
-    case '[': s.state.floor_given = true; set_floor(s, s.state.floor / 1.25); break;
-    case ']': s.state.floor_given = true; set_floor(s, s.state.floor * 1.25); break;
-    case 'h': toggle(s.head); break;
-    case 't': toggle(s.sites); break;
+    case 'm':
+    case 'M':
+      show_array(s, next_array(d, s.state.array, true, key == 'm' ? 1 : -1));
+      break;
+    case 's':
+    case 'S':
+      show_array(s, next_array(d, s.state.array, false, key == 's' ? 1 : -1));
+      break;
+    case '[':
+      s.state.floor_given = true;
+      set_floor(s, s.state.floor / 1.25);
+      break;
+    case ']':
+      s.state.floor_given = true;
+      set_floor(s, s.state.floor * 1.25);
+      break;
+    case 'h':
+      toggle(s.head);
+      break;
+    case 't':
+      toggle(s.sites);
+      break;
     case 'o':
       toggle(s.spheres);
       if (s.spheres) s.response_bar->SetVisibility(s.spheres->GetVisibility());
@@ -216,17 +233,29 @@ bool apply_key(Scene& s, PickChart& c, char key) {
       s.state.coil_shown = !s.state.coil_shown;
       if (s.coil && s.state.site >= 0) s.coil->SetVisibility(s.state.coil_shown);
       break;
-    case 'n': case 'N':
+    case 'n':
+    case 'N':
       if (!d.records) return false;
       s.state.site_given = true;
       set_site(s, (s.state.site + (key == 'n' ? 1 : -1) + static_cast<int>(d.records->poses.size())) %
                       static_cast<int>(d.records->poses.size()));
       break;
-    case '-': opacity(s.head, -0.1); break;
-    case '+': case '=': opacity(s.head, 0.1); break;
-    case ',': opacity(s.cortex, -0.1); break;
-    case '.': opacity(s.cortex, 0.1); break;
-    case 'x': hide_pick(s, c); break;
+    case '-':
+      opacity(s.head, -0.1);
+      break;
+    case '+':
+    case '=':
+      opacity(s.head, 0.1);
+      break;
+    case ',':
+      opacity(s.cortex, -0.1);
+      break;
+    case '.':
+      opacity(s.cortex, 0.1);
+      break;
+    case 'x':
+      hide_pick(s, c);
+      break;
     case 'v': {
       const char* order[] = {"lateral", "top", "front", "medial", "back", "hotspot"};
       int i = 0;
@@ -234,8 +263,11 @@ bool apply_key(Scene& s, PickChart& c, char key) {
       set_camera(s, order[(i + 1) % 6]);
       break;
     }
-    case 'r': set_camera(s, s.state.camera); break;
-    default: return false;
+    case 'r':
+      set_camera(s, s.state.camera);
+      break;
+    default:
+      return false;
   }
   if (key == 'a' || key == 'A' || key == 'm' || key == 'M' || key == 's' || key == 'S') refresh_pick(s, c);
   s.title->SetInput(title_text(s).c_str());

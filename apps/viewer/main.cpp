@@ -22,13 +22,18 @@ namespace {
 // Without an X display: exec "xvfb-run -n N -a -s '-screen 0 WxHx24' <this program> <args>"; returns
 // only when that fails.
 int rerun_under_xvfb(int argc, char** argv, const cm::viewer::ViewOptions& o) {
-  const std::string screen = "-screen 0 " + std::to_string(std::max(o.width, 1280)) + "x" +
-                             std::to_string(std::max(o.height, 1024)) + "x24";
+  const std::string screen =
+      "-screen 0 " + std::to_string(std::max(o.width, 1280)) + "x" + std::to_string(std::max(o.height, 1024)) + "x24";
   char self[4096] = {0};
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);  // xvfb-run's /proc/self is a shell
   // -a searches upwards from -n for a free server number (and retries when Xvfb fails to start);
   // a pid-derived start keeps parallel runs (tests, demo) apart.
-  std::vector<std::string> args = {"xvfb-run", "-n", std::to_string(100 + getpid() % 800), "-a", "-s", screen,
+  std::vector<std::string> args = {"xvfb-run",
+                                   "-n",
+                                   std::to_string(100 + getpid() % 800),
+                                   "-a",
+                                   "-s",
+                                   screen,
                                    n > 0 ? std::string(self, n) : std::string(argv[0])};
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
   std::vector<char*> c_args;
@@ -92,12 +97,13 @@ int main(int argc, char** argv) {
         bool visible = false;
         double mm_per_pixel = 0;
         hotspot_pixel(scene, &x, &y, &visible, &mm_per_pixel);
-        std::cout << "hotspot_pixel " << x << " " << y << " vertex " << current_hotspot(scene) << " visible "
-                  << visible << " mm_per_pixel " << mm_per_pixel << std::endl;
+        std::cout << "hotspot_pixel " << x << " " << y << " vertex " << current_hotspot(scene) << " visible " << visible
+                  << " mm_per_pixel " << mm_per_pixel << std::endl;
       }
       write_png(scene.window, o.screenshot);
       const std::string& name = data.names[scene.state.array];
-      const ColourRange r = colour_range(data.arrays.at(name), parse_array_name(name).best_is_maximum, scene.state.floor);
+      const ColourRange r =
+          colour_range(data.arrays.at(name), parse_array_name(name).best_is_maximum, scene.state.floor);
       std::printf("wrote %s: %s, colour range %.9g .. %.9g, hotspot vertex %d\n", o.screenshot.c_str(), name.c_str(),
                   r.lo, r.hi, current_hotspot(scene));
       return 0;

@@ -54,7 +54,8 @@ PickChart add_pick_chart(Scene& s, const std::string& quantity) {
 std::string show_pick(Scene& s, PickChart& c, int v) {
   const ViewData& d = *s.data;
   if (v < 0 || v >= d.cortex.vertices.rows())
-    throw InputError("pick: vertex " + std::to_string(v) + " outside 0.." + std::to_string(d.cortex.vertices.rows() - 1));
+    throw InputError("pick: vertex " + std::to_string(v) + " outside 0.." +
+                     std::to_string(d.cortex.vertices.rows() - 1));
   s.state.picked = v;
   const std::string& name = d.names[s.state.array];
   const double value = d.arrays.at(name)[v];

@@ -35,7 +35,10 @@ constexpr double kRingRadius = 5.0;    // mm, hotspot ring
 
 vtkSmartPointer<vtkActor> actor_for(vtkAlgorithmOutput* port, vtkPolyData* data = nullptr) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  if (port) mapper->SetInputConnection(port); else mapper->SetInputData(data);
+  if (port)
+    mapper->SetInputConnection(port);
+  else
+    mapper->SetInputData(data);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   return actor;
@@ -127,7 +130,10 @@ void set_map_colours(vtkLookupTable* lut, const ColourRange& r) {
   lut->SetNumberOfTableValues(256);
   lut->SetTableRange(r.lo, r.hi);
   // Red at the floor to blue at the best value ([Matthaeus2008]'s Figs 4.9-4.12 colour order).
-  if (r.best_is_maximum) lut->SetHueRange(0.0, 0.667); else lut->SetHueRange(0.667, 0.0);
+  if (r.best_is_maximum)
+    lut->SetHueRange(0.0, 0.667);
+  else
+    lut->SetHueRange(0.667, 0.0);
   lut->SetSaturationRange(1, 1);
   lut->SetValueRange(1, 1);
   lut->SetBelowRangeColor(kGrey[0], kGrey[1], kGrey[2], 1);

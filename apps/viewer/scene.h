@@ -27,7 +27,7 @@ struct SceneState {
   int picked = -1;
   std::string camera = "lateral";
   double head_opacity = 0.2, cortex_opacity = 1.0;
-  bool coil_shown = true;    // the user's c toggle, kept when the site changes
+  bool coil_shown = true;  // the user's c toggle, kept when the site changes
 };
 
 struct Scene {

@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "coil/load_coil.h"
-#include "core/json_file.h"
 #include "core/input_error.h"
+#include "core/json_file.h"
 #include "io/read_mesh.h"
 #include "mapping/field_matrix.h"
 #include "stats/statistic.h"
@@ -55,7 +55,8 @@ ViewData load_view_data(const ViewInputs& in) {
     d.cortex = io::read_mesh(in.map_path);
     all = io::read_vtp_arrays(in.map_path, &n_points);
   } catch (const InputError& e) {
-    throw InputError(std::string(e.what()) + "; the map must be a .vtp surface with point arrays such as "
+    throw InputError(std::string(e.what()) +
+                     "; the map must be a .vtp surface with point arrays such as "
                      "APB_kendall, as 'corticomap map --out MAP.vtp' writes");
   }
   for (auto& [name, values] : all) {
@@ -64,13 +65,15 @@ ViewData load_view_data(const ViewInputs& in) {
     d.arrays[name] = std::move(values);
   }
   if (d.names.empty())
-    throw_input_error(in.map_path, 0, "the map has no scalar point arrays to show (expected e.g. APB_kendall "
+    throw_input_error(in.map_path, 0,
+                      "the map has no scalar point arrays to show (expected e.g. APB_kendall "
                       "from 'corticomap map')");
   if (!in.head_path.empty()) {
     try {
       d.head = io::read_mesh(in.head_path);
     } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) + "; --head reads .vtp .vtk .stl .ply .obj .gii .gii.gz and FreeSurfer "
+      throw InputError(std::string(e.what()) +
+                       "; --head reads .vtp .vtk .stl .ply .obj .gii .gii.gz and FreeSurfer "
                        "surfaces (lh.pial)");
     }
   }
@@ -125,7 +128,10 @@ ColourRange colour_range(const std::vector<double>& values, bool best_is_maximum
   }
   if (!(r.hi > r.lo)) {  // constant map, or a maximum of 0
     const double pad = std::max(1e-12, 1e-6 * std::abs(best_is_maximum ? hi : lo));
-    if (best_is_maximum) r.lo = r.hi - pad; else r.hi = r.lo + pad;
+    if (best_is_maximum)
+      r.lo = r.hi - pad;
+    else
+      r.hi = r.lo + pad;
   }
   return r;
 }

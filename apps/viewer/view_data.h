@@ -21,8 +21,8 @@
 namespace cm::viewer {
 
 struct ArrayName {
-  std::string muscle;         // "" when the name is not <muscle>_<stat>
-  std::string stat;           // statistic name, or "" for other arrays
+  std::string muscle;  // "" when the name is not <muscle>_<stat>
+  std::string stat;    // statistic name, or "" for other arrays
   bool best_is_maximum = true;
 };
 
@@ -35,8 +35,8 @@ struct ViewInputs {
 
 struct ViewData {
   TriangleMesh cortex;
-  std::vector<std::string> names;            // scalar point arrays, file (alphabetical) order
-  io::PointArrays arrays;                        // only the scalar ones
+  std::vector<std::string> names;  // scalar point arrays, file (alphabetical) order
+  io::PointArrays arrays;          // only the scalar ones
   std::optional<TriangleMesh> head;
   std::optional<mapping::StimulationRecords> records;
   std::optional<nlohmann::json> summary;
@@ -59,8 +59,8 @@ int default_array(const ViewData& data);
 int next_array(const ViewData& data, int current, bool by_muscle, int step);
 
 struct ColourRange {
-  double lo = 0, hi = 1;         // the lookup table's range; outside it: grey
-  bool best_is_maximum = true;   // true: top colour at hi, below lo grey; false: top at lo
+  double lo = 0, hi = 1;        // the lookup table's range; outside it: grey
+  bool best_is_maximum = true;  // true: top colour at hi, below lo grey; false: top at lo
 };
 
 // floor: fraction (> 0) as in the header comment. Non-finite values are ignored; a constant

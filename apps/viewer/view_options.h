@@ -9,11 +9,11 @@ namespace cm::viewer {
 
 struct ViewOptions {
   ViewInputs inputs;
-  std::string array;                 // "" = default_array()
-  std::optional<double> floor;       // colour floor fraction (view_data.h); none = per statistic
-  std::optional<int> site;           // pulse whose coil pose is drawn; none = strongest response
-  std::string camera = "lateral";    // lateral medial top front back
-  std::string screenshot;            // PNG path: render offscreen, write, exit
+  std::string array;               // "" = default_array()
+  std::optional<double> floor;     // colour floor fraction (view_data.h); none = per statistic
+  std::optional<int> site;         // pulse whose coil pose is drawn; none = strongest response
+  std::string camera = "lateral";  // lateral medial top front back
+  std::string screenshot;          // PNG path: render offscreen, write, exit
   int width = 1600, height = 1000;
   double head_opacity = 0.2;
   double cortex_opacity = 1.0;

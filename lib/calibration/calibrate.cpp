@@ -29,8 +29,10 @@ CalibrationResult calibrate(const CalibrationData& train, const std::string& met
   if (method != "qr36" && method != "qr24" && method != "refined" && method != "robust")
     throw InputError("unknown calibration method '" + method + "' (expected qr36, qr24, refined or robust)");
   if (method != "qr24" && !train.has_probe())
-    throw_input_error(train.path, 0, "method '" + method + "' needs probe columns C11..C34 (only qr24 works on "
-                                     "marker data alone)");
+    throw_input_error(train.path, 0,
+                      "method '" + method +
+                          "' needs probe columns C11..C34 (only qr24 works on "
+                          "marker data alone)");
   if (method == "qr36") {
     take_linear(r, solve_qr36(train.A, train.B, train.C));
   } else if (method == "qr24") {
@@ -65,8 +67,7 @@ CalibrationResult calibrate(const CalibrationData& train, const std::string& met
 }
 
 CalibrationErrors evaluate(const CalibrationResult& r, const CalibrationData& test, bool use_raw) {
-  if (r.has_probe && !test.has_probe())
-    throw_input_error(test.path, 0, "test rows have no probe columns C11..C34");
+  if (r.has_probe && !test.has_probe()) throw_input_error(test.path, 0, "test rows have no probe columns C11..C34");
   const std::vector<Pose> none;
   const std::vector<Pose>& C = r.has_probe ? test.C : none;
   if (use_raw) return calibration_errors_two_z(r.X_raw, r.Y_raw, r.Z_raw, r.Z_probe_raw, test.A, test.B, C);

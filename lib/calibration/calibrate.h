@@ -16,14 +16,14 @@ namespace cm::calibration {
 
 struct CalibrationResult {
   std::string method;
-  Pose X, Y, Z, Z_probe;                 // orthonormalised / rigid; Z_probe = Z except for qr24
-  Pose X_raw, Y_raw, Z_raw, Z_probe_raw; // before orthonormalisation (= rigid ones for "refined")
+  Pose X, Y, Z, Z_probe;                  // orthonormalised / rigid; Z_probe = Z except for qr24
+  Pose X_raw, Y_raw, Z_raw, Z_probe_raw;  // before orthonormalisation (= rigid ones for "refined")
   bool has_probe = false;
-  bool two_z = false;                    // qr24 with probe data
-  std::vector<size_t> outliers;          // robust: 0-based training rows with weight 0
-  int iterations = 0;                    // refined / robust
+  bool two_z = false;                       // qr24 with probe data
+  std::vector<size_t> outliers;             // robust: 0-based training rows with weight 0
+  int iterations = 0;                       // refined / robust
   double initial_cost = 0, final_cost = 0;  // refined: Eq. 7 squared objective before/after LM
-  double condition = 0;                  // of the (column-scaled) linear system, the worse of two for qr24
+  double condition = 0;                     // of the (column-scaled) linear system, the worse of two for qr24
 };
 
 // "qr36", "qr24", "refined" or "robust". Throws InputError for an unknown method or when the method

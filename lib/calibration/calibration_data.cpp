@@ -113,8 +113,8 @@ std::vector<std::string> rigidity_warnings(const CalibrationData& data, double t
 RowRange parse_row_range(const std::string& text, size_t size, const std::string& option) {
   RowRange r;
   auto bad = [&](const std::string& why) -> RowRange {
-    throw InputError(option + " '" + text + "': " + why + " (expected FIRST:LAST, 1-based, inclusive, within 1:" +
-                     std::to_string(size) + ")");
+    throw InputError(option + " '" + text + "': " + why +
+                     " (expected FIRST:LAST, 1-based, inclusive, within 1:" + std::to_string(size) + ")");
   };
   long a = 0, b = 0;
   char colon = 0, extra = 0;

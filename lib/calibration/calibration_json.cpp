@@ -1,6 +1,6 @@
 #include "calibration/calibration_json.h"
 
-#include "core/json_eigen.h"
+#include "core/json_members.h"
 
 namespace cm::calibration {
 
@@ -8,9 +8,8 @@ const char* const kCalibrationFrames =
     "X = ^E T_M (flange <- marker), Y = ^E T_P (flange <- probe), Z = ^R T_T (robot <- tracker); mm";
 
 void to_json(nlohmann::json& j, const CalibrationErrors& e) {
-  j = {{"e_M", e.e_M},         {"e_P", e.e_P},         {"e_z", e.e_z},         {"e_t", e.e_t},
-       {"theta_M", e.theta_M}, {"theta_P", e.theta_P}, {"theta_z", e.theta_z}, {"theta_t", e.theta_t},
-       {"test_poses", e.poses}};
+  CM_JSON_MEMBERS(j, e, e_M, e_P, e_z, e_t, theta_M, theta_P, theta_z, theta_t);
+  j["test_poses"] = e.poses;
 }
 
 void to_json(nlohmann::json& j, const ConvergenceRow& r) {
@@ -19,32 +18,21 @@ void to_json(nlohmann::json& j, const ConvergenceRow& r) {
 }
 
 void to_json(nlohmann::json& j, const LinearSolution& s) {
-  j = {{"X", s.X},         {"Y", s.Y},         {"Z", s.Z},       {"X_raw", s.X_raw},         {"Y_raw", s.Y_raw},
-       {"Z_raw", s.Z_raw}, {"rank", s.rank}, {"residual", s.residual}, {"condition", s.condition}};
+  CM_JSON_MEMBERS(j, s, X, Y, Z, X_raw, Y_raw, Z_raw, rank, residual, condition);
 }
 
 void to_json(nlohmann::json& j, const RefinedSolution& s) {
-  j = {{"X", s.X},
-       {"Y", s.Y},
-       {"Z", s.Z},
-       {"initial_cost", s.initial_cost},
-       {"final_cost", s.final_cost},
-       {"iterations", s.iterations},
-       {"converged", s.converged}};
+  CM_JSON_MEMBERS(j, s, X, Y, Z, initial_cost, final_cost, iterations, converged);
 }
 
 void to_json(nlohmann::json& j, const RobustSolution& s) {
   j = s.solution;
-  j.update(nlohmann::json{{"weights", s.weights},
-                          {"outliers", s.outliers},
-                          {"iterations", s.iterations},
-                          {"median_score", s.median_score}});
+  CM_JSON_MEMBERS(j, s, weights, outliers, iterations, median_score);
 }
 
 void to_json(nlohmann::json& j, const CalibrationResult& r) {
-  j = {{"method", r.method}, {"condition", r.condition}, {"frames", kCalibrationFrames},
-       {"X", r.X},           {"Z", r.Z},                 {"X_raw", r.X_raw},
-       {"Z_raw", r.Z_raw}};
+  j = {{"method", r.method}, {"condition", r.condition}, {"frames", kCalibrationFrames}, {"X", r.X}, {"Z", r.Z},
+       {"X_raw", r.X_raw},   {"Z_raw", r.Z_raw}};
   if (r.has_probe) j["Y"] = r.Y, j["Y_raw"] = r.Y_raw;
   if (r.two_z) j["Z_probe"] = r.Z_probe, j["Z_probe_raw"] = r.Z_probe_raw;
   if (r.method == "refined")
@@ -54,18 +42,10 @@ void to_json(nlohmann::json& j, const CalibrationResult& r) {
 
 void to_json(nlohmann::json& j, const SimulatedCalibration& s) {
   const CalibrationSimulationOptions& o = s.options;
-  j = {{"X", s.X},
-       {"Y", s.Y},
-       {"Z", s.Z},
-       {"n", o.n},
-       {"seed", o.seed},
-       {"point_sigma_mm", o.point_sigma},
-       {"robot_sigma_deg", o.robot_sigma_deg},
-       {"robot_sigma_mm", o.robot_sigma_mm},
-       {"robot_range_mm", o.robot_range},
-       {"marker_side_mm", o.marker_side},
-       {"probe_side_mm", o.probe_side},
-       {"frames", kCalibrationFrames}};
+  CM_JSON_MEMBERS(j, s, X, Y, Z);
+  CM_JSON_MEMBERS(j, o, n, seed, robot_sigma_deg, robot_sigma_mm);
+  j["point_sigma_mm"] = o.point_sigma, j["robot_range_mm"] = o.robot_range;
+  j["marker_side_mm"] = o.marker_side, j["probe_side_mm"] = o.probe_side, j["frames"] = kCalibrationFrames;
 }
 
 }  // namespace cm::calibration

@@ -68,9 +68,9 @@ Pose tracked(const Pose& T, const Eigen::Matrix3Xd& body, double sigma, Rng& rng
 
 SimulatedCalibration simulate_calibration(const CalibrationSimulationOptions& o) {
   require_count(double(o.n), limits::kMaxCalibrationSamples, "simulate calibration: --n", 1);
-  const std::pair<double, const char*> checked[] = {{o.point_sigma, "point_sigma"},   {o.robot_sigma_deg, "robot_sigma_deg"},
-                                                    {o.robot_sigma_mm, "robot_sigma_mm"}, {o.robot_range, "robot_range"},
-                                                    {o.marker_side, "marker_side"},   {o.probe_side, "probe_side"}};
+  const std::pair<double, const char*> checked[] = {
+      {o.point_sigma, "point_sigma"}, {o.robot_sigma_deg, "robot_sigma_deg"}, {o.robot_sigma_mm, "robot_sigma_mm"},
+      {o.robot_range, "robot_range"}, {o.marker_side, "marker_side"},         {o.probe_side, "probe_side"}};
   for (const auto& [v, name] : checked)
     require_range(v, 0, limits::kMaxCoordinateMm, std::string("simulate calibration: ") + name);
   if (!(o.point_sigma >= 0 && o.robot_sigma_deg >= 0 && o.robot_sigma_mm >= 0 && o.robot_range >= 0))

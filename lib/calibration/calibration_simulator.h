@@ -5,10 +5,9 @@
 //   A_i: random rotations, translation elements uniform in [-robot_range, robot_range] mm (the paper
 //        leaves this open; default 500 mm);
 //   B_i = Z^-1 A_i X, C_i = Z^-1 A_i Y; then the 4 points of the marker (50 mm square) and the probe
-//   (25 mm square; both sides are options) are moved by B_i, C_i, each coordinate disturbed by N(0, point_sigma) and the
-//   matrices re-fitted with Horn's method: B~_i = horn(marker, B_i marker + S_i);
-//   A~_i = [R[A_i] rot_a(theta), T[A_i] + s], a a random unit axis, theta ~ N(0, robot_sigma_deg),
-//   s ~ N(0, robot_sigma_mm) per element.
+//   (25 mm square; both sides are options) are moved by B_i, C_i, each coordinate disturbed by N(0, point_sigma) and
+//   the matrices re-fitted with Horn's method: B~_i = horn(marker, B_i marker + S_i); A~_i = [R[A_i] rot_a(theta),
+//   T[A_i] + s], a a random unit axis, theta ~ N(0, robot_sigma_deg), s ~ N(0, robot_sigma_mm) per element.
 // Random rotations are uniform on SO(3) (normalised Gaussian quaternions). Deterministic: one
 // std::mt19937_64 stream with our own uniform and Box-Muller normal sampling, identical on every
 // platform, draws taken in a fixed order (see the .cpp).
@@ -22,12 +21,12 @@ namespace cm::calibration {
 struct CalibrationSimulationOptions {
   size_t n = 500;
   std::uint64_t seed = 1;
-  double point_sigma = 0.05;       // mm, each marker/probe point coordinate
-  double robot_sigma_deg = 0.05;   // degrees, robot rotation about a random axis
-  double robot_sigma_mm = 0.05;    // mm, each robot translation element
-  double robot_range = 500.0;      // mm, robot translation elements in [-range, range]
-  double marker_side = 50.0;       // mm, the marker's 4-point square
-  double probe_side = 25.0;        // mm, the probe's 4-point square
+  double point_sigma = 0.05;      // mm, each marker/probe point coordinate
+  double robot_sigma_deg = 0.05;  // degrees, robot rotation about a random axis
+  double robot_sigma_mm = 0.05;   // mm, each robot translation element
+  double robot_range = 500.0;     // mm, robot translation elements in [-range, range]
+  double marker_side = 50.0;      // mm, the marker's 4-point square
+  double probe_side = 25.0;       // mm, the probe's 4-point square
 };
 
 struct SimulatedCalibration {

@@ -25,8 +25,9 @@ std::vector<ConvergenceRow> convergence_run(const CalibrationData& data, const s
     throw InputError("convergence: training rows 1.." + std::to_string(n_max) + " overlap the test rows " +
                      std::to_string(test.first) + ":" + std::to_string(test.last));
   if (test.last > data.size() || test.first < 1)
-    throw_input_error(data.path, 0, "test rows " + std::to_string(test.first) + ":" + std::to_string(test.last) +
-                                        " but the data has " + std::to_string(data.size()) + " rows");
+    throw_input_error(data.path, 0,
+                      "test rows " + std::to_string(test.first) + ":" + std::to_string(test.last) +
+                          " but the data has " + std::to_string(data.size()) + " rows");
   const CalibrationData testing = select_rows(data, test);
   std::vector<ConvergenceRow> rows;
   for (size_t n = n_min; n <= n_max; ++n) {
@@ -38,8 +39,7 @@ std::vector<ConvergenceRow> convergence_run(const CalibrationData& data, const s
   return rows;
 }
 
-std::vector<ConvergenceStat> convergence_statistics(const std::vector<ConvergenceRow>& rows,
-                                                    const std::string& which) {
+std::vector<ConvergenceStat> convergence_statistics(const std::vector<ConvergenceRow>& rows, const std::string& which) {
   if (rows.empty()) return {};
   std::vector<size_t> order(rows.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;

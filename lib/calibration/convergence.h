@@ -29,18 +29,17 @@ std::vector<ConvergenceRow> convergence_run(const CalibrationData& data, const s
                                             size_t n_max, RowRange test, bool use_raw = true);
 
 struct ConvergenceStat {
-  std::string label;  // "min", "25th", "median", "75th", "max"
-  ConvergenceRow row; // the n where the statistic occurs and all errors there
+  std::string label;   // "min", "25th", "median", "75th", "max"
+  ConvergenceRow row;  // the n where the statistic occurs and all errors there
 };
 
 // which: "e_t" or "theta_t".
-std::vector<ConvergenceStat> convergence_statistics(const std::vector<ConvergenceRow>& rows,
-                                                    const std::string& which);
+std::vector<ConvergenceStat> convergence_statistics(const std::vector<ConvergenceRow>& rows, const std::string& which);
 
 struct ConvergenceThreshold {
   double threshold = 0;
-  long first_n = -1;   // -1: never below
-  long stays_n = -1;   // -1: not below at the largest n
+  long first_n = -1;  // -1: never below
+  long stays_n = -1;  // -1: not below at the largest n
 };
 ConvergenceThreshold convergence_threshold(const std::vector<ConvergenceRow>& rows, const std::string& which,
                                            double threshold);

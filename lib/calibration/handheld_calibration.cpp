@@ -6,9 +6,7 @@
 
 namespace cm::calibration {
 
-Pose handheld_probe_calibration(const Pose& X, const Pose& B_a, const Pose& C_a) {
-  return X * B_a.inverse() * C_a;
-}
+Pose handheld_probe_calibration(const Pose& X, const Pose& B_a, const Pose& C_a) { return X * B_a.inverse() * C_a; }
 
 Pose coil_frame_from_points(const Eigen::Vector3d& c0, const Eigen::Vector3d& c1, const Eigen::Vector3d& c2,
                             double offset_along_z) {
@@ -16,10 +14,9 @@ Pose coil_frame_from_points(const Eigen::Vector3d& c0, const Eigen::Vector3d& c1
   const double scale = std::max({d1.norm(), (c2 - c0).norm(), 1e-300});
   if (d1.norm() <= 1e-9 * scale || d1.norm() == 0)
     throw InputError("coil frame: c1 coincides with the centre c0 (no x direction)");
-  const Eigen::Vector3d cx = d1.normalized();                       // Eq. 3.3
+  const Eigen::Vector3d cx = d1.normalized();                     // Eq. 3.3
   const Eigen::Vector3d d2 = (c2 - c0) - cx * (c2 - c0).dot(cx);  // Eq. 3.4, Gram-Schmidt
-  if (d2.norm() <= 1e-9 * scale)
-    throw InputError("coil frame: c0, c1, c2 are collinear (no y direction)");
+  if (d2.norm() <= 1e-9 * scale) throw InputError("coil frame: c0, c1, c2 are collinear (no y direction)");
   const Eigen::Vector3d cy = d2.normalized();
   const Eigen::Vector3d cz = cx.cross(cy);  // Eq. 3.5
   Pose T = Pose::Identity();

@@ -48,8 +48,7 @@ void check_inputs(const std::vector<Pose>& A, const std::vector<Pose>& B, const 
     throw InputError(m + ": needs at least 3 robot poses in general position, got " + std::to_string(A.size()) +
                      " (with 2 poses the solution is not unique)");
   if (!weights.empty() && weights.size() != A.size())
-    throw InputError(m + ": " + std::to_string(weights.size()) + " weights for " + std::to_string(A.size()) +
-                     " poses");
+    throw InputError(m + ": " + std::to_string(weights.size()) + " weights for " + std::to_string(A.size()) + " poses");
   for (size_t i = 0; i < A.size(); ++i)
     if (!A[i].allFinite() || !B[i].allFinite() || (C && !(*C)[i].allFinite()))
       throw InputError(m + ": pose " + std::to_string(i + 1) + " has non-finite entries");
@@ -113,8 +112,7 @@ LinearSolution solve_qr36(const std::vector<Pose>& A, const std::vector<Pose>& B
   return solve(D, b, 36, "QR36", A.size());
 }
 
-LinearSolution solve_qr24(const std::vector<Pose>& A, const std::vector<Pose>& B,
-                          const std::vector<double>& weights) {
+LinearSolution solve_qr24(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<double>& weights) {
   check_inputs(A, B, nullptr, weights, "QR24");
   const long n = static_cast<long>(A.size());
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(12 * n, 24);

@@ -55,9 +55,9 @@ double calibration_cost(const std::vector<Pose>& A, const std::vector<Pose>& B, 
   return cost;
 }
 
-RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B,
-                                   const std::vector<Pose>& C, const Pose& X0, const Pose& Y0, const Pose& Z0,
-                                   const std::vector<double>& weights, int max_iterations) {
+RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
+                                   const Pose& X0, const Pose& Y0, const Pose& Z0, const std::vector<double>& weights,
+                                   int max_iterations) {
   check(A, B, C, weights);
   RefinedSolution s;
   s.X = X0;

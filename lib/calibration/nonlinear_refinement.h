@@ -12,15 +12,15 @@
 namespace cm::calibration {
 
 struct RefinedSolution {
-  Pose X, Y, Z;               // rigid
-  double initial_cost = 0;    // the objective at the start (mm^2, rotation entries unitless)
+  Pose X, Y, Z;             // rigid
+  double initial_cost = 0;  // the objective at the start (mm^2, rotation entries unitless)
   double final_cost = 0;
   int iterations = 0;
-  bool converged = false;     // relative cost change or step below 1e-12
+  bool converged = false;  // relative cost change or step below 1e-12
 };
 
-RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B,
-                                   const std::vector<Pose>& C, const Pose& X0, const Pose& Y0, const Pose& Z0,
+RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
+                                   const Pose& X0, const Pose& Y0, const Pose& Z0,
                                    const std::vector<double>& weights = {}, int max_iterations = 100);
 
 // The objective above, for tests and reports.

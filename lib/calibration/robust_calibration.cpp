@@ -19,8 +19,8 @@ std::vector<double> pose_outlier_scores(const std::vector<Pose>& A, const std::v
   return r;
 }
 
-RobustSolution solve_qr36_robust(const std::vector<Pose>& A, const std::vector<Pose>& B,
-                                 const std::vector<Pose>& C, const RobustOptions& o) {
+RobustSolution solve_qr36_robust(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
+                                 const RobustOptions& o) {
   RobustSolution s;
   s.solution = solve_qr36(A, B, C);
   s.weights.assign(A.size(), 1.0);

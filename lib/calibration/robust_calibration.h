@@ -23,11 +23,11 @@ struct RobustSolution {
   std::vector<double> weights;   // Tukey weights per pose, in [0, 1]
   std::vector<size_t> outliers;  // 0-based indices of poses with weight 0
   int iterations = 0;
-  double median_score = 0;       // m of the last iteration (mm)
+  double median_score = 0;  // m of the last iteration (mm)
 };
 
-RobustSolution solve_qr36_robust(const std::vector<Pose>& A, const std::vector<Pose>& B,
-                                 const std::vector<Pose>& C, const RobustOptions& options = {});
+RobustSolution solve_qr36_robust(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
+                                 const RobustOptions& options = {});
 
 // The per-pose score r_i above (mm).
 std::vector<double> pose_outlier_scores(const std::vector<Pose>& A, const std::vector<Pose>& B,

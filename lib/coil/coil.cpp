@@ -30,7 +30,8 @@ void validate_coil(const Coil& c, const std::string& source) {
       throw InputError(where + ": a sampled grid needs >= 2 nodes per axis and a spacing > 0 mm");
     check_point(p.origin, where + ": grid origin");
     if (p.values.size() != 4 * size_t(p.nx) * size_t(p.ny) * size_t(p.nz))
-      throw InputError(where + ": sampled grid holds " + std::to_string(p.values.size()) + " floats, expected 4 per node");
+      throw InputError(where + ": sampled grid holds " + std::to_string(p.values.size()) +
+                       " floats, expected 4 per node");
     for (size_t i = 0; i < p.values.size(); ++i)
       if (!std::isfinite(p.values[i]))
         throw InputError(where + ": sampled grid node " + std::to_string(i / 4) + " is not finite");

@@ -42,12 +42,12 @@ struct SampledPotential {
 
 struct Coil {
   std::string name;
-  std::string source;                 // where the geometry comes from (paper, data sheet, file)
+  std::string source;  // where the geometry comes from (paper, data sheet, file)
   std::vector<Segment> segments;
   std::vector<Ring> rings;
   std::vector<Dipole> dipoles;
-  std::optional<double> didt_max;     // A/s, when the file states it
-  std::vector<std::string> notes;     // what a reader did to the data (deformations applied, ...)
+  std::optional<double> didt_max;                     // A/s, when the file states it
+  std::vector<std::string> notes;                     // what a reader did to the data (deformations applied, ...)
   std::shared_ptr<const SampledPotential> potential;  // sampled coils (no elements)
 
   size_t element_count() const { return segments.size() + rings.size() + dipoles.size(); }
@@ -55,10 +55,10 @@ struct Coil {
 
 // Throws InputError naming `source` (file or generator) and the element when the coil has no
 // elements (and no sampled potential; a sampled coil must have no elements, nx, ny, nz >= 2, a
-// spacing > 0, 4 finite floats per node), a non-finite or out-of-range coordinate (limits::kMaxCoordinateMm), a zero, non-finite
-// or overflowing weight/moment (|w| > limits::kMaxCoilWeight), a ring with a zero normal or a
-// non-positive radius, or more than limits::kMaxCoilElements elements. Every coil reader, the
-// generators and the Python constructors call it, so no field is ever computed from such a coil.
+// spacing > 0, 4 finite floats per node), a non-finite or out-of-range coordinate (limits::kMaxCoordinateMm), a zero,
+// non-finite or overflowing weight/moment (|w| > limits::kMaxCoilWeight), a ring with a zero normal or a non-positive
+// radius, or more than limits::kMaxCoilElements elements. Every coil reader, the generators and the Python constructors
+// call it, so no field is ever computed from such a coil.
 void validate_coil(const Coil& coil, const std::string& source);
 
 // Appends b's elements to a (for composing wings, layers).

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "coil/json_fields.h"
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 
 namespace cm::coil {
 namespace {
@@ -93,7 +95,9 @@ Coil parse_ccd(const std::string& text, const std::string& path) {
     } else if (lower == "coilname" && !value.empty()) {
       coil.name = value;
     } else {
-      coil.notes.push_back(".ccd header " + key + "=" + value);
+      std::string note = ".ccd header " + key;
+      note.append("=").append(value);
+      coil.notes.push_back(std::move(note));
     }
   }
 
@@ -111,17 +115,20 @@ Coil parse_ccd(const std::string& text, const std::string& path) {
     std::vector<std::string> tokens;
     for (std::string t; row >> t;) tokens.push_back(t);
     if (tokens.size() != 6)
-      throw_input_error(path, lineno, "expected 6 numbers 'x y z mx my mz' (m, A*m^2), found " +
-                                          std::to_string(tokens.size()) + " fields");
+      throw_input_error(
+          path, lineno,
+          "expected 6 numbers 'x y z mx my mz' (m, A*m^2), found " + std::to_string(tokens.size()) + " fields");
     double v[6];
     for (int j = 0; j < 6; ++j)
       if (!parse_double(tokens[j], v[j]))
-        throw_input_error(path, lineno, "field " + std::to_string(j + 1) + ": expected a finite number, found '" + tokens[j] + "'");
+        throw_input_error(path, lineno,
+                          "field " + std::to_string(j + 1) + ": expected a finite number, found '" + tokens[j] + "'");
     coil.dipoles.push_back({Eigen::Vector3d(v[0], v[1], v[2]) * 1e3, Eigen::Vector3d(v[3], v[4], v[5])});
   }
   if (static_cast<long>(coil.dipoles.size()) != count)
-    throw_input_error(path, 2, "line 2 announces " + std::to_string(count) + " dipoles but the file has " +
-                                   std::to_string(coil.dipoles.size()) + " rows");
+    throw_input_error(path, 2,
+                      "line 2 announces " + std::to_string(count) + " dipoles but the file has " +
+                          std::to_string(coil.dipoles.size()) + " rows");
   validate_coil(coil, path);
   return coil;
 }
@@ -130,8 +137,9 @@ Coil read_ccd(const std::string& path) { return parse_ccd(read_text_file(path), 
 
 std::string ccd_text(const Coil& coil, const std::string& path) {
   if (!coil.segments.empty() || !coil.rings.empty())
-    throw_input_error(path, 0, "a .ccd file holds dipoles only; this coil has " + std::to_string(coil.segments.size()) +
-                                   " segments and " + std::to_string(coil.rings.size()) + " rings (write .json instead)");
+    throw_input_error(path, 0,
+                      "a .ccd file holds dipoles only; this coil has " + std::to_string(coil.segments.size()) +
+                          " segments and " + std::to_string(coil.rings.size()) + " rings (write .json instead)");
   std::ostringstream out;
   out << "# " << file_name(path) << " version 1.0; written by corticomap; coilname=" << coil.name;
   if (coil.didt_max) {

@@ -73,8 +73,8 @@ std::string coil_info_text(const CoilInfo& info) {
   out << "bounding box (mm): min " << v3(info.bbox_min) << "  max " << v3(info.bbox_max) << "  size "
       << v3(info.bbox_max - info.bbox_min) << "\n";
   if (info.dipoles) out << "dipole moment sum: " << v3(info.dipole_moment_sum) << " A*m^2 per A\n";
-  out << "dIdt max:    " << (info.didt_max ? g(*info.didt_max) + " A/s (" + g(*info.didt_max / 1e6) + " A/us)" : "unknown")
-      << "\n";
+  out << "dIdt max:    "
+      << (info.didt_max ? g(*info.didt_max) + " A/s (" + g(*info.didt_max / 1e6) + " A/us)" : "unknown") << "\n";
   for (const auto& n : info.notes) out << "note:        " << n << "\n";
   return out.str();
 }

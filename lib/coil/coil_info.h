@@ -18,9 +18,10 @@ struct CoilInfo {
   size_t segments = 0, rings = 0, dipoles = 0;
   double wire_length = 0.0;         // mm
   double ampere_turn_length = 0.0;  // mm (sum of |weight| * length)
-  Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero(), bbox_max = Eigen::Vector3d::Zero();  // mm, exact for rings; a sampled coil: its grid
-  Eigen::Vector3d dipole_moment_sum = Eigen::Vector3d::Zero();                             // A*m^2 per ampere
-  std::optional<double> didt_max;   // A/s
+  Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero(),
+                  bbox_max = Eigen::Vector3d::Zero();           // mm, exact for rings; a sampled coil: its grid
+  Eigen::Vector3d dipole_moment_sum = Eigen::Vector3d::Zero();  // A*m^2 per ampere
+  std::optional<double> didt_max;                               // A/s
   std::vector<std::string> notes;
 };
 

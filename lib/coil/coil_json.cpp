@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "coil/json_fields.h"
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 
 namespace cm::coil {
 namespace {
@@ -150,8 +150,8 @@ std::string coil_json_text(const Coil& coil) {
       std::vector<Eigen::Vector3d> points;
       for (size_t k = i; k < j; ++k) points.push_back(s[k].a);
       if (!closed) points.push_back(s[j - 1].b);
-      e << "{\"type\": \"polyline\", \"closed\": " << (closed ? "true" : "false") << ", \"weight\": " << num(s[i].weight)
-        << ", \"points\": [";
+      e << "{\"type\": \"polyline\", \"closed\": " << (closed ? "true" : "false")
+        << ", \"weight\": " << num(s[i].weight) << ", \"points\": [";
       for (size_t k = 0; k < points.size(); ++k) e << (k ? ",\n      " : "\n      ") << vec(points[k]);
       e << "\n    ]}";
     }
@@ -162,7 +162,8 @@ std::string coil_json_text(const Coil& coil) {
     elements.push_back("{\"type\": \"ring\", \"centre\": " + vec(r.centre) + ", \"normal\": " + vec(r.normal) +
                        ", \"radius\": " + num(r.radius) + ", \"weight\": " + num(r.weight) + "}");
   for (const auto& d : coil.dipoles)
-    elements.push_back("{\"type\": \"dipole\", \"position\": " + vec(d.position) + ", \"moment\": " + vec(d.moment) + "}");
+    elements.push_back("{\"type\": \"dipole\", \"position\": " + vec(d.position) + ", \"moment\": " + vec(d.moment) +
+                       "}");
 
   std::ostringstream out;
   out << "{\n  \"format\": \"corticomap-coil\",\n  \"version\": 1,\n";

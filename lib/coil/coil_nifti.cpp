@@ -25,7 +25,8 @@ std::string read_all(const std::string& path) {
     bytes.append(buf, size_t(n));
     if (bytes.size() > 8 * limits::kMaxVoxels * 3 + 4096) {
       gzclose(g);
-      throw_input_error(path, 0, "the image is larger than the limit of " + std::to_string(limits::kMaxVoxels) + " voxels");
+      throw_input_error(path, 0,
+                        "the image is larger than the limit of " + std::to_string(limits::kMaxVoxels) + " voxels");
     }
   }
   gzclose(g);
@@ -51,19 +52,20 @@ void put(std::string& b, size_t offset, T v) {
 
 }  // namespace
 
-double grid_spacing_of_affine(const Eigen::Matrix4d& M, const std::string& path) {
-  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+double grid_spacing_of_affine(const Eigen::Matrix4d& voxel_to_coil, const std::string& path) {
+  const Eigen::Matrix3d R = voxel_to_coil.topLeftCorner<3, 3>();
   const double scale = R.cwiseAbs().maxCoeff();
-  if (!M.allFinite() || scale == 0 || !(std::abs(R.determinant()) > 1e-12 * std::pow(scale, 3)))
+  if (!voxel_to_coil.allFinite() || scale == 0 || !(std::abs(R.determinant()) > 1e-12 * std::pow(scale, 3)))
     throw_input_error(path, 0, "the voxel-to-coil affine is not invertible");
   const double h0 = R(0, 0);
   Eigen::Matrix3d off = R;
   off.diagonal().setZero();
   if (off.cwiseAbs().maxCoeff() > 1e-6 * scale || !(h0 > 0) || std::abs(R(1, 1) - h0) > 1e-6 * h0 ||
       std::abs(R(2, 2) - h0) > 1e-6 * h0)
-    throw_input_error(path, 0, "the affine is not axis-aligned with equal positive spacings (diagonal " +
-                                   std::to_string(R(0, 0)) + " " + std::to_string(R(1, 1)) + " " +
-                                   std::to_string(R(2, 2)) + " mm): resample the grid first");
+    throw_input_error(path, 0,
+                      "the affine is not axis-aligned with equal positive spacings (diagonal " +
+                          std::to_string(R(0, 0)) + " " + std::to_string(R(1, 1)) + " " + std::to_string(R(2, 2)) +
+                          " mm): resample the grid first");
   return h0;
 }
 
@@ -75,10 +77,11 @@ Coil read_coil_nifti(const std::string& path) {
   const bool xyz3 = d[0] >= 4 && d[4] == 3 && (d[0] == 4 || d[5] == 1);
   const bool vector = d[0] == 5 && d[4] == 1 && d[5] == 3;
   if (!(xyz3 || vector))
-    throw_input_error(path, 0, "an A-field coil needs three components per voxel: shape (nx, ny, nz, 3), got dim " +
-                                   std::to_string(d[0]) + " with sizes " + std::to_string(d[1]) + " " +
-                                   std::to_string(d[2]) + " " + std::to_string(d[3]) + " " +
-                                   std::to_string(d[0] >= 4 ? d[4] : 1) + " " + std::to_string(d[0] >= 5 ? d[5] : 1));
+    throw_input_error(path, 0,
+                      "an A-field coil needs three components per voxel: shape (nx, ny, nz, 3), got dim " +
+                          std::to_string(d[0]) + " with sizes " + std::to_string(d[1]) + " " + std::to_string(d[2]) +
+                          " " + std::to_string(d[3]) + " " + std::to_string(d[0] >= 4 ? d[4] : 1) + " " +
+                          std::to_string(d[0] >= 5 ? d[5] : 1));
   for (int k = 6; k <= 7 && k <= d[0]; ++k)
     if (d[k] != 1) throw_input_error(path, 0, "an A-field coil has no 6th or 7th dimension");
   if (h.datatype != 16 && h.datatype != 64)
@@ -87,16 +90,18 @@ Coil read_coil_nifti(const std::string& path) {
   if (nx < 2 || ny < 2 || nz < 2) throw_input_error(path, 0, "the grid needs at least 2 voxels along each axis");
   const double nodes = double(nx) * double(ny) * double(nz);
   if (nodes > double(limits::kMaxVoxels))
-    throw_input_error(path, 0, "the grid has " + std::to_string(nodes) + " voxels, above the limit of " +
-                                   std::to_string(limits::kMaxVoxels));
+    throw_input_error(
+        path, 0,
+        "the grid has " + std::to_string(nodes) + " voxels, above the limit of " + std::to_string(limits::kMaxVoxels));
   const Eigen::Matrix4d M = grid.world();
   const double h0 = grid_spacing_of_affine(M, path);
   const size_t n = size_t(nx) * size_t(ny) * size_t(nz);
   const size_t value_bytes = h.datatype == 16 ? 4 : 8;
   const size_t start = size_t(h.vox_offset);
   if (bytes.size() < start + 3 * n * value_bytes)
-    throw_input_error(path, 0, "the image data is truncated: " + std::to_string(bytes.size()) + " bytes, expected " +
-                                   std::to_string(start + 3 * n * value_bytes));
+    throw_input_error(path, 0,
+                      "the image data is truncated: " + std::to_string(bytes.size()) + " bytes, expected " +
+                          std::to_string(start + 3 * n * value_bytes));
   double slope = get<float>(bytes, 112, h.byte_swapped), inter = get<float>(bytes, 116, h.byte_swapped);
   if (!(std::isfinite(slope) && slope != 0)) slope = 1, inter = 0;  // the NIfTI rule: 0 or NaN means unscaled
   if (!std::isfinite(inter)) inter = 0;
@@ -111,7 +116,8 @@ Coil read_coil_nifti(const std::string& path) {
     for (size_t i = 0; i < n; ++i) {
       const size_t at = start + (c * n + i) * value_bytes;
       const double v = slope * (h.datatype == 16 ? double(get<float>(bytes, at, h.byte_swapped))
-                                                 : get<double>(bytes, at, h.byte_swapped)) + inter;
+                                                 : get<double>(bytes, at, h.byte_swapped)) +
+                       inter;
       if (!std::isfinite(v))
         throw_input_error(path, 0, "voxel " + std::to_string(i) + " component " + std::to_string(c) + " is not finite");
       p->values[4 * i + c] = float(v);
@@ -153,8 +159,8 @@ void write_coil_nifti(const std::string& path, const Coil& coil) {
   if (coil.didt_max) descrip += "dIdtmax=" + std::to_string(*coil.didt_max * 1e-6) + ";";
   if (!coil.name.empty()) descrip += "coilname=" + coil.name;
   std::memcpy(&b[148], descrip.data(), std::min<size_t>(descrip.size(), 79));
-  put<int16_t>(b, 252, 1);  // qform_code: scanner
-  put<int16_t>(b, 254, 1);  // sform_code
+  put<int16_t>(b, 252, 1);                                                     // qform_code: scanner
+  put<int16_t>(b, 254, 1);                                                     // sform_code
   for (int k = 0; k < 3; ++k) put<float>(b, 268 + 4 * k, float(p.origin[k]));  // qoffset (quaternion 0: identity)
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) put<float>(b, 280 + 16 * r + 4 * c, r == c ? float(p.spacing) : 0.f);

@@ -31,8 +31,9 @@ std::string fmt(const Eigen::Vector3d& p) { return "(" + fmt(p.x()) + ", " + fmt
 
 int json_index(const json& v, size_t size, const std::string& path, const std::string& where, const char* what) {
   if (!v.is_number_integer() || v.get<long>() < 0 || v.get<long>() >= static_cast<long>(size))
-    json_error(path, where, std::string("expected an index into ") + what + " (0.." + std::to_string(long(size) - 1) +
-                                "), found " + v.dump().substr(0, 40));
+    json_error(path, where,
+               std::string("expected an index into ") + what + " (0.." + std::to_string(long(size) - 1) + "), found " +
+                   v.dump().substr(0, 40));
   return v.get<int>();
 }
 
@@ -53,7 +54,8 @@ std::vector<Eigen::Vector3d> read_array3(const json& v, const std::string& path,
     for (size_t i = 0; i < flat.size(); i += 3) out.emplace_back(flat[i], flat[i + 1], flat[i + 2]);
   } else if (v.is_array()) {
     if (v.size() > max_rows)
-      json_error(path, where, std::to_string(v.size()) + " rows, more than the " + std::to_string(max_rows) + " allowed");
+      json_error(path, where,
+                 std::to_string(v.size()) + " rows, more than the " + std::to_string(max_rows) + " allowed");
     for (size_t i = 0; i < v.size(); ++i) out.push_back(json_vec3(v[i], path, where + ", row " + std::to_string(i)));
   } else {
     json_error(path, where, "expected an (N, 3) array: nested lists or a base64 string");
@@ -98,7 +100,8 @@ std::vector<Deformation> read_deformations(const json& doc, const std::string& p
     if (!it->is_array()) json_error(path, "deformRangeList", "expected an array");
     for (size_t i = 0; i < it->size(); ++i) {
       std::string where = "deformRangeList[" + std::to_string(i) + "]";
-      range_initial.push_back(json_number(json_require((*it)[i], "initial", path, where), path, where + ", key 'initial'"));
+      range_initial.push_back(
+          json_number(json_require((*it)[i], "initial", path, where), path, where + ", key 'initial'"));
     }
   }
   std::vector<Deformation> out;
@@ -115,7 +118,8 @@ std::vector<Deformation> read_deformations(const json& doc, const std::string& p
     if (auto v = d.find("initial"); v != d.end()) {
       initial = json_number(*v, path, where + ", key 'initial'");
     } else if (auto r = d.find("deformRange"); r != d.end()) {
-      initial = range_initial[json_index(*r, range_initial.size(), path, where + ", key 'deformRange'", "deformRangeList")];
+      initial =
+          range_initial[json_index(*r, range_initial.size(), path, where + ", key 'deformRange'", "deformRangeList")];
     } else {
       json_error(path, where, "missing key 'initial' (or 'deformRange' into deformRangeList)");
     }
@@ -172,7 +176,8 @@ std::shared_ptr<const SampledPotential> read_sampled_grid_element(const json& e,
   Eigen::Matrix4d A;
   if (!affine.is_array() || affine.size() != 4) json_error(path, where + ", key 'affine'", "expected a 4 x 4 array");
   for (int r = 0; r < 4; ++r) {
-    if (!affine[r].is_array() || affine[r].size() != 4) json_error(path, where + ", key 'affine'", "expected a 4 x 4 array");
+    if (!affine[r].is_array() || affine[r].size() != 4)
+      json_error(path, where + ", key 'affine'", "expected a 4 x 4 array");
     for (int c = 0; c < 4; ++c) {
       if (!affine[r][c].is_number()) json_error(path, where + ", key 'affine'", "expected numbers");
       A(r, c) = affine[r][c].get<double>();
@@ -183,7 +188,8 @@ std::shared_ptr<const SampledPotential> read_sampled_grid_element(const json& e,
   p->spacing = grid_spacing_of_affine(W, path + " (" + where + ")");
   p->origin = W.topRightCorner<3, 1>();
   auto size_of = [&](const json& a, const std::string& what) {
-    if (!a.is_array() || a.empty()) json_error(path, where + ", key 'data'", "expected nested arrays [nx][ny][nz][3] (" + what + ")");
+    if (!a.is_array() || a.empty())
+      json_error(path, where + ", key 'data'", "expected nested arrays [nx][ny][nz][3] (" + what + ")");
     return a.size();
   };
   const size_t nx = size_of(data, "x"), ny = size_of(data[0], "y"), nz = size_of(data[0][0], "z");
@@ -225,11 +231,13 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
   const std::vector<Stimulator> stimulators = read_stimulators(doc, path);
   const std::vector<Deformation> deformations = read_deformations(doc, path);
   if (options.stimulator >= static_cast<int>(stimulators.size()))
-    throw_input_error(path, 0, "stimulator " + std::to_string(options.stimulator) + " requested, but stimulatorList has " +
-                                   std::to_string(stimulators.size()) + " entries");
+    throw_input_error(path, 0,
+                      "stimulator " + std::to_string(options.stimulator) + " requested, but stimulatorList has " +
+                          std::to_string(stimulators.size()) + " entries");
 
   const json& list = json_require(doc, "coilElementList", path, "top level");
-  if (!list.is_array() || list.empty()) json_error(path, "coilElementList", "expected a non-empty array of coil elements");
+  if (!list.is_array() || list.empty())
+    json_error(path, "coilElementList", "expected a non-empty array of coil elements");
   std::vector<int> used_stimulators;
   size_t line_elements = 0, zero_length = 0, skipped = 0;
   bool casing = doc.contains("coilModels") || doc.contains("coilCasing");
@@ -237,7 +245,8 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
     const json& e = list[i];
     std::string where = "coilElementList[" + std::to_string(i) + "]";
     const json& type_value = json_require(e, "type", path, where);
-    if (!type_value.is_number_integer()) json_error(path, where + ", key 'type'", "expected 1 (dipoles) or 2 (line elements)");
+    if (!type_value.is_number_integer())
+      json_error(path, where + ", key 'type'", "expected 1 (dipoles) or 2 (line elements)");
     int type = type_value.get<int>();
     if (type != 1 && type != 2 && type != 3)
       json_error(path, where + ", key 'type'",
@@ -249,13 +258,15 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
       ++skipped;
       continue;
     }
-    if (stimulator >= 0 && std::find(used_stimulators.begin(), used_stimulators.end(), stimulator) == used_stimulators.end())
+    if (stimulator >= 0 &&
+        std::find(used_stimulators.begin(), used_stimulators.end(), stimulator) == used_stimulators.end())
       used_stimulators.push_back(stimulator);
     if (e.contains("elementCasing")) casing = true;
 
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
     if (auto d = e.find("deformations"); d != e.end()) {
-      if (!d->is_array()) json_error(path, where + ", key 'deformations'", "expected an array of indices into deformList");
+      if (!d->is_array())
+        json_error(path, where + ", key 'deformations'", "expected an array of indices into deformList");
       for (const auto& k : *d) {
         int index = json_index(k, deformations.size(), path, where + ", key 'deformations'", "deformList");
         M = deformations[index].matrix * M;  // SimNIBS applies the listed deformations first to last
@@ -275,8 +286,9 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
     auto points = read_array3(json_require(e, "points", path, where), path, where + ", key 'points'", room);
     auto values = read_array3(json_require(e, "values", path, where), path, where + ", key 'values'", points.size());
     if (points.size() != values.size())
-      json_error(path, where, "'points' has " + std::to_string(points.size()) + " rows but 'values' has " +
-                                  std::to_string(values.size()));
+      json_error(
+          path, where,
+          "'points' has " + std::to_string(points.size()) + " rows but 'values' has " + std::to_string(values.size()));
     for (size_t k = 0; k < points.size(); ++k) {
       Eigen::Vector3d p = R * points[k] + t, v = R * values[k];
       if (type == 1) {
@@ -298,13 +310,14 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
     coil.notes.push_back(std::to_string(line_elements) +
                          " line elements (type 2, position p, vector v) read as straight segments p - v/2 -> p + v/2 "
                          "(SimNIBS sums them as point currents; see docs/coil-format.md)");
-  if (zero_length) coil.notes.push_back(std::to_string(zero_length) + " line elements of zero length dropped (they carry no current)");
+  if (zero_length)
+    coil.notes.push_back(std::to_string(zero_length) + " line elements of zero length dropped (they carry no current)");
   if (casing) coil.notes.push_back("casing models (coilModels) ignored: they are geometry, not currents");
   if (options.stimulator >= 0) {
     const Stimulator& s = stimulators[options.stimulator];
     coil.didt_max = s.max_didt;
-    coil.notes.push_back("only elements of stimulator " + std::to_string(options.stimulator) + " ('" + s.name + "') read; " +
-                         std::to_string(skipped) + " element lists of other stimulators skipped");
+    coil.notes.push_back("only elements of stimulator " + std::to_string(options.stimulator) + " ('" + s.name +
+                         "') read; " + std::to_string(skipped) + " element lists of other stimulators skipped");
   } else if (!used_stimulators.empty()) {
     std::optional<double> common = stimulators[used_stimulators[0]].max_didt;
     std::string list_text;
@@ -325,6 +338,8 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
   return coil;
 }
 
-Coil read_tcd(const std::string& path, const TcdOptions& options) { return parse_tcd(read_text_file(path), path, options); }
+Coil read_tcd(const std::string& path, const TcdOptions& options) {
+  return parse_tcd(read_text_file(path), path, options);
+}
 
 }  // namespace cm::coil

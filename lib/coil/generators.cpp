@@ -28,7 +28,8 @@ std::vector<double> ring_radii(int turns, double inner, double outer) {
 
 void check_common(double turns, double inner, double outer, int layers, double spacing) {
   require(turns >= 1, "turns must be >= 1 (got " + g(turns) + ")");
-  require(inner >= 0 && outer >= inner, "need 0 <= inner_radius <= outer_radius (got " + g(inner) + ", " + g(outer) + " mm)");
+  require(inner >= 0 && outer >= inner,
+          "need 0 <= inner_radius <= outer_radius (got " + g(inner) + ", " + g(outer) + " mm)");
   require(layers >= 1, "layers must be >= 1 (got " + std::to_string(layers) + ")");
   require(spacing >= 0, "layer_spacing must be >= 0 mm (got " + g(spacing) + ")");
 }
@@ -145,8 +146,15 @@ Coil folded(const Coil& c, double fold_x, double outward, double a) {
 
 Coil mirrored_x(const Coil& coil) {
   Coil out = coil;
-  auto point = [](Eigen::Vector3d p) { p.x() = -p.x(); return p; };
-  auto axial = [](Eigen::Vector3d v) { v.y() = -v.y(); v.z() = -v.z(); return v; };
+  auto point = [](Eigen::Vector3d p) {
+    p.x() = -p.x();
+    return p;
+  };
+  auto axial = [](Eigen::Vector3d v) {
+    v.y() = -v.y();
+    v.z() = -v.z();
+    return v;
+  };
   for (auto& s : out.segments) {
     s.a = point(s.a);
     s.b = point(s.b);
@@ -172,9 +180,9 @@ Coil concentric_coil(const ConcentricParams& p) {
       c.rings.push_back({Eigen::Vector3d(0, 0, p.z - l * p.layer_spacing), Eigen::Vector3d(0, 0, 1), r, 1.0});
   c.name = "concentric " + std::to_string(p.layers) + " x " + std::to_string(p.turns) + " rings, r " +
            g(p.inner_radius) + "-" + g(p.outer_radius) + " mm";
-  c.source = "corticomap generator concentric(layers=" + std::to_string(p.layers) + ", turns=" + std::to_string(p.turns) +
-             ", inner_radius=" + g(p.inner_radius) + ", outer_radius=" + g(p.outer_radius) +
-             ", layer_spacing=" + g(p.layer_spacing) + ", z=" + g(p.z) + ")";
+  c.source = "corticomap generator concentric(layers=" + std::to_string(p.layers) +
+             ", turns=" + std::to_string(p.turns) + ", inner_radius=" + g(p.inner_radius) +
+             ", outer_radius=" + g(p.outer_radius) + ", layer_spacing=" + g(p.layer_spacing) + ", z=" + g(p.z) + ")";
   validate_coil(c, "coil generator concentric");
   return c;
 }
@@ -222,15 +230,16 @@ Coil figure8_coil(const Figure8Params& p) {
 
 Coil angled_figure8_coil(const AngledFigure8Params& p) {
   check_figure8(p);
-  require(p.inclination >= 0 && p.inclination < 90, "inclination must be in [0, 90) degrees (got " + g(p.inclination) + ")");
+  require(p.inclination >= 0 && p.inclination < 90,
+          "inclination must be in [0, 90) degrees (got " + g(p.inclination) + ")");
   check_element_count(2.0 * p.layers * p.turns * p.points_per_turn, "2 wings x layers x turns x points_per_turn");
   const double a = p.inclination * M_PI / 180.0;
   Coil right = folded(shifted(wing(p, p.points_per_turn), p.separation / 2), p.separation / 2, +1.0, a);
   Coil c = mirrored_x(right);
   append(c, right);
   c.name = "angled figure-of-eight 2 x " + g(p.turns) + (p.wing == "spiral" ? " spiral turns" : " windings") + ", r " +
-           g(p.inner_radius) + "-" + g(p.outer_radius) + " mm, centres " + g(p.separation) + " mm apart, wings inclined " +
-           g(p.inclination) + " deg";
+           g(p.inner_radius) + "-" + g(p.outer_radius) + " mm, centres " + g(p.separation) +
+           " mm apart, wings inclined " + g(p.inclination) + " deg";
   c.source = "corticomap generator angled_figure8(" + figure8_params_text(p) + ", inclination=" + g(p.inclination) +
              ", points_per_turn=" + std::to_string(p.points_per_turn) + ")";
   validate_coil(c, "coil generator angled_figure8");

@@ -12,7 +12,9 @@ namespace cm::coil {
 bool is_nifti_path(const std::string& path) {
   std::string lower = path;
   for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  auto ends = [&](const std::string& e) { return lower.size() >= e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0; };
+  auto ends = [&](const std::string& e) {
+    return lower.size() >= e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0;
+  };
   return ends(".nii") || ends(".nii.gz");
 }
 
@@ -31,8 +33,9 @@ Coil load_coil(const std::string& path, const TcdOptions& tcd) {
   if (ext == ".json") return read_coil_json(path);
   if (ext == ".ccd") return read_ccd(path);
   if (ext == ".tcd") return read_tcd(path, tcd);
-  throw_input_error(path, 0, "unknown coil file extension '" + ext +
-                                 "' (expected .json for corticomap coils, .ccd, .tcd or .nii[.gz] (A field) for SimNIBS coils)");
+  throw_input_error(path, 0,
+                    "unknown coil file extension '" + ext +
+                        "' (expected .json for corticomap coils, .ccd, .tcd or .nii[.gz] (A field) for SimNIBS coils)");
 }
 
 void save_coil(const std::string& path, const Coil& coil) {
@@ -41,7 +44,8 @@ void save_coil(const std::string& path, const Coil& coil) {
   if (coil.potential) throw_input_error(path, 0, "a sampled coil is written as .nii or .nii.gz only");
   if (ext == ".json") return write_coil_json(path, coil);
   if (ext == ".ccd") return write_ccd(path, coil);
-  throw_input_error(path, 0, "cannot write coil files with extension '" + ext + "' (expected .json, or .ccd for dipole-only coils)");
+  throw_input_error(
+      path, 0, "cannot write coil files with extension '" + ext + "' (expected .json, or .ccd for dipole-only coils)");
 }
 
 }  // namespace cm::coil

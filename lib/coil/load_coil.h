@@ -1,6 +1,7 @@
 #pragma once
 // Coil files by extension: .json (corticomap, coil_json.h), .ccd (SimNIBS dipoles, coil_ccd.h),
-// .tcd (SimNIBS JSON, coil_tcd.h), .nii/.nii.gz (SimNIBS A field, coil_nifti.h). Unknown extensions throw InputError listing the known ones.
+// .tcd (SimNIBS JSON, coil_tcd.h), .nii/.nii.gz (SimNIBS A field, coil_nifti.h). Unknown extensions throw InputError
+// listing the known ones.
 #include <string>
 
 #include "coil/coil.h"

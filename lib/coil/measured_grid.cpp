@@ -29,7 +29,8 @@ Coil read_measured_csv(const std::string& path, double didt) {
   const int ex = t.require("Ex"), ey = t.require("Ey"), ez = t.require("Ez");
   require_coordinate_columns(t, {cx, cy, cz}, path);
   const size_t n = t.rows.size();
-  if (n < 8) throw_input_error(path, 0, "a measured grid needs at least 2 x 2 x 2 nodes, got " + std::to_string(n) + " rows");
+  if (n < 8)
+    throw_input_error(path, 0, "a measured grid needs at least 2 x 2 x 2 nodes, got " + std::to_string(n) + " rows");
   require_count(double(n), limits::kMaxVoxels, path + ": grid nodes");
   // The spacing: the median gap between distinct coordinates along the three axes (a node off the
   // lattice then shows as such, named by its line, instead of changing the spacing).
@@ -39,7 +40,8 @@ Coil read_measured_csv(const std::string& path, double didt) {
   std::vector<double> lo(3);
   for (int k = 0; k < 3; ++k) {
     const auto d = distinct(axes[k], 1e-9 * (1 + std::abs(axes[k][0])));
-    if (d.size() < 2) throw_input_error(path, 0, std::string("the grid needs at least 2 distinct ") + "xyz"[k] + " values");
+    if (d.size() < 2)
+      throw_input_error(path, 0, std::string("the grid needs at least 2 distinct ") + "xyz"[k] + " values");
     for (size_t i = 1; i < d.size(); ++i) gaps.push_back(d[i] - d[i - 1]);
     lo[k] = d.front();
   }
@@ -57,14 +59,16 @@ Coil read_measured_csv(const std::string& path, double didt) {
     for (int k = 0; k < 3; ++k) {
       const double f = (t.rows[r][k == 0 ? cx : k == 1 ? cy : cz] - lo[k]) / h;
       if (std::abs(f - std::round(f)) * h > tol)
-        throw_input_error(path, t.lines[r], std::string("column ") + "xyz"[k] + " is off the grid of spacing " +
-                                                std::to_string(h) + " mm (by more than 1 % of it)");
+        throw_input_error(path, t.lines[r],
+                          std::string("column ") + "xyz"[k] + " is off the grid of spacing " + std::to_string(h) +
+                              " mm (by more than 1 % of it)");
     }
   if (nodes != n)
-    throw_input_error(path, 0, "the rows do not fill a regular grid of spacing " + std::to_string(h) + " mm: " +
-                                   std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
-                                   std::to_string(dims[2]) + " = " + std::to_string(nodes) + " nodes, " +
-                                   std::to_string(n) + " rows (spacings must be equal along x, y and z)");
+    throw_input_error(path, 0,
+                      "the rows do not fill a regular grid of spacing " + std::to_string(h) +
+                          " mm: " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+                          std::to_string(dims[2]) + " = " + std::to_string(nodes) + " nodes, " + std::to_string(n) +
+                          " rows (spacings must be equal along x, y and z)");
   auto p = std::make_shared<SampledPotential>();
   p->origin = Eigen::Vector3d(lo[0], lo[1], lo[2]);
   p->spacing = h;
@@ -80,8 +84,9 @@ Coil read_measured_csv(const std::string& path, double didt) {
       const double f = (row[k == 0 ? cx : k == 1 ? cy : cz] - lo[k]) / h;
       idx[k] = int(std::lround(f));
       if (std::abs(f - idx[k]) * h > tol)
-        throw_input_error(path, t.lines[r], std::string("column ") + "xyz"[k] + " is off the grid of spacing " +
-                                                std::to_string(h) + " mm (by more than 1 % of it)");
+        throw_input_error(path, t.lines[r],
+                          std::string("column ") + "xyz"[k] + " is off the grid of spacing " + std::to_string(h) +
+                              " mm (by more than 1 % of it)");
     }
     const size_t node = idx[0] + size_t(dims[0]) * (idx[1] + size_t(dims[1]) * idx[2]);
     if (seen[node]) throw_input_error(path, t.lines[r], "this grid node appears twice");

@@ -102,9 +102,10 @@ std::vector<CsvRecord> split_csv_records(const std::string& text, const std::str
         }
         while (blank(i)) ++i;
         if (i < n && text[i] != ',' && !end_of_line(i))
-          throw_input_error(path, line, "unexpected '" + std::string(1, text[i]) +
-                                            "' after a closing quote (a quoted field ends at '\"' followed by ',' "
-                                            "or the line end; write a quote inside quotes as \"\")");
+          throw_input_error(path, line,
+                            "unexpected '" + std::string(1, text[i]) +
+                                "' after a closing quote (a quoted field ends at '\"' followed by ',' "
+                                "or the line end; write a quote inside quotes as \"\")");
       } else {
         const size_t b = i;
         while (i < n && text[i] != ',' && !end_of_line(i)) ++i;
@@ -136,9 +137,9 @@ CsvTable parse_csv(const std::string& text, const std::string& path, bool allow_
       throw_input_error(path, header.line, "empty column name in header (column " + std::to_string(j + 1) + ")");
     for (size_t k = 0; k < j; ++k)
       if (t.columns[k] == t.columns[j])
-        throw_input_error(path, header.line, "duplicated column name '" + t.columns[j] + "' (columns " +
-                                                 std::to_string(k + 1) + " and " + std::to_string(j + 1) +
-                                                 "): each column needs its own name");
+        throw_input_error(path, header.line,
+                          "duplicated column name '" + t.columns[j] + "' (columns " + std::to_string(k + 1) + " and " +
+                              std::to_string(j + 1) + "): each column needs its own name");
   }
   std::vector<int> text_index(t.columns.size(), -1);
   for (const auto& name : text_columns) {
@@ -152,8 +153,9 @@ CsvTable parse_csv(const std::string& text, const std::string& path, bool allow_
     const CsvRecord& rec = records[r];
     const auto& fields = rec.fields;
     if (fields.size() != t.columns.size())
-      throw_input_error(path, rec.line, "expected " + std::to_string(t.columns.size()) +
-                                            " comma-separated values, found " + std::to_string(fields.size()));
+      throw_input_error(path, rec.line,
+                        "expected " + std::to_string(t.columns.size()) + " comma-separated values, found " +
+                            std::to_string(fields.size()));
     std::vector<double> row(fields.size());
     for (size_t j = 0; j < fields.size(); ++j) {
       const std::string& f = fields[j];
@@ -186,8 +188,9 @@ CsvTable read_csv(const std::string& path, bool allow_non_finite, const std::vec
 }
 
 std::string csv_field(const std::string& text) {
-  const bool plain = text.find_first_of(",\"\r\n") == std::string::npos &&
-                     (text.empty() || (text.front() != ' ' && text.front() != '\t' && text.back() != ' ' && text.back() != '\t'));
+  const bool plain =
+      text.find_first_of(",\"\r\n") == std::string::npos &&
+      (text.empty() || (text.front() != ' ' && text.front() != '\t' && text.back() != ' ' && text.back() != '\t'));
   if (plain) return text;
   std::string out = "\"";
   for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);

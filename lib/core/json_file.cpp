@@ -46,9 +46,12 @@ nlohmann::json parse_json(const std::string& text, const std::string& path) {
   size_t duplicate_at = 0;
   nlohmann::json::parser_callback_t cb = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using E = nlohmann::json::parse_event_t;
-    if (event == E::object_start) keys.emplace_back();
-    else if (event == E::object_end && !keys.empty()) keys.pop_back();
-    else if (event == E::key && !keys.empty() && duplicate.empty() && !keys.back().insert(parsed.get<std::string>()).second) {
+    if (event == E::object_start)
+      keys.emplace_back();
+    else if (event == E::object_end && !keys.empty())
+      keys.pop_back();
+    else if (event == E::key && !keys.empty() && duplicate.empty() &&
+             !keys.back().insert(parsed.get<std::string>()).second) {
       duplicate = parsed.get<std::string>();
       duplicate_at = static_cast<size_t>(furthest - text.data());
     }
@@ -56,8 +59,8 @@ nlohmann::json parse_json(const std::string& text, const std::string& path) {
   };
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(CountingIterator{text.data(), &furthest}, CountingIterator{text.data() + text.size(), &furthest},
-                              cb);
+    j = nlohmann::json::parse(CountingIterator{text.data(), &furthest},
+                              CountingIterator{text.data() + text.size(), &furthest}, cb);
   } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
     const size_t at = what.find("parse error");

@@ -153,8 +153,8 @@ Planned resolve_output(const NamedPath& o) {
   }
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
-    if (!S_ISREG(st.st_mode)) refuse(o, std::string("the output exists and is ") + kind_of(st.st_mode) +
-                                            ": outputs must be regular files");
+    if (!S_ISREG(st.st_mode))
+      refuse(o, std::string("the output exists and is ") + kind_of(st.st_mode) + ": outputs must be regular files");
     if (!real_path(path, p.target)) refuse(o, std::string("cannot resolve the path (") + std::strerror(errno) + ")");
     if (::access(p.target.c_str(), W_OK) != 0) refuse(o, "the output exists and is read-only");
     p.exists = true;
@@ -193,7 +193,8 @@ std::string create_temporary(const Planned& p) {
   const std::string ext = dot == std::string::npos ? "" : name.substr(dot);
   static int counter = 0;
   for (int attempt = 0; attempt < 1000; ++attempt) {
-    const std::string tmp = join(dir, stem + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ext);
+    const std::string tmp =
+        join(dir, stem + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ext);
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
       ::close(fd);
@@ -289,7 +290,8 @@ void OutputFiles::commit() {
     } else {
       if (p.exists) ::chmod(p.tmp.c_str(), p.mode & 07777);  // a replaced file keeps its permissions
       if (::rename(p.tmp.c_str(), p.target.c_str()) != 0)
-        throw_input_error(p.given.path, 0, std::string("cannot move the output into place (") + std::strerror(errno) + ")");
+        throw_input_error(p.given.path, 0,
+                          std::string("cannot move the output into place (") + std::strerror(errno) + ")");
     }
     unregister_temporary(p.slot);
     p.tmp.clear();

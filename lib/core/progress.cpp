@@ -28,8 +28,10 @@ void Progress::run() {
   for (;;) {
     const double pct = total_ > 0 ? 100.0 * done_.load(std::memory_order_relaxed) / total_ : 0.0;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (terminal_) std::fprintf(stderr, "\r%s: %5.1f %% (%.0f s)", label_.c_str(), pct, s);
-    else std::fprintf(stderr, "%s: %.1f %% after %.0f s\n", label_.c_str(), pct, s);
+    if (terminal_)
+      std::fprintf(stderr, "\r%s: %5.1f %% (%.0f s)", label_.c_str(), pct, s);
+    else
+      std::fprintf(stderr, "%s: %.1f %% after %.0f s\n", label_.c_str(), pct, s);
     std::fflush(stderr);
     printed_ = true;
     if (wake_.wait_for(lock, terminal_ ? kTerminalEvery : kLogEvery, [this] { return stop_; })) return;

@@ -14,8 +14,9 @@ namespace cm {
 namespace {
 
 [[noreturn]] void bad_index(const std::string& source, long f, long long v, long n) {
-  throw_input_error(source, 0, "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                                   " (expected an index in [0, " + std::to_string(n) + "))");
+  throw_input_error(source, 0,
+                    "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                        " (expected an index in [0, " + std::to_string(n) + "))");
 }
 
 }  // namespace

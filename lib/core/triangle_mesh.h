@@ -13,7 +13,7 @@ using MeshFaces = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 struct TriangleMesh {
   PointMatrix vertices;  // mm
-  MeshFaces faces;      // 0-based indices into vertices
+  MeshFaces faces;       // 0-based indices into vertices
   PointMatrix normals;   // unit, one per vertex (zero for vertices no face uses)
 };
 

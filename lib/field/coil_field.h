@@ -18,14 +18,14 @@ namespace cm::field {
 void check_field_inputs(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,
                         const FieldRequest& request);
 
-PointMatrix coil_field(const coil::Coil& coil, const PointsRef& points,
-                       const Eigen::Matrix4d& coil_to_world, const FieldRequest& request);
+PointMatrix coil_field(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,
+                       const FieldRequest& request);
 
 // The two back ends, callable directly (tests, benchmarks). The CPU one is the double-precision
 // reference (OpenMP over points); the OpenCL one computes in float.
-PointMatrix coil_field_cpu(const coil::Coil& coil, const PointsRef& points,
-                           const Eigen::Matrix4d& coil_to_world, const FieldRequest& request);
-PointMatrix coil_field_opencl(const coil::Coil& coil, const PointsRef& points,
-                              const Eigen::Matrix4d& coil_to_world, const FieldRequest& request);
+PointMatrix coil_field_cpu(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,
+                           const FieldRequest& request);
+PointMatrix coil_field_opencl(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,
+                              const FieldRequest& request);
 
 }  // namespace cm::field

@@ -1,15 +1,15 @@
 #include "coil_field_sum.h"
-#include "sphere_field.h"
-#include "field/coil_field.h"
-#include "field/internal/packed_coil.h"
 #include "core/input_error.h"
 #include "core/validate.h"
+#include "field/coil_field.h"
+#include "field/internal/packed_coil.h"
 #include "field/sampled_grid.h"
+#include "sphere_field.h"
 
 namespace cm::field {
 
-PointMatrix coil_field_cpu(const coil::Coil& coil, const PointsRef& points,
-                           const Eigen::Matrix4d& coil_to_world, const FieldRequest& request) {
+PointMatrix coil_field_cpu(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,
+                           const FieldRequest& request) {
   const PackedCoil<double> pc = pack_coil<double>(coil);
   const std::vector<double> pose = pack_pose<double>(coil_to_world);
   const int quantity = request.quantity == Quantity::B ? CM_QUANTITY_B : CM_QUANTITY_A;
@@ -52,7 +52,8 @@ PointMatrix coil_field(const coil::Coil& coil, const PointsRef& points, const Ei
     if (request.quantity == Quantity::B)
       throw InputError("coil '" + coil.name + "' is a sampled A field: B (the curl of A) is not computed from it");
     if (request.head_model.kind == HeadModelKind::Sphere)
-      throw InputError("coil '" + coil.name + "' is a sampled A field: the sphere model needs B of current elements; "
+      throw InputError("coil '" + coil.name +
+                       "' is a sampled A field: the sphere model needs B of current elements; "
                        "use a coil with elements (.json, .ccd, .tcd)");
     return grid_field(potential_grid(*coil.potential), coil, points, coil_to_world, request);
   }

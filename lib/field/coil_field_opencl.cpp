@@ -3,8 +3,8 @@
 
 namespace cm::field {
 
-PointMatrix coil_field_opencl(const coil::Coil& coil, const PointsRef& points,
-                              const Eigen::Matrix4d& coil_to_world, const FieldRequest& request) {
+PointMatrix coil_field_opencl(const coil::Coil& coil, const PointsRef& points, const Eigen::Matrix4d& coil_to_world,
+                              const FieldRequest& request) {
   const size_t n = static_cast<size_t>(points.rows());
   if (n == 0) return PointMatrix(0, 3);
   struct CoilFieldArgs {

@@ -36,8 +36,7 @@ Device resolve_device(Device requested) {
   }
   if (ok) return Device::OpenCL;
   static std::atomic<bool> told{false};
-  if (!told.exchange(true))
-    std::fprintf(stderr, "corticomap: no OpenCL platform found, using the CPU reference\n");
+  if (!told.exchange(true)) std::fprintf(stderr, "corticomap: no OpenCL platform found, using the CPU reference\n");
   return Device::Cpu;
 }
 
@@ -46,12 +45,11 @@ void validate_request(const FieldRequest& r) {
   require_magnitude(r.current, limits::kMaxCurrent, "current", "A");
   if (r.head_model.kind == HeadModelKind::Sphere && r.quantity != Quantity::E)
     throw InputError(std::string("head model sphere: it changes E only (the coil's B and A are those in air); "
-                                 "got quantity ") + quantity_name(r.quantity));
+                                 "got quantity ") +
+                     quantity_name(r.quantity));
   validate_head_model(r.head_model);
 }
 
-double quantity_scale(const FieldRequest& r) {
-  return r.quantity == Quantity::E ? -r.didt : r.current;
-}
+double quantity_scale(const FieldRequest& r) { return r.quantity == Quantity::E ? -r.didt : r.current; }
 
 }  // namespace cm::field

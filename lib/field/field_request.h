@@ -13,8 +13,8 @@ enum class Device { Auto, Cpu, OpenCL };
 
 struct FieldRequest {
   Quantity quantity = Quantity::E;
-  double didt = 1e6;    // A/s, scales E (default 1 A/us, as SimNIBS)
-  double current = 1.0; // A, scales B and A
+  double didt = 1e6;     // A/s, scales E (default 1 A/us, as SimNIBS)
+  double current = 1.0;  // A, scales B and A
   Device device = Device::Auto;
   HeadModel head_model;  // air, or the sphere E is computed in (E only; field/head_model.h)
 };

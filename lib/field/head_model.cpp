@@ -41,7 +41,8 @@ void validate_head_model(const HeadModel& m) {
       throw InputError("scalp: a sphere fit needs at least 4 vertices, got " + std::to_string(m.scalp->rows()));
     require_coordinates(*m.scalp, limits::kMaxCoordinateMm, "scalp vertices");
     if (!std::isfinite(m.fit_radius_mm) || m.fit_radius_mm <= 0)
-      throw InputError("sphere fit radius is " + std::to_string(m.fit_radius_mm) + " (expected a finite radius > 0 mm)");
+      throw InputError("sphere fit radius is " + std::to_string(m.fit_radius_mm) +
+                       " (expected a finite radius > 0 mm)");
     return;
   }
   require_coordinates(m.sphere.centre.transpose(), limits::kMaxCoordinateMm, "sphere centre");
@@ -110,7 +111,8 @@ Closest closest_element(const coil::Coil& coil, const Eigen::Vector3d& c) {
   auto take = [&](double d, const char* kind, size_t i) {
     if (d < best.distance) best = {d, kind, i};
   };
-  for (size_t i = 0; i < coil.segments.size(); ++i) take(segment_distance(c, coil.segments[i].a, coil.segments[i].b), "segment", i);
+  for (size_t i = 0; i < coil.segments.size(); ++i)
+    take(segment_distance(c, coil.segments[i].a, coil.segments[i].b), "segment", i);
   for (size_t i = 0; i < coil.rings.size(); ++i) take(ring_distance(c, coil.rings[i]), "ring", i);
   for (size_t i = 0; i < coil.dipoles.size(); ++i) take((coil.dipoles[i].position - c).norm(), "dipole", i);
   return best;
@@ -152,7 +154,8 @@ size_t check_sphere_geometry(const HeadModel& m, const std::vector<Sphere>& sphe
   return static_cast<size_t>(std::count(failed.begin(), failed.end(), 1));
 }
 
-std::vector<double> sphere_centres_in_coil(const std::vector<Sphere>& spheres, const std::vector<Eigen::Matrix4d>& poses) {
+std::vector<double> sphere_centres_in_coil(const std::vector<Sphere>& spheres,
+                                           const std::vector<Eigen::Matrix4d>& poses) {
   std::vector<double> out;
   out.reserve(3 * poses.size());
   for (size_t k = 0; k < poses.size(); ++k) {

@@ -38,9 +38,9 @@ struct Sphere {
 
 struct HeadModel {
   HeadModelKind kind = HeadModelKind::Air;
-  Sphere sphere;                                // explicit sphere (when scalp is null)
-  std::shared_ptr<const PointMatrix> scalp;     // fitted: scalp vertices (mm, world frame)
-  double fit_radius_mm = 50;                    // fitted: neighbourhood of the coil origin used
+  Sphere sphere;                             // explicit sphere (when scalp is null)
+  std::shared_ptr<const PointMatrix> scalp;  // fitted: scalp vertices (mm, world frame)
+  double fit_radius_mm = 50;                 // fitted: neighbourhood of the coil origin used
 };
 
 // {"kind"} and for a sphere either {"fit": "explicit", "centre_mm", "radius_mm"} or

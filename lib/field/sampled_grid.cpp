@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/input_error.h"
 #include "coil_field_sum.h"
+#include "core/input_error.h"
 #include "field/coil_field.h"
 #include "field/internal/device_field.h"
 #include "field/internal/packed_coil.h"
@@ -32,7 +32,9 @@ SampledGrid sample_coil_grid(const coil::Coil& coil, const GridSpec& spec, Quant
   g.spacing = spec.spacing;
   g.origin = spec.min;
   g.tabulated = tabulated_quantity(quantity);
-  auto count = [&](int k) { return static_cast<int>(std::ceil((spec.max[k] - spec.min[k]) / spec.spacing - 1e-9)) + 1; };
+  auto count = [&](int k) {
+    return static_cast<int>(std::ceil((spec.max[k] - spec.min[k]) / spec.spacing - 1e-9)) + 1;
+  };
   g.nx = count(0);
   g.ny = count(1);
   g.nz = count(2);
@@ -123,8 +125,9 @@ PointMatrix grid_field(const SampledGrid& grid, const coil::Coil& coil, const Po
   if (tabulated_quantity(request.quantity) != grid.tabulated)
     throw std::invalid_argument("grid tabulates a different quantity than requested");
   if (request.head_model.kind == HeadModelKind::Sphere)
-    throw InputError("head model sphere needs the exact field (--field exact): the grid tabulates the coil's "
-                     "field in the coil frame, which does not hold the sphere's surface charges");
+    throw InputError(
+        "head model sphere needs the exact field (--field exact): the grid tabulates the coil's "
+        "field in the coil frame, which does not hold the sphere's surface charges");
   check_field_inputs(coil, points, coil_to_world, request);
   return resolve_device(request.device) == Device::OpenCL
              ? grid_field_opencl(grid, coil, points, coil_to_world, request)

@@ -15,15 +15,15 @@ namespace cm::field {
 struct GridSpec {
   Eigen::Vector3d min{-120, -120, 0};  // coil frame, mm; z >= 0 is the head side
   Eigen::Vector3d max{120, 120, 180};
-  double spacing = 1.5;                // mm
+  double spacing = 1.5;  // mm
 };
 
 struct SampledGrid {
-  Eigen::Vector3d origin;    // node (0,0,0), mm
-  double spacing = 1;        // mm
+  Eigen::Vector3d origin;  // node (0,0,0), mm
+  double spacing = 1;      // mm
   int nx = 0, ny = 0, nz = 0;
   Quantity tabulated = Quantity::A;  // A (T*m/A) or B (T/A): the per-ampere vector field
-  std::vector<float> values;          // 4 floats per node (kernels/grid_sample.h): x, y, z, 0; x fastest
+  std::vector<float> values;         // 4 floats per node (kernels/grid_sample.h): x, y, z, 0; x fastest
   // The values in an OpenCL buffer, uploaded on first device use and shared by copies.
   mutable std::shared_ptr<struct DeviceGridValues> device;
 };

@@ -42,16 +42,16 @@ std::string count_text(double n) {
 
 void check_declared_size(const std::string& path, const io::NiftiHeader& h, size_t max_voxels) {
   if (h.spatial_voxels() > double(max_voxels))
-    throw_input_error(path, 0, "NIfTI header declares " + count_text(h.spatial_voxels()) +
-                                   " voxels, more than the limit of " + std::to_string(max_voxels) +
-                                   " (headmodel --max-voxels raises it)");
+    throw_input_error(path, 0,
+                      "NIfTI header declares " + count_text(h.spatial_voxels()) + " voxels, more than the limit of " +
+                          std::to_string(max_voxels) + " (headmodel --max-voxels raises it)");
   if (ends_with(path, ".nii")) {
     std::ifstream f(path, std::ios::binary | std::ios::ate);
     const double size = double(f.tellg());
     if (size < h.data_bytes())
-      throw_input_error(path, 0, "NIfTI header declares " + count_text(h.data_bytes()) +
-                                     " bytes of header and image, but the file has " + count_text(size) +
-                                     " (truncated?)");
+      throw_input_error(path, 0,
+                        "NIfTI header declares " + count_text(h.data_bytes()) +
+                            " bytes of header and image, but the file has " + count_text(size) + " (truncated?)");
   }
 }
 

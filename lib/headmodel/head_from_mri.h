@@ -14,18 +14,18 @@
 namespace cm::headmodel {
 
 struct MriHeadOptions {
-  std::optional<double> threshold;  // in the image's intensity units; empty: Otsu
-  int median_kernel = 3;            // voxels per side (odd); 1 switches the median filter off
-  int smooth_iterations = 0;        // windowed-sinc iterations; 0: no smoothing
-  double decimate = 0;              // fraction of triangles to remove, [0, 1)
+  std::optional<double> threshold;         // in the image's intensity units; empty: Otsu
+  int median_kernel = 3;                   // voxels per side (odd); 1 switches the median filter off
+  int smooth_iterations = 0;               // windowed-sinc iterations; 0: no smoothing
+  double decimate = 0;                     // fraction of triangles to remove, [0, 1)
   size_t max_voxels = limits::kMaxVoxels;  // larger images are refused before any voxel is read
 };
 
 struct MriHead {
-  TriangleMesh mesh;           // mm, outward normals
-  double threshold = 0;        // the threshold used
-  int regions = 0;             // connected surfaces found before keeping the largest
-  std::string frame;           // "sform", "qform" or "voxel"
+  TriangleMesh mesh;     // mm, outward normals
+  double threshold = 0;  // the threshold used
+  int regions = 0;       // connected surfaces found before keeping the largest
+  std::string frame;     // "sform", "qform" or "voxel"
 };
 
 // Throws InputError naming the file when it is not a readable NIfTI-1 file (.nii / .nii.gz), its

@@ -13,7 +13,9 @@ Reconstruction parse_reconstruction(const std::string& name) {
 }
 
 const char* reconstruction_name(Reconstruction r) {
-  return r == Reconstruction::advancing_front ? "advancing-front" : r == Reconstruction::scale_space ? "scale-space" : "poisson";
+  return r == Reconstruction::advancing_front ? "advancing-front"
+         : r == Reconstruction::scale_space   ? "scale-space"
+                                              : "poisson";
 }
 
 TriangleMesh head_from_points(const PointsRef& points, const PointsHeadOptions& o) {
@@ -22,9 +24,15 @@ TriangleMesh head_from_points(const PointsRef& points, const PointsHeadOptions& 
   if (!points.allFinite()) throw InputError("headmodel: a digitised point has a non-finite coordinate");
   TriangleMesh m;
   switch (o.method) {
-    case Reconstruction::advancing_front: m = reconstruct_advancing_front(points, o.max_edge); break;
-    case Reconstruction::scale_space: m = reconstruct_scale_space(points, o.neighbours, o.max_edge); break;
-    case Reconstruction::poisson: m = reconstruct_poisson(points, o.neighbours); break;
+    case Reconstruction::advancing_front:
+      m = reconstruct_advancing_front(points, o.max_edge);
+      break;
+    case Reconstruction::scale_space:
+      m = reconstruct_scale_space(points, o.neighbours, o.max_edge);
+      break;
+    case Reconstruction::poisson:
+      m = reconstruct_poisson(points, o.neighbours);
+      break;
   }
   if (m.faces.rows() == 0) throw InputError("headmodel: the surface reconstruction produced no triangles");
   orient_outward(m);

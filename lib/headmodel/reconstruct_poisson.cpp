@@ -21,7 +21,8 @@ TriangleMesh reconstruct_poisson(const PointsRef& points, int neighbours) {
   using Vector = Kernel::Vector_3;
   using Pwn = std::pair<Point, Vector>;
   std::vector<Pwn> p;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) p.emplace_back(Point(points(i, 0), points(i, 1), points(i, 2)), Vector(0, 0, 0));
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    p.emplace_back(Point(points(i, 0), points(i, 1), points(i, 2)), Vector(0, 0, 0));
   const auto params = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>())
                           .normal_map(CGAL::Second_of_pair_property_map<Pwn>());
   CGAL::jet_estimate_normals<CGAL::Sequential_tag>(p, neighbours, params);

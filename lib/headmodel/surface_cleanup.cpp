@@ -6,14 +6,15 @@
 #include <Eigen/Geometry>
 #include <map>
 
-#include "io/per_vertex_normals.h"
 #include "core/input_error.h"
+#include "io/per_vertex_normals.h"
 #include "io/vtk_polydata.h"
 
 namespace cm::headmodel {
 
 TriangleMesh smooth_surface(const TriangleMesh& mesh, int iterations, double pass_band) {
-  if (iterations < 0) throw InputError("smoothing: the number of iterations must be >= 0, got " + std::to_string(iterations));
+  if (iterations < 0)
+    throw InputError("smoothing: the number of iterations must be >= 0, got " + std::to_string(iterations));
   if (iterations == 0) return mesh;
   auto f = vtkSmartPointer<vtkWindowedSincPolyDataFilter>::New();
   f->SetInputData(io::polydata_from_mesh(mesh));

@@ -9,8 +9,7 @@ Eigen::Vector3d HeadSurface::normal(const Eigen::Vector3d& p, double radius_mm) 
   const TriangleMesh& m = mesh();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int f : faces_within(p, radius_mm)) {
-    const Eigen::Vector3d a = vertex(m, m.faces(f, 0)), b = vertex(m, m.faces(f, 1)),
-                          c = vertex(m, m.faces(f, 2));
+    const Eigen::Vector3d a = vertex(m, m.faces(f, 0)), b = vertex(m, m.faces(f, 1)), c = vertex(m, m.faces(f, 2));
     // |cross| = 2 area along the unit normal; the smooth fall-off to 0 at the radius keeps faces
     // that straddle the boundary from biasing the mean (whole faces enter or leave continuously).
     const double q = ((a + b + c) / 3 - p).squaredNorm() / (radius_mm * radius_mm);
@@ -25,8 +24,7 @@ Eigen::Vector3d HeadSurface::centroid() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double area = 0;
   for (long f = 0; f < m.faces.rows(); ++f) {
-    const Eigen::Vector3d a = vertex(m, m.faces(f, 0)), b = vertex(m, m.faces(f, 1)),
-                          c = vertex(m, m.faces(f, 2));
+    const Eigen::Vector3d a = vertex(m, m.faces(f, 0)), b = vertex(m, m.faces(f, 1)), c = vertex(m, m.faces(f, 2));
     const double w = (b - a).cross(c - a).norm();
     sum += w * (a + b + c) / 3;
     area += w;

@@ -28,7 +28,8 @@ Eigen::Vector3d vertex(const TriangleMesh& m, int i) { return m.vertices.row(i).
 
 // Distance along the unit ray to the plane of `face`, in double (Embree's t is float).
 RayHit refine_hit(const TriangleMesh& m, int face, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  const Eigen::Vector3d a = vertex(m, m.faces(face, 0)), b = vertex(m, m.faces(face, 1)), c = vertex(m, m.faces(face, 2));
+  const Eigen::Vector3d a = vertex(m, m.faces(face, 0)), b = vertex(m, m.faces(face, 1)),
+                        c = vertex(m, m.faces(face, 2));
   const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
   RayHit h;
   h.hit = true;
@@ -54,7 +55,8 @@ bool nearest_callback(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<NearestQuery*>(args->userPtr);
   const TriangleMesh& m = *q->mesh;
   const int f = static_cast<int>(args->primID);
-  const auto t = closest_point_on_triangle(q->p, vertex(m, m.faces(f, 0)), vertex(m, m.faces(f, 1)), vertex(m, m.faces(f, 2)));
+  const auto t =
+      closest_point_on_triangle(q->p, vertex(m, m.faces(f, 0)), vertex(m, m.faces(f, 1)), vertex(m, m.faces(f, 2)));
   const double dist = (t.point - q->p).norm();
   if (dist < q->best || (dist == q->best && f < q->face)) {
     q->best = dist;
@@ -81,7 +83,8 @@ bool collect_callback(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<CollectQuery*>(args->userPtr);
   const TriangleMesh& m = *q->mesh;
   const int f = static_cast<int>(args->primID);
-  const auto t = closest_point_on_triangle(q->p, vertex(m, m.faces(f, 0)), vertex(m, m.faces(f, 1)), vertex(m, m.faces(f, 2)));
+  const auto t =
+      closest_point_on_triangle(q->p, vertex(m, m.faces(f, 0)), vertex(m, m.faces(f, 1)), vertex(m, m.faces(f, 2)));
   if ((t.point - q->p).norm() <= q->radius) q->faces.push_back(f);
   return false;
 }
@@ -125,8 +128,8 @@ MeshQuery::MeshQuery(TriangleMesh mesh, const std::string& source) : mesh_(std::
   rtcSetSceneFlags(scene_->scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene_->scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry g = rtcNewGeometry(scene_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(
-      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh_.vertices.rows()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), mesh_.vertices.rows()));
   for (long i = 0; i < mesh_.vertices.rows(); ++i)
     for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh_.vertices(i, k));
   auto* idx = static_cast<unsigned*>(
@@ -137,7 +140,8 @@ MeshQuery::MeshQuery(TriangleMesh mesh, const std::string& source) : mesh_(std::
   rtcAttachGeometry(scene_->scene, g);
   rtcReleaseGeometry(g);
   rtcCommitScene(scene_->scene);
-  if (rtcGetDeviceError(scene_->device) != RTC_ERROR_NONE) throw InputError(source + ": Embree could not build the scene");
+  if (rtcGetDeviceError(scene_->device) != RTC_ERROR_NONE)
+    throw InputError(source + ": Embree could not build the scene");
 }
 
 MeshQuery::~MeshQuery() = default;
@@ -149,7 +153,7 @@ Eigen::Vector3d MeshQuery::face_normal(int f) const {
 }
 
 RayHit MeshQuery::ray_cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min,
-                             double t_max) const {
+                           double t_max) const {
   const Eigen::Vector3d d = direction.normalized();
   const auto off = offsets(d);
   RayHit best;
@@ -179,8 +183,10 @@ std::vector<RayHit> MeshQuery::ray_cast(const PointMatrix& origins, const PointM
       for (int k = 0; k < 16; ++k) {
         const long i = b + k;
         valid[k] = i < n ? -1 : 0;
-        const Eigen::Vector3d d = i < n ? Eigen::Vector3d(directions.row(i).transpose().normalized()) : Eigen::Vector3d::UnitZ();
-        const Eigen::Vector3d o = i < n ? Eigen::Vector3d(origins.row(i).transpose() + offsets(d)[pass]) : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d d =
+            i < n ? Eigen::Vector3d(directions.row(i).transpose().normalized()) : Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d o =
+            i < n ? Eigen::Vector3d(origins.row(i).transpose() + offsets(d)[pass]) : Eigen::Vector3d::Zero();
         rh.ray.org_x[k] = static_cast<float>(o.x());
         rh.ray.org_y[k] = static_cast<float>(o.y());
         rh.ray.org_z[k] = static_cast<float>(o.z());
@@ -266,7 +272,8 @@ double MeshQuery::signed_distance(const Eigen::Vector3d& p) const {
   const ClosestPoint c = closest_point(p);
   // Closest point inside a face: p - c lies along that face's normal, whose side is the answer.
   // On an edge or vertex the adjacent faces may disagree, so parity decides.
-  if (c.in_face_interior && c.distance_mm > 1e-9) return face_normal(c.face).dot(p - c.point) > 0 ? c.distance_mm : -c.distance_mm;
+  if (c.in_face_interior && c.distance_mm > 1e-9)
+    return face_normal(c.face).dot(p - c.point) > 0 ? c.distance_mm : -c.distance_mm;
   return inside(p) ? -c.distance_mm : c.distance_mm;
 }
 

@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "core/output_files.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "navigator/coil_axes.h"
 #include "navigator/image_frames.h"
 #include "navigator/pose_checks.h"
@@ -32,7 +32,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 struct Table {
-  std::string name;                  // first column name, e.g. "Sample Name"
+  std::string name;  // first column name, e.g. "Sample Name"
   std::vector<std::string> columns;
   long header_line = 0;
   std::vector<std::vector<std::string>> rows;
@@ -45,7 +45,7 @@ struct Table {
 };
 
 const char* kPoseColumns[12] = {"Loc. X", "Loc. Y", "Loc. Z", "m0n0", "m0n1", "m0n2",
-                                "m1n0", "m1n1", "m1n2", "m2n0", "m2n1", "m2n2"};
+                                "m1n0",   "m1n1",   "m1n2",   "m2n0", "m2n1", "m2n2"};
 
 bool is_null(const std::string& v) { return v == "(null)" || v.empty(); }
 
@@ -96,13 +96,15 @@ NavigatorSession read_brainsight_text(const std::string& path, const BrainsightO
       continue;
     }
     if (line[0] == '#') continue;
-    if (tables.empty()) throw_input_error(path, n, "data before any '# <column>\\t...' table header (Brainsight export expected)");
+    if (tables.empty())
+      throw_input_error(path, n, "data before any '# <column>\\t...' table header (Brainsight export expected)");
     Table& t = tables.back();
     std::vector<std::string> f = split(line, '\t');
     if (f.size() != t.columns.size())
-      throw_input_error(path, n, "expected " + std::to_string(t.columns.size()) + " tab-separated fields (as the '# " +
-                                     t.name + "' header on line " + std::to_string(t.header_line) + "), found " +
-                                     std::to_string(f.size()));
+      throw_input_error(path, n,
+                        "expected " + std::to_string(t.columns.size()) + " tab-separated fields (as the '# " + t.name +
+                            "' header on line " + std::to_string(t.header_line) + "), found " +
+                            std::to_string(f.size()));
     t.rows.push_back(f);
     t.lines.push_back(n);
   }
@@ -112,26 +114,30 @@ NavigatorSession read_brainsight_text(const std::string& path, const BrainsightO
   if (!table)
     for (const auto& t : tables)
       if (t.name == "Target Name" && !t.rows.empty()) table = &t;
-  if (!table) throw_input_error(path, 0, "no '# Sample Name' or '# Target Name' table with rows (Brainsight export expected)");
+  if (!table)
+    throw_input_error(path, 0, "no '# Sample Name' or '# Target Name' table with rows (Brainsight export expected)");
   s.format = table->name == "Sample Name" ? "brainsight-samples" : "brainsight-targets";
   s.coordinate_space = header.count("Coordinate system") ? header["Coordinate system"] : "";
   Eigen::Matrix4d world_from_frame = Eigen::Matrix4d::Identity();
   if (s.coordinate_space == "NIfTI:Aligned" || s.coordinate_space == "NIfTI:Scanner") {
     s.frame = "nifti-world";
   } else if (s.coordinate_space == "Brainsight") {
-    if (!o.t1) throw_input_error(path, 0, "'# Coordinate system: Brainsight' needs the T1 image (--t1 T1.nii.gz) to convert");
+    if (!o.t1)
+      throw_input_error(path, 0, "'# Coordinate system: Brainsight' needs the T1 image (--t1 T1.nii.gz) to convert");
     world_from_frame = brainsight_from_world(*o.t1).inverse();
     s.frame = "brainsight";
   } else {
-    throw_input_error(path, 0, "'# Coordinate system: " + s.coordinate_space +
-                                   "': expected NIfTI:Aligned, NIfTI:Scanner or Brainsight (export from Brainsight in the "
-                                   "subject's NIfTI space)");
+    throw_input_error(path, 0,
+                      "'# Coordinate system: " + s.coordinate_space +
+                          "': expected NIfTI:Aligned, NIfTI:Scanner or Brainsight (export from Brainsight in the "
+                          "subject's NIfTI space)");
   }
   int idx[12];
   for (int k = 0; k < 12; ++k) {
     idx[k] = table->find(kPoseColumns[k]);
     if (idx[k] < 0)
-      throw_input_error(path, table->header_line, "'# " + table->name + "' table has no column '" + kPoseColumns[k] + "'");
+      throw_input_error(path, table->header_line,
+                        "'# " + table->name + "' table has no column '" + kPoseColumns[k] + "'");
   }
   std::vector<int> emg;
   for (int k = 1;; ++k) {
@@ -157,7 +163,8 @@ NavigatorSession read_brainsight_text(const std::string& path, const BrainsightO
       Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
       for (int k = 0; k < 3; ++k) T(k, 3) = number(path, ln, kPoseColumns[k], f[idx[k]]);
       for (int axis = 0; axis < 3; ++axis)
-        for (int j = 0; j < 3; ++j) T(j, axis) = number(path, ln, kPoseColumns[3 + 3 * axis + j], f[idx[3 + 3 * axis + j]]);
+        for (int j = 0; j < 3; ++j)
+          T(j, axis) = number(path, ln, kPoseColumns[3 + 3 * axis + j], f[idx[3 + 3 * axis + j]]);
       check_rigid(T, located(path, ln, "'" + p.name + "'"), o.tolerance);
       p.pose = brainsight_to_simnibs(world_from_frame * T);
     }
@@ -174,7 +181,8 @@ NavigatorSession read_brainsight_text(const std::string& path, const BrainsightO
 void write_brainsight_targets(const std::string& path, const std::vector<Eigen::Matrix4d>& poses,
                               const std::vector<std::string>& names) {
   if (!names.empty() && names.size() != poses.size())
-    throw InputError("got " + std::to_string(names.size()) + " target names for " + std::to_string(poses.size()) + " poses");
+    throw InputError("got " + std::to_string(names.size()) + " target names for " + std::to_string(poses.size()) +
+                     " poses");
   std::ostringstream out;
   out << "# Version: 12\n# Coordinate system: NIfTI:Aligned\n# Created by: corticomap\n"
          "# Units: millimetres, degrees, milliseconds, and microvolts\n# Encoding: UTF-8\n"

@@ -9,28 +9,25 @@
 #include <sstream>
 
 #include "coil/json_fields.h"
-#include "core/output_files.h"
+#include "core/enum_names.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "navigator/coil_axes.h"
 #include "navigator/image_frames.h"
 #include "navigator/pose_checks.h"
 
 namespace cm::navigator {
 
-std::string localite_frame_name(LocaliteFrame f) {
-  switch (f) {
-    case LocaliteFrame::Auto: return "auto";
-    case LocaliteFrame::Ras: return "ras";
-    case LocaliteFrame::Lps: return "lps";
-    case LocaliteFrame::Image: return "image";
-  }
-  return "auto";
-}
+namespace {
+const EnumNames<LocaliteFrame> kLocaliteFrames = {{LocaliteFrame::Auto, "auto"},
+                                                  {LocaliteFrame::Ras, "ras"},
+                                                  {LocaliteFrame::Lps, "lps"},
+                                                  {LocaliteFrame::Image, "image"}};
+}  // namespace
 
+std::string localite_frame_name(LocaliteFrame f) { return enum_name(kLocaliteFrames, f); }
 LocaliteFrame parse_localite_frame(const std::string& name) {
-  for (LocaliteFrame f : {LocaliteFrame::Auto, LocaliteFrame::Ras, LocaliteFrame::Lps, LocaliteFrame::Image})
-    if (localite_frame_name(f) == name) return f;
-  throw InputError("--localite-frame: expected auto, ras, lps or image, got '" + name + "'");
+  return parse_enum(kLocaliteFrames, name, "--localite-frame");
 }
 
 namespace {
@@ -54,10 +51,12 @@ bool parse_double(const char* s, double& v) {
 NavigatorSession read_localite_xml(const std::string& path, const LocaliteOptions& o) {
   const std::string text = coil::read_text_file(path);
   pugi::xml_document doc;
-  const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
+  const pugi::xml_parse_result res =
+      doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
   if (!res)
     throw_input_error(path, line_at(text, res.offset),
-                      std::string("malformed XML: ") + res.description() + " (Localite TriggerMarkers/InstrumentMarkers file expected)");
+                      std::string("malformed XML: ") + res.description() +
+                          " (Localite TriggerMarkers/InstrumentMarkers file expected)");
   const pugi::xml_node root = doc.document_element();
   const std::string root_name = root.name();
   NavigatorSession s;
@@ -70,16 +69,19 @@ NavigatorSession read_localite_xml(const std::string& path, const LocaliteOption
     s.format = "localite-instrument-markers";
     marker = "InstrumentMarker";
   } else {
-    throw_input_error(path, line_at(text, root.offset_debug()),
-                      "root element <" + root_name + ">: expected <TriggerMarkerList> or <InstrumentMarkerList> (Localite)");
+    throw_input_error(
+        path, line_at(text, root.offset_debug()),
+        "root element <" + root_name + ">: expected <TriggerMarkerList> or <InstrumentMarkerList> (Localite)");
   }
   s.coordinate_space = root.attribute("coordinateSpace").as_string();
   LocaliteFrame frame = o.frame;
   if (frame == LocaliteFrame::Auto) {
     std::string cs = s.coordinate_space;
     std::transform(cs.begin(), cs.end(), cs.begin(), ::toupper);
-    if (cs == "RAS") frame = LocaliteFrame::Ras;
-    else if (cs == "LPS") frame = LocaliteFrame::Lps;
+    if (cs == "RAS")
+      frame = LocaliteFrame::Ras;
+    else if (cs == "LPS")
+      frame = LocaliteFrame::Lps;
     else
       throw_input_error(path, line_at(text, root.offset_debug()),
                         "<" + root_name + "> coordinateSpace=\"" + s.coordinate_space +
@@ -115,12 +117,15 @@ NavigatorSession read_localite_xml(const std::string& path, const LocaliteOption
         const std::string key = v.attribute("key").as_string(), value = v.attribute("response").as_string();
         if (key != "valueA" && key != "amplitudeA") continue;
         double x;
-        if (value == "NaN" || value.empty()) x = kMissing;
+        if (value == "NaN" || value.empty())
+          x = kMissing;
         else if (!parse_double(value.c_str(), x))
           throw InputError(located(path, line_at(text, v.offset_debug()),
                                    "<Value key=\"" + key + "\"> response=\"" + value + "\" is not a number"));
-        if (key == "valueA") p.didt = (std::isfinite(x) && x > 0) ? x * 1e6 : kMissing;  // A/us -> A/s; 0 = not recorded
-        else p.stimulator_output = x;
+        if (key == "valueA")
+          p.didt = (std::isfinite(x) && x > 0) ? x * 1e6 : kMissing;  // A/us -> A/s; 0 = not recorded
+        else
+          p.stimulator_output = x;
       }
     }
     const pugi::xml_node mat = holder.child("Matrix4D");
@@ -130,7 +135,8 @@ NavigatorSession read_localite_xml(const std::string& path, const LocaliteOption
       for (int c = 0; c < 4; ++c) {
         const std::string name = "data" + std::to_string(r) + std::to_string(c);
         const pugi::xml_attribute a = mat.attribute(name.c_str());
-        const std::string mwhere = located(path, line_at(text, mat.offset_debug()), "<Matrix4D> of <" + marker + "> " + std::to_string(index));
+        const std::string mwhere =
+            located(path, line_at(text, mat.offset_debug()), "<Matrix4D> of <" + marker + "> " + std::to_string(index));
         if (!a) throw InputError(mwhere + ": missing attribute " + name + " (expected data00 ... data33)");
         if (!parse_double(a.value(), T(r, c)))
           throw InputError(mwhere + ": " + name + "=\"" + a.value() + "\" is not a number");
@@ -138,7 +144,10 @@ NavigatorSession read_localite_xml(const std::string& path, const LocaliteOption
     if (T == Eigen::Matrix4d::Identity()) {
       p.tracked = false;  // Localite writes the identity when the coil was not tracked
     } else {
-      check_rigid(T, located(path, line_at(text, mat.offset_debug()), "<Matrix4D> of <" + marker + "> " + std::to_string(index)), o.tolerance);
+      check_rigid(
+          T,
+          located(path, line_at(text, mat.offset_debug()), "<Matrix4D> of <" + marker + "> " + std::to_string(index)),
+          o.tolerance);
       Eigen::Matrix4d W = frame == LocaliteFrame::Lps ? lps_ras_flip(T) : world_from_frame * T;
       p.pose = localite_to_simnibs(W);
     }
@@ -155,7 +164,8 @@ void write_localite_instrument_markers(const std::string& path, const std::vecto
   if (coordinate_space != "RAS" && coordinate_space != "LPS")
     throw InputError("Localite coordinateSpace: expected RAS or LPS, got '" + coordinate_space + "'");
   if (!names.empty() && names.size() != poses.size())
-    throw InputError("got " + std::to_string(names.size()) + " marker names for " + std::to_string(poses.size()) + " poses");
+    throw InputError("got " + std::to_string(names.size()) + " marker names for " + std::to_string(poses.size()) +
+                     " poses");
   pugi::xml_document doc;
   pugi::xml_node decl = doc.append_child(pugi::node_declaration);
   decl.append_attribute("version") = "1.0";

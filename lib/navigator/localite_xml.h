@@ -21,13 +21,13 @@
 namespace cm::navigator {
 
 enum class LocaliteFrame { Auto, Ras, Lps, Image };
-std::string localite_frame_name(LocaliteFrame f);   // "auto", "ras", "lps", "image"
+std::string localite_frame_name(LocaliteFrame f);  // "auto", "ras", "lps", "image"
 LocaliteFrame parse_localite_frame(const std::string& name);
 
 struct LocaliteOptions {
   LocaliteFrame frame = LocaliteFrame::Auto;
-  const io::NiftiGrid* t1 = nullptr;   // required for frame image
-  double tolerance = 1e-3;         // orthonormality of the rotation part
+  const io::NiftiGrid* t1 = nullptr;  // required for frame image
+  double tolerance = 1e-3;            // orthonormality of the rotation part
 };
 
 // Throws InputError for malformed XML, an unknown root element, a missing or non-numeric

@@ -31,11 +31,14 @@ NavigatorSession read_navigator(const std::string& path, const NavigatorImportOp
     bo.tolerance = o.tolerance;
     return read_brainsight_text(path, bo);
   }
-  throw_input_error(path, 1, "not a navigator export: expected Localite XML (TriggerMarkers/InstrumentMarkers) or "
-                             "Brainsight text ('# Version: ...' header lines)");
+  throw_input_error(path, 1,
+                    "not a navigator export: expected Localite XML (TriggerMarkers/InstrumentMarkers) or "
+                    "Brainsight text ('# Version: ...' header lines)");
 }
 
-std::string navigator_format_name(NavigatorFormat f) { return f == NavigatorFormat::Localite ? "localite" : "brainsight"; }
+std::string navigator_format_name(NavigatorFormat f) {
+  return f == NavigatorFormat::Localite ? "localite" : "brainsight";
+}
 
 NavigatorFormat parse_navigator_format(const std::string& name) {
   if (name == "localite") return NavigatorFormat::Localite;
@@ -46,8 +49,10 @@ NavigatorFormat parse_navigator_format(const std::string& name) {
 void write_navigator_targets(const std::string& path, NavigatorFormat format, const std::vector<Eigen::Matrix4d>& poses,
                              const std::vector<std::string>& names) {
   if (poses.empty()) throw InputError("no poses to export");
-  if (format == NavigatorFormat::Localite) write_localite_instrument_markers(path, poses, names, "RAS");
-  else write_brainsight_targets(path, poses, names);
+  if (format == NavigatorFormat::Localite)
+    write_localite_instrument_markers(path, poses, names, "RAS");
+  else
+    write_brainsight_targets(path, poses, names);
 }
 
 }  // namespace cm::navigator

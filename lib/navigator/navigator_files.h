@@ -13,8 +13,8 @@ namespace cm::navigator {
 
 struct NavigatorImportOptions {
   LocaliteFrame localite_frame = LocaliteFrame::Auto;
-  std::string t1;            // T1 NIfTI the session was navigated on (for the image/Brainsight frames)
-  double tolerance = 1e-3;   // orthonormality of the coil axes
+  std::string t1;           // T1 NIfTI the session was navigated on (for the image/Brainsight frames)
+  double tolerance = 1e-3;  // orthonormality of the coil axes
 };
 
 // Throws InputError for an unreadable file or one that is neither format.

@@ -38,8 +38,9 @@ TrackedRecords tracked_records(const NavigatorSession& s, const Eigen::MatrixXd&
   const size_t n = s.pulses.size();
   const bool external = responses.size() > 0;
   if (external && static_cast<size_t>(responses.rows()) != n)
-    throw InputError(located(s.path, 0, "the navigator file has " + std::to_string(n) + " pulses but " +
-                                            std::to_string(responses.rows()) + " response rows were given"));
+    throw InputError(located(s.path, 0,
+                             "the navigator file has " + std::to_string(n) + " pulses but " +
+                                 std::to_string(responses.rows()) + " response rows were given"));
   TrackedRecords out;
   std::vector<std::string> names = muscles;
   if (names.empty() && !external) names = s.muscles;
@@ -47,13 +48,15 @@ TrackedRecords tracked_records(const NavigatorSession& s, const Eigen::MatrixXd&
     for (Eigen::Index m = 0; m < responses.cols(); ++m) names.push_back("muscle" + std::to_string(m + 1));
   const Eigen::Index m_count = external ? responses.cols() : static_cast<Eigen::Index>(s.muscles.size());
   if (static_cast<Eigen::Index>(names.size()) != m_count)
-    throw InputError(located(s.path, 0, std::to_string(names.size()) + " muscle names for " + std::to_string(m_count) +
-                                            " response columns"));
+    throw InputError(
+        located(s.path, 0,
+                std::to_string(names.size()) + " muscle names for " + std::to_string(m_count) + " response columns"));
   size_t with_didt = 0;
   for (const auto& p : s.pulses) with_didt += std::isfinite(p.didt) ? 1 : 0;
   if (with_didt == 0 && n > 0)
-    out.warnings.push_back("no pulse has a recorded dI/dt: all get 1e6 A/s (1 A/us); rank maps are unaffected, "
-                           "field magnitudes are relative");
+    out.warnings.push_back(
+        "no pulse has a recorded dI/dt: all get 1e6 A/s (1 A/us); rank maps are unaffected, "
+        "field magnitudes are relative");
   std::vector<Eigen::Matrix4d> poses;
   std::vector<double> didt;
   std::vector<std::vector<double>> rows;

@@ -19,21 +19,21 @@ constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
 
 struct NavigatorPulse {
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();  // ^W T_C, SimNIBS coil axes, mm
-  bool tracked = true;              // false: the navigator saw no coil (identity / "(null)" pose)
-  double didt = kMissing;           // A/s (Localite valueA in A/us x 1e6); NaN when not recorded
+  bool tracked = true;                                 // false: the navigator saw no coil (identity / "(null)" pose)
+  double didt = kMissing;                              // A/s (Localite valueA in A/us x 1e6); NaN when not recorded
   double stimulator_output = kMissing;  // % of maximum output (Localite amplitudeA, Brainsight Stim. Power A)
-  double time_ms = kMissing;        // Localite recordingTime; Brainsight Time (ms since midnight)
-  std::string name;                 // marker description / sample or target name
-  long line = 0;                    // line of the element or row in the file
-  std::vector<double> responses;    // one per NavigatorSession::muscles (NaN where missing)
+  double time_ms = kMissing;            // Localite recordingTime; Brainsight Time (ms since midnight)
+  std::string name;                     // marker description / sample or target name
+  long line = 0;                        // line of the element or row in the file
+  std::vector<double> responses;        // one per NavigatorSession::muscles (NaN where missing)
 };
 
 struct NavigatorSession {
   std::string path;
-  std::string format;            // localite-trigger-markers, localite-instrument-markers, brainsight-samples, brainsight-targets
+  std::string format;  // localite-trigger-markers, localite-instrument-markers, brainsight-samples, brainsight-targets
   std::string coordinate_space;  // as the file states it (RAS, LPS, NIfTI:Aligned, Brainsight, ...)
-  std::string frame;             // how it was converted: ras, lps, image (T1 header), nifti-world, brainsight (T1 header)
-  std::vector<std::string> muscles;   // response names (Brainsight: EMG1, EMG2, ... in uV)
+  std::string frame;  // how it was converted: ras, lps, image (T1 header), nifti-world, brainsight (T1 header)
+  std::vector<std::string> muscles;  // response names (Brainsight: EMG1, EMG2, ... in uV)
   std::vector<NavigatorPulse> pulses;
   std::vector<std::string> warnings;
 };

@@ -89,8 +89,10 @@ Eigen::Matrix4d icp_run(const SurfaceClosestPoint& surface, const PointMatrix& p
     const Eigen::Vector3d par = A2.colPivHouseholderQr().solve(e);
     const double v_max = 25 * l1;
     double jump = 0;
-    if (par(2) > 0 && -par(1) / (2 * par(2)) > 0) jump = std::min(-par(1) / (2 * par(2)), v_max);
-    else if (lin(1) < 0 && -lin(0) / lin(1) > 0) jump = std::min(-lin(0) / lin(1), v_max);
+    if (par(2) > 0 && -par(1) / (2 * par(2)) > 0)
+      jump = std::min(-par(1) / (2 * par(2)), v_max);
+    else if (lin(1) < 0 && -lin(0) / lin(1) > 0)
+      jump = std::min(-lin(0) / lin(1), v_max);
     if (jump <= 0) continue;
     T_before_jump = T;
     residual_before_jump = residual;
@@ -108,14 +110,14 @@ LandmarkTransform landmark_transform(const PointsRef& head, const PointsRef& ima
   if (head.rows() != image.rows())
     throw InputError("landmarks: " + std::to_string(head.rows()) + " head positions but " +
                      std::to_string(image.rows()) + " image positions");
-  if (head.rows() < 3)
-    throw InputError("landmarks: need at least 3 landmarks, got " + std::to_string(head.rows()));
+  if (head.rows() < 3) throw InputError("landmarks: need at least 3 landmarks, got " + std::to_string(head.rows()));
   LandmarkTransform r;
   try {
     r.T = horn_absolute_orientation(columns(head), columns(image));
   } catch (const InputError&) {
-    throw InputError("landmarks: the landmarks are collinear or coincident (in head or image coordinates); "
-                     "need 3 or more that span a triangle");
+    throw InputError(
+        "landmarks: the landmarks are collinear or coincident (in head or image coordinates); "
+        "need 3 or more that span a triangle");
   }
   r.residuals = (transformed(r.T, head) - image).rowwise().norm();
   r.fre_rms = std::sqrt(r.residuals.squaredNorm() / double(r.residuals.size()));
@@ -187,16 +189,26 @@ void to_json(nlohmann::json& j, const IcpResult& r) {
   std::vector<size_t> outlier_indices;
   for (size_t i = 0; i < r.inlier.size(); ++i)
     if (!r.inlier[i]) outlier_indices.push_back(i);
-  j = {{"T_image_from_head", r.T},   {"points", r.inlier.size()}, {"inliers", r.inlier.size() - size_t(r.outliers)},
-       {"outliers", r.outliers},     {"outlier_indices", outlier_indices}, {"inlier_rms_mm", r.rms},
-       {"inlier_mean_mm", r.mean},   {"inlier_max_mm", r.max},  {"distance_mm", r.distance},
-       {"iterations", r.iterations}, {"rounds", r.rounds}};
+  j = {{"T_image_from_head", r.T},
+       {"points", r.inlier.size()},
+       {"inliers", r.inlier.size() - size_t(r.outliers)},
+       {"outliers", r.outliers},
+       {"outlier_indices", outlier_indices},
+       {"inlier_rms_mm", r.rms},
+       {"inlier_mean_mm", r.mean},
+       {"inlier_max_mm", r.max},
+       {"distance_mm", r.distance},
+       {"iterations", r.iterations},
+       {"rounds", r.rounds}};
 }
 
 void to_json(nlohmann::json& j, const LandmarkTransform& r) {
-  j = {{"landmark_transform", r.T}, {"landmark_fre_rms_mm", r.fre_rms}, {"landmark_residuals_mm", nlohmann::json::object()}};
+  j = {{"landmark_transform", r.T},
+       {"landmark_fre_rms_mm", r.fre_rms},
+       {"landmark_residuals_mm", nlohmann::json::object()}};
   for (Eigen::Index i = 0; i < r.residuals.size(); ++i)
-    j["landmark_residuals_mm"][size_t(i) < r.names.size() ? r.names[size_t(i)] : std::to_string(i + 1)] = r.residuals[i];
+    j["landmark_residuals_mm"][size_t(i) < r.names.size() ? r.names[size_t(i)] : std::to_string(i + 1)] =
+        r.residuals[i];
 }
 
 void to_json(nlohmann::json& j, const HeadRegistration& r) {

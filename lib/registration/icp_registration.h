@@ -18,8 +18,8 @@ namespace cm::registration {
 // ^I T_H minimising sum |image_i - T head_i|^2 (Horn) and its fiducial registration error.
 struct LandmarkTransform {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  Eigen::VectorXd residuals;  // |image_i - T head_i| per landmark, mm
-  double fre_rms = 0;         // RMS of the residuals (FRE), mm
+  Eigen::VectorXd residuals;       // |image_i - T head_i| per landmark, mm
+  double fre_rms = 0;              // RMS of the residuals (FRE), mm
   std::vector<std::string> names;  // of the landmarks, for reports (empty: "1", "2", ...)
 };
 
@@ -36,11 +36,11 @@ struct IcpOptions {
 
 struct IcpResult {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();  // ^I T_H
-  std::vector<char> inlier;  // per input point: 1 when kept, 0 when deleted as an outlier
-  Eigen::VectorXd distance;  // per input point: distance of T p to the surface after the last run, mm
-  int iterations = 0;        // ICP iterations over all runs
-  int rounds = 0;            // ICP runs
-  int outliers = 0;          // deleted points
+  std::vector<char> inlier;                         // per input point: 1 when kept, 0 when deleted as an outlier
+  Eigen::VectorXd distance;           // per input point: distance of T p to the surface after the last run, mm
+  int iterations = 0;                 // ICP iterations over all runs
+  int rounds = 0;                     // ICP runs
+  int outliers = 0;                   // deleted points
   double rms = 0, mean = 0, max = 0;  // distances of the kept points, mm
 };
 

@@ -2,9 +2,9 @@
 
 #include <sstream>
 
-#include "core/output_files.h"
 #include "core/csv_table.h"
 #include "core/input_error.h"
+#include "core/output_files.h"
 #include "core/validate.h"
 
 namespace cm::registration {

@@ -1,6 +1,6 @@
 #pragma once
-// Point files of the registration: named point pairs in image and head-marker coordinates: the landmark file of `corticomap
-// register` (lm.csv) and its target file. CSV with a header holding the columns
+// Point files of the registration: named point pairs in image and head-marker coordinates: the landmark file of
+// `corticomap register` (lm.csv) and its target file. CSV with a header holding the columns
 //   name,image_x,image_y,image_z,head_x,head_y,head_z      (mm; other columns are ignored)
 // (read by core/csv_table.h). `name` is free text (in double quotes when it holds a comma); every
 // other field must be a number.

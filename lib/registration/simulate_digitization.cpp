@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "core/json_file.h"
 #include "core/input_error.h"
+#include "core/json_file.h"
 #include "core/limits.h"
 #include "core/validate.h"
 
@@ -93,8 +93,9 @@ Digitization simulate_digitization(const TriangleMesh& m, const Fiducials& fid, 
   }
   const int n_face = int(std::lround(o.face_fraction * o.n));
   if (hat.faces.empty() || (n_face > 0 && face.faces.empty()))
-    throw InputError("simulate digitization: the surface has no triangles in the hat or face region "
-                     "(are the fiducials in the surface's frame?)");
+    throw InputError(
+        "simulate digitization: the surface has no triangles in the hat or face region "
+        "(are the fiducials in the surface's frame?)");
   hat.pick = std::discrete_distribution<size_t>(hat_w.begin(), hat_w.end());
   if (!face.faces.empty()) face.pick = std::discrete_distribution<size_t>(face_w.begin(), face_w.end());
 
@@ -156,7 +157,9 @@ Digitization simulate_digitization(const TriangleMesh& m, const Fiducials& fid, 
 
 void to_json(nlohmann::json& j, const Digitization& d) {
   const Eigen::Matrix4d T = d.T_head_from_image.inverse();
-  j = {{"T_image_from_head", T}, {"T_head_from_image", d.T_head_from_image}, {"outlier_indices", nlohmann::json::array()}};
+  j = {{"T_image_from_head", T},
+       {"T_head_from_image", d.T_head_from_image},
+       {"outlier_indices", nlohmann::json::array()}};
   for (size_t i = 0; i < d.outlier.size(); ++i)
     if (d.outlier[i]) j["outlier_indices"].push_back(i);
   for (size_t i = 0; i < d.targets.names.size(); ++i) {

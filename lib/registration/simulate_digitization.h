@@ -13,8 +13,8 @@
 // Landmarks: image = the named fiducial, head = ^H T_I (fiducial + N(0, landmark_noise^2 I)).
 // Gross outliers (outlier_fraction of the points): moved along the surface normal by a distance
 // uniform in [outlier_min, outlier_max] mm (the pointer lifted off the skin).
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -32,10 +32,10 @@ Fiducials read_fiducials(const std::string& json_path);
 
 struct DigitizationOptions {
   int n = 500;
-  double noise = 0.5;            // mm per axis
-  double landmark_noise = 3.0;   // mm per axis
-  double max_translation = 20;   // mm
-  double max_rotation = 20;      // degrees
+  double noise = 0.5;           // mm per axis
+  double landmark_noise = 3.0;  // mm per axis
+  double max_translation = 20;  // mm
+  double max_rotation = 20;     // degrees
   double face_fraction = 0.25;
   double hat_height = 20, face_front = 40, face_low = -50, face_half_width = 45;  // mm, anatomy frame
   double outlier_fraction = 0;
@@ -46,10 +46,10 @@ struct DigitizationOptions {
 };
 
 struct Digitization {
-  PointMatrix points;              // n x 3, head-marker coordinates
-  std::vector<char> outlier;       // per point: 1 for a planted gross outlier
-  NamedPointPairs landmarks;       // image = fiducial, head = noisy digitised landmark
-  NamedPointPairs targets;         // true positions in both frames
+  PointMatrix points;         // n x 3, head-marker coordinates
+  std::vector<char> outlier;  // per point: 1 for a planted gross outlier
+  NamedPointPairs landmarks;  // image = fiducial, head = noisy digitised landmark
+  NamedPointPairs targets;    // true positions in both frames
   Eigen::Matrix4d T_head_from_image = Eigen::Matrix4d::Identity();
 };
 

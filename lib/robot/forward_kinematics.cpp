@@ -7,13 +7,13 @@ namespace cm::robot {
 namespace {
 // R_0c = Rz(t1) Ry(t23), R_ce = Rz(t4) Ry(t5) Rz(t6).
 Eigen::Matrix3d rotation_from_angles(const Eigen::Matrix<double, 6, 1>& t) {
-  const Eigen::Matrix3d r0c = (Eigen::AngleAxisd(t[0], Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(t[1] + t[2], Eigen::Vector3d::UnitY()))
-                                  .toRotationMatrix();
-  const Eigen::Matrix3d rce = (Eigen::AngleAxisd(t[3], Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(t[4], Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(t[5], Eigen::Vector3d::UnitZ()))
-                                  .toRotationMatrix();
+  const Eigen::Matrix3d r0c =
+      (Eigen::AngleAxisd(t[0], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(t[1] + t[2], Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
+  const Eigen::Matrix3d rce =
+      (Eigen::AngleAxisd(t[3], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(t[4], Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(t[5], Eigen::Vector3d::UnitZ()))
+          .toRotationMatrix();
   return r0c * rce;
 }
 

@@ -26,7 +26,11 @@ void wrist_angles(const Eigen::Matrix3d& m, bool flip, double& t4, double& t5, d
     t5 = m(2, 2) > 0 ? 0.0 : M_PI;
     const Eigen::Matrix3d r = Eigen::AngleAxisd(-t5, Eigen::Vector3d::UnitY()).toRotationMatrix() * m;
     t6 = std::atan2(r(1, 0), r(0, 0));
-    if (flip) { t4 = M_PI; t5 = -t5; t6 = t6 - M_PI; }  // same rotation, the other hand state
+    if (flip) {
+      t4 = M_PI;
+      t5 = -t5;
+      t6 = t6 - M_PI;
+    }  // same rotation, the other hand state
     return;
   }
   const double sg = flip ? -1.0 : 1.0;
@@ -56,9 +60,9 @@ std::vector<IkSolution> inverse_kinematics_unlimited(const Robot& robot, const P
       const double gamma = elbow == 0 ? g : -g;  // theta3 + psi3
       const double t2 = std::atan2(u, w) - std::atan2(k * std::sin(gamma), p.c2 + k * std::cos(gamma));
       const double t3 = gamma - psi3;
-      const Eigen::Matrix3d R0c = (Eigen::AngleAxisd(t1, Eigen::Vector3d::UnitZ()) *
-                                   Eigen::AngleAxisd(t2 + t3, Eigen::Vector3d::UnitY()))
-                                      .toRotationMatrix();
+      const Eigen::Matrix3d R0c =
+          (Eigen::AngleAxisd(t1, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(t2 + t3, Eigen::Vector3d::UnitY()))
+              .toRotationMatrix();
       const Eigen::Matrix3d m = R0c.transpose() * R;
       for (int hand = 0; hand < 2; ++hand) {
         double t4, t5, t6;
@@ -86,8 +90,7 @@ void expand(const Robot& robot, IkSolution s, int joint, std::vector<IkSolution>
   }
   const double base = s.q_deg[joint];
   const double lo = robot.lower_deg[joint], hi = robot.upper_deg[joint], tol = 1e-9;
-  for (int kk = static_cast<int>(std::ceil((lo - tol - base) / 360.0));
-       base + kk * 360.0 <= hi + tol; ++kk) {
+  for (int kk = static_cast<int>(std::ceil((lo - tol - base) / 360.0)); base + kk * 360.0 <= hi + tol; ++kk) {
     s.q_deg[joint] = std::min(hi, std::max(lo, base + kk * 360.0));
     expand(robot, s, joint + 1, out);
   }
@@ -124,8 +127,8 @@ std::string unreachable_reason(const Robot& robot, const Pose& T) {
       const double mid = 0.5 * (robot.lower_deg[j] + robot.upper_deg[j]);
       v += 360.0 * std::round((mid - v) / 360.0);
       if (v < robot.lower_deg[j] || v > robot.upper_deg[j]) {
-        ss << (i ? "; " : "") << "configuration " << raw[i].configuration << ": joint " << j + 1 << " = "
-           << v << " deg outside [" << robot.lower_deg[j] << ", " << robot.upper_deg[j] << "]";
+        ss << (i ? "; " : "") << "configuration " << raw[i].configuration << ": joint " << j + 1 << " = " << v
+           << " deg outside [" << robot.lower_deg[j] << ", " << robot.upper_deg[j] << "]";
         break;
       }
     }

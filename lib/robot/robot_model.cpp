@@ -9,24 +9,20 @@
 #include <sstream>
 
 #include "core/data_dir.h"
-#include "core/json_file.h"
 #include "core/input_error.h"
+#include "core/json_file.h"
 
 namespace cm::robot {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-[[noreturn]] void fail(const std::string& path, const std::string& message) {
-  throw_input_error(path, 0, message);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& message) { throw_input_error(path, 0, message); }
 
-double number_field(const nlohmann::json& obj, const char* key, const std::string& path,
-                    const std::string& where) {
+double number_field(const nlohmann::json& obj, const char* key, const std::string& path, const std::string& where) {
   if (!obj.is_object() || !obj.contains(key)) fail(path, where + ": missing number '" + key + "'");
   const auto& v = obj.at(key);
-  if (!v.is_number() || !std::isfinite(v.get<double>()))
-    fail(path, where + ": '" + key + "' must be a finite number");
+  if (!v.is_number() || !std::isfinite(v.get<double>())) fail(path, where + ": '" + key + "' must be a finite number");
   return v.get<double>();
 }
 
@@ -119,8 +115,8 @@ std::vector<std::string> shipped_robot_names() {
 Robot Robot::load(const std::string& name_or_path) {
   namespace fs = std::filesystem;
   std::string path = name_or_path;
-  const bool looks_like_path = name_or_path.find('/') != std::string::npos ||
-                               fs::path(name_or_path).extension() == ".json";
+  const bool looks_like_path =
+      name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".json";
   if (!looks_like_path) {
     path = robots_directory() + "/" + name_or_path + ".json";
     if (!fs::exists(path)) {

@@ -17,13 +17,13 @@ using Joints = Eigen::Matrix<double, 6, 1>;  // controller joint values, degrees
 
 struct OpwParameters {
   double a1 = 0, a2 = 0, b = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;  // mm
-  std::array<double, 6> offsets_deg{};                            // theta = sign * q - offset
-  std::array<int, 6> signs{1, 1, 1, 1, 1, 1};                     // +1 or -1
+  std::array<double, 6> offsets_deg{};                           // theta = sign * q - offset
+  std::array<int, 6> signs{1, 1, 1, 1, 1, 1};                    // +1 or -1
 };
 
 struct Robot {
   std::string name;
-  std::string source;   // where the parameters come from (shipped JSON names it)
+  std::string source;  // where the parameters come from (shipped JSON names it)
   OpwParameters opw;
   Joints lower_deg = Joints::Constant(-180);
   Joints upper_deg = Joints::Constant(180);

@@ -60,6 +60,24 @@ def test_kendall_opencl_equals_scipy(n):
         np.testing.assert_allclose(st.kendall_tau_b(X, y, device="opencl", method=method), ref, rtol=0, atol=1e-5)
 
 
+@needs_opencl
+@pytest.mark.parametrize("n", [100, 1000, 1024, 1025])
+def test_kendall_opencl_with_ties_equals_scipy(n):
+    """All OpenCL kernels count ties exactly: the pair kernel (n <= 1024), the lane sort (n <= 1024) and
+    the per-vertex merge (n > 1024), with ties in x, in y (a quarter of the pulses at the smallest
+    response) and in both, negative and signed-zero field values, and 45 vertices (a partial work-item).
+    The counts are integers; only the final division is float."""
+    rng = np.random.default_rng(n + 7)
+    X = field(rng, 45, n, levels=6) - 2.0  # -2 .. 3
+    X[1, : n // 2] = np.where(rng.random(n // 2) < 0.5, -0.0, 0.0)  # -0 ties +0
+    y = responses(rng, X[3], levels=2)
+    y[rng.choice(n, n // 4, replace=False)] = y.min()
+    ref = scipy_tau(X, y)
+    for device, method in [("cpu", "merge"), ("cpu", "pairs"), ("opencl", "pairs"), ("opencl", "merge")]:
+        got = st.kendall_tau_b(X, y, device=device, method=method)
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12 if device == "cpu" else 1e-6, err_msg=device + method)
+
+
 def test_kendall_threshold_maps_absolute_value():
     rng = np.random.default_rng(3)
     X = field(rng, 20, 30)

@@ -46,7 +46,8 @@ void set_args(cl::Kernel& k, const Args& args, const std::string& what) {
   const cl_uint n = detail::set_arg(k, 0, args, what);
   const cl_uint expected = k.getInfo<CL_KERNEL_NUM_ARGS>();
   if (n != expected)
-    throw std::logic_error(what + ": " + std::to_string(n) + " arguments set, the kernel takes " + std::to_string(expected));
+    throw std::logic_error(what + ": " + std::to_string(n) + " arguments set, the kernel takes " +
+                           std::to_string(expected));
 }
 
 // Work-group size for a 1-D launch of k on the device: 64 on CPU devices, 128 otherwise, never

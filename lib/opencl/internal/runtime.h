@@ -38,8 +38,8 @@ cl::Buffer upload(const std::vector<T>& values) {
   const std::vector<T> one(values.empty() ? 1 : 0, T{});
   const std::vector<T>& v = values.empty() ? one : values;
   cl_int err = CL_SUCCESS;
-  cl::Buffer b(runtime().context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(T) * v.size(), const_cast<T*>(v.data()),
-               &err);
+  cl::Buffer b(runtime().context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(T) * v.size(),
+               const_cast<T*>(v.data()), &err);
   check(err, "uploading a buffer");
   return b;
 }

@@ -77,10 +77,10 @@ TEST_F(Convergence, ThresholdAndPercentileBookkeeping) {
   EXPECT_EQ(t.stays_n, 9);
   EXPECT_EQ(convergence_threshold(rows, "e_t", 0.2).first_n, -1);
   const auto s = convergence_statistics(rows, "e_t");
-  EXPECT_EQ(s[0].row.n, 7u);   // 0.25
-  EXPECT_EQ(s[1].row.n, 9u);   // sorted index 1: 0.28
-  EXPECT_EQ(s[2].row.n, 8u);   // median 0.31
-  EXPECT_EQ(s[4].row.n, 5u);   // 0.5
+  EXPECT_EQ(s[0].row.n, 7u);  // 0.25
+  EXPECT_EQ(s[1].row.n, 9u);  // sorted index 1: 0.28
+  EXPECT_EQ(s[2].row.n, 8u);  // median 0.31
+  EXPECT_EQ(s[4].row.n, 5u);  // 0.5
   EXPECT_THROW(convergence_run(*data_, "qr36", 5, 260, {251, 500}), InputError);
 }
 

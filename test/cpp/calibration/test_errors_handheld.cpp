@@ -35,14 +35,14 @@ TEST(CalibrationErrors, KnownOffsetsGiveClosedFormErrors) {
   // E_P = R(a)^-1, theta_P = a, e_P = 0 (Eq. 8).
   const auto s = test::noise_free(10, 22);
   const Eigen::Vector3d d(0.3, -0.4, 1.2);
-  const CalibrationErrors e = calibration_errors(s.X * translation(d), s.Y * rotation(0.25, {1, 2, 3}), s.Z,
-                                                 s.data.A, s.data.B, s.data.C);
+  const CalibrationErrors e =
+      calibration_errors(s.X * translation(d), s.Y * rotation(0.25, {1, 2, 3}), s.Z, s.data.A, s.data.B, s.data.C);
   EXPECT_NEAR(e.e_M, d.norm(), 1e-9);
   EXPECT_NEAR(e.theta_M, 0, 1e-6);
   EXPECT_NEAR(e.e_P, 0, 1e-9);
   EXPECT_NEAR(e.theta_P, 0.25, 1e-9);
-  EXPECT_NEAR(e.e_t, d.norm(), 1e-9);       // Eq. 9
-  EXPECT_NEAR(e.theta_t, 0.25, 1e-6);       // Eq. 10
+  EXPECT_NEAR(e.e_t, d.norm(), 1e-9);  // Eq. 9
+  EXPECT_NEAR(e.theta_t, 0.25, 1e-6);  // Eq. 10
   EXPECT_EQ(e.e_z, 0);
 }
 

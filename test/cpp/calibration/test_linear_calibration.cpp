@@ -180,8 +180,9 @@ TEST(Qr36, ConditionNumberFlagsNearlyDegeneratePoses) {
   const Pose Zinv = rigid_inverse(s.Z);
   for (int i = 0; i < 20; ++i) {
     Pose Ai = s.A_true[0];
-    Ai.topLeftCorner<3, 3>() = Ai.topLeftCorner<3, 3>() *
-                               Eigen::AngleAxisd(0.05 * M_PI / 180 * rng.normal(), rng.unit_vector()).toRotationMatrix();
+    Ai.topLeftCorner<3, 3>() =
+        Ai.topLeftCorner<3, 3>() *
+        Eigen::AngleAxisd(0.05 * M_PI / 180 * rng.normal(), rng.unit_vector()).toRotationMatrix();
     for (int k = 0; k < 3; ++k) Ai(k, 3) += rng.uniform(-200, 200);
     A.push_back(Ai);
     B.push_back(Zinv * Ai * s.X);

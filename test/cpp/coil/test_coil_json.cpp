@@ -93,7 +93,8 @@ TEST(CoilJson, MalformedFilesNameTheElementAndKey) {
   err("e3.json", R"({"type": "segment", "a": [0,0,0], "b": [1,"x",0]})", {"element 0 (segment)", "'b'", "number"});
   err("e4.json", R"({"type": "coil"})", {"element 0", "unknown element type"});
   err("e5.json", R"({"type": "ring", "centre": [0,0,0], "normal": [0,0,1], "radius": -1})", {"'radius'", "positive"});
-  err("e6.json", R"({"type": "dipole", "position": [0,0,0], "moment": [0,0,1], "wieght": 2})", {"unknown key 'wieght'"});
+  err("e6.json", R"({"type": "dipole", "position": [0,0,0], "moment": [0,0,1], "wieght": 2})",
+      {"unknown key 'wieght'"});
   err("e7.json", R"({"type": "ring", "centre": [0,0,0], "normal": [0,0,0], "radius": 1})", {"'normal'", "non-zero"});
   std::string bad = write_temp("syntax.json", "{\n\"format\": \"corticomap-coil\",\n\"version\": 1,,\n}");
   expect_input_error([&] { read_coil_json(bad); }, {"syntax.json:3:", "not valid JSON"});

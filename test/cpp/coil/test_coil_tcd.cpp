@@ -47,13 +47,16 @@ json simple_tcd(bool base64) {
   doc["name"] = "Test Coil";
   doc["brand"] = "Test Brand";
   doc["stimulatorList"] = {{{"name", "Stim"}, {"maxdIdt", 1.2222e8}}};
-  doc["coilElementList"] = {
-      {{"name", "dipoles"}, {"stimulator", 0}, {"type", 1},
-       {"points", array3({{1, 2, 3}, {-4, 5, -6}}, base64)},
-       {"values", array3({{1e-6, 0, 0}, {0, 0, -2e-6}}, base64)}},
-      {{"name", "lines"}, {"stimulator", 0}, {"type", 2},
-       {"points", array3({{10, 0, -4}, {0, 10, -4}, {0, 0, 0}}, base64)},
-       {"values", array3({{0, 2, 0}, {-2, 0, 0}, {0, 0, 0}}, base64)}}};
+  doc["coilElementList"] = {{{"name", "dipoles"},
+                             {"stimulator", 0},
+                             {"type", 1},
+                             {"points", array3({{1, 2, 3}, {-4, 5, -6}}, base64)},
+                             {"values", array3({{1e-6, 0, 0}, {0, 0, -2e-6}}, base64)}},
+                            {{"name", "lines"},
+                             {"stimulator", 0},
+                             {"type", 2},
+                             {"points", array3({{10, 0, -4}, {0, 10, -4}, {0, 0, 0}}, base64)},
+                             {"values", array3({{0, 2, 0}, {-2, 0, 0}, {0, 0, 0}}, base64)}}};
   doc["coilModels"] = json::array({{{"points", json::array()}, {"faces", json::array()}}});
   return doc;
 }
@@ -88,11 +91,13 @@ json deformed_tcd(const std::vector<int>& order) {
   json doc;
   doc["name"] = "deformed";
   doc["deformRangeList"] = {{{"initial", -5.0}, {"range", {-10, 0}}}};
-  doc["deformList"] = {{{"type", "rot2p"}, {"initial", 90.0}, {"range", {0, 180}},
-                        {"point1", {0, 0, 0}}, {"point2", {0, 2, 0}}},
-                       {{"type", "z"}, {"deformRange", 0}}};
-  doc["coilElementList"] = {{{"type", 1}, {"deformations", order},
-                             {"points", array3({{10, 0, 0}}, true)}, {"values", array3({{1, 0, 0}}, true)}},
+  doc["deformList"] = {
+      {{"type", "rot2p"}, {"initial", 90.0}, {"range", {0, 180}}, {"point1", {0, 0, 0}}, {"point2", {0, 2, 0}}},
+      {{"type", "z"}, {"deformRange", 0}}};
+  doc["coilElementList"] = {{{"type", 1},
+                             {"deformations", order},
+                             {"points", array3({{10, 0, 0}}, true)},
+                             {"values", array3({{1, 0, 0}}, true)}},
                             {{"type", 2}, {"points", {{10, 0, 0}}}, {"values", {{0, 0, 4}}}}};
   return doc;
 }
@@ -122,8 +127,9 @@ TEST(CoilTcd, AppliesDeformationsAtInitialValuesInListedOrder) {
 json two_stimulator_tcd(double second_didt) {
   json doc;
   doc["stimulatorList"] = {{{"name", "A"}, {"maxdIdt", 1e8}}, {{"name", "B"}, {"maxdIdt", second_didt}}};
-  doc["coilElementList"] = {{{"type", 1}, {"stimulator", 0}, {"points", {{0, 0, 0}}}, {"values", {{0, 0, 1}}}},
-                            {{"type", 1}, {"stimulator", 1}, {"points", {{1, 0, 0}, {2, 0, 0}}}, {"values", {{0, 0, 1}, {0, 0, 1}}}}};
+  doc["coilElementList"] = {
+      {{"type", 1}, {"stimulator", 0}, {"points", {{0, 0, 0}}}, {"values", {{0, 0, 1}}}},
+      {{"type", 1}, {"stimulator", 1}, {"points", {{1, 0, 0}, {2, 0, 0}}}, {"values", {{0, 0, 1}, {0, 0, 1}}}}};
   return doc;
 }
 
@@ -143,7 +149,8 @@ TEST(CoilTcd, SeveralStimulators) {
   EXPECT_EQ(b.dipoles.size(), 2u);
   EXPECT_EQ(*b.didt_max, 2e8);
   second.stimulator = 2;
-  expect_input_error([&] { parse_tcd(two_stimulator_tcd(2e8).dump(), "two.tcd", second); }, {"two.tcd", "stimulator 2", "2 entries"});
+  expect_input_error([&] { parse_tcd(two_stimulator_tcd(2e8).dump(), "two.tcd", second); },
+                     {"two.tcd", "stimulator 2", "2 entries"});
 }
 
 TEST(CoilTcd, MalformedFilesNameTheElementAndKey) {

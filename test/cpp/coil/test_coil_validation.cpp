@@ -60,15 +60,18 @@ TEST(CoilValidation, EveryReaderValidates) {
   expect_input_error([&] { read_coil_json(write_temp("empty.json", head + "]}")); }, {"empty.json", "no elements"});
   expect_input_error(
       [&] {
-        read_coil_json(write_temp("w.json", head + R"({"type": "segment", "a": [0,0,0], "b": [1,0,0], "weight": 1e308}]})"));
+        read_coil_json(
+            write_temp("w.json", head + R"({"type": "segment", "a": [0,0,0], "b": [1,0,0], "weight": 1e308}]})"));
       },
       {"w.json", "segment 0 weight", "limit"});
   expect_input_error(
       [&] {
-        read_coil_json(write_temp("z.json", head + R"({"type": "segment", "a": [0,0,0], "b": [1,0,0], "weight": 0}]})"));
+        read_coil_json(
+            write_temp("z.json", head + R"({"type": "segment", "a": [0,0,0], "b": [1,0,0], "weight": 0}]})"));
       },
       {"z.json", "carries no current"});
-  expect_input_error([&] { read_ccd(write_temp("zero.ccd", "# header\n1\n0 0 0 0 0 0\n")); }, {"zero.ccd", "no current"});
+  expect_input_error([&] { read_ccd(write_temp("zero.ccd", "# header\n1\n0 0 0 0 0 0\n")); },
+                     {"zero.ccd", "no current"});
   // .tcd arrays in base64 can hold NaN (JSON lists cannot).
   json doc;
   doc["coilElementList"] = {{{"type", 1},

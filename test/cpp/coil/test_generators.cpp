@@ -50,7 +50,10 @@ TEST(Generators, ConcentricLayersRadiiAndWireLength) {
 // Arc length of r = a + b t from r0 to r1: integral of sqrt(r^2 + b^2) dr / b.
 double archimedean_length(double r0, double r1, double turns) {
   double b = (r1 - r0) / (2 * M_PI * turns);
-  auto F = [b](double r) { double s = std::sqrt(r * r + b * b); return 0.5 * (r * s + b * b * std::log(r + s)); };
+  auto F = [b](double r) {
+    double s = std::sqrt(r * r + b * b);
+    return 0.5 * (r * s + b * b * std::log(r + s));
+  };
   return (F(r1) - F(r0)) / b;
 }
 

@@ -28,8 +28,10 @@ class DataDirTest : public ::testing::Test {
     fs::create_directories(tmp_);
   }
   void TearDown() override {
-    if (saved_) setenv("CORTICOMAP_DATA_DIR", saved_->c_str(), 1);
-    else unsetenv("CORTICOMAP_DATA_DIR");
+    if (saved_)
+      setenv("CORTICOMAP_DATA_DIR", saved_->c_str(), 1);
+    else
+      unsetenv("CORTICOMAP_DATA_DIR");
     cm::set_data_directory("");
     fs::remove_all(tmp_);
   }

@@ -30,7 +30,8 @@ TEST(JsonFile, DuplicatedKeysAreAnErrorNamingKeyAndLine) {
 }
 
 TEST(JsonFile, SyntaxErrorsNameTheLine) {
-  EXPECT_NE(error_of("{\n\"a\": 1,\n}").find("c.json:3: not valid JSON"), std::string::npos) << error_of("{\n\"a\": 1,\n}");
+  EXPECT_NE(error_of("{\n\"a\": 1,\n}").find("c.json:3: not valid JSON"), std::string::npos)
+      << error_of("{\n\"a\": 1,\n}");
   EXPECT_NE(error_of("").find("c.json"), std::string::npos);
 }
 

@@ -10,9 +10,9 @@
 #include <filesystem>
 
 #include "core/input_error.h"
-#include "input_error_message.h"
 #include "core/output_files.h"
 #include "core_fixtures.h"
+#include "input_error_message.h"
 
 namespace cm {
 namespace {
@@ -46,8 +46,9 @@ TEST(OutputFiles, AnOutputThatIsAnInputIsRefusedBeforeAnythingIsWritten) {
 
 TEST(OutputFiles, TwoOutputsOnOnePathAreRefused) {
   const std::string d = test::temp_dir();
-  const std::string m =
-      message_of([&] { OutputFiles o({}, {{"--out", d + "/x.json"}, {"--summary", d + "/./x.json"}}); });
+  const std::string m = message_of([&] {
+    OutputFiles o({}, {{"--out", d + "/x.json"}, {"--summary", d + "/./x.json"}});
+  });
   EXPECT_TRUE(contains(m, "--summary") && contains(m, "--out")) << m;
   EXPECT_TRUE(test::listing(d).empty());
 }

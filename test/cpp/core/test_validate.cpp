@@ -9,9 +9,9 @@
 
 #include "core/csv_table.h"
 #include "core/input_error.h"
-#include "input_error_message.h"
 #include "core/limits.h"
 #include "core/validate.h"
+#include "input_error_message.h"
 
 namespace {
 
@@ -43,14 +43,16 @@ TEST(Validate, MagnitudeRangeAndCount) {
   EXPECT_THROW(cm::require_range(kNaN, 0, 1, "noise"), InputError);
   EXPECT_THROW(cm::require_range(-1e-9, 0, 1, "noise"), InputError);
   EXPECT_EQ(cm::require_count(5, 10, "n"), 5u);
-  EXPECT_NE(message_of([] { cm::require_count(1e9, 2000000, "--n", 1, "use less"); })
-                .find("--n is 1e+09, above the limit of 2000000 (use less)"),
+  EXPECT_NE(message_of([] {
+              cm::require_count(1e9, 2000000, "--n", 1, "use less");
+            }).find("--n is 1e+09, above the limit of 2000000 (use less)"),
             std::string::npos);
   EXPECT_THROW(cm::require_count(kNaN, 10, "n"), InputError);
   EXPECT_THROW(cm::require_count(0, 10, "n", 1), InputError);
   const double c[3] = {0, 2e6, 0};
-  EXPECT_NE(message_of([&] { cm::require_coordinates(c, 1, 3, cm::limits::kMaxCoordinateMm, "centre"); }).find("centre y"),
-            std::string::npos);
+  EXPECT_NE(
+      message_of([&] { cm::require_coordinates(c, 1, 3, cm::limits::kMaxCoordinateMm, "centre"); }).find("centre y"),
+      std::string::npos);
 }
 
 TEST(Validate, RigidPose) {
@@ -81,7 +83,9 @@ TEST(Validate, CoordinateColumnsNameFileAndLine) {
   t.columns = {"x", "y", "z"};
   t.rows = {{1, 2, 3}, {1, 1e300, 3}};
   t.lines = {2, 3};
-  EXPECT_EQ(message_of([&] { cm::require_coordinate_columns(t, {0, 1, 2}, "p.csv"); }),
+  EXPECT_EQ(message_of([&] {
+              cm::require_coordinate_columns(t, {0, 1, 2}, "p.csv");
+            }),
             "p.csv:3: column y is 1e+300 mm, beyond the limit of +-1e+06 mm");
 }
 

@@ -33,7 +33,8 @@ Coil segment_coil() {
       for (int i = 0; i < N; ++i) {
         double t0 = 2 * M_PI * i / N, t1 = 2 * M_PI * (i + 1) / N;
         c.segments.push_back({{cx + r * std::cos(t0), sense * r * std::sin(t0), 0},
-                              {cx + r * std::cos(t1), sense * r * std::sin(t1), 0}, 1.0});
+                              {cx + r * std::cos(t1), sense * r * std::sin(t1), 0},
+                              1.0});
       }
   }
   return c;
@@ -116,7 +117,8 @@ TEST(CoilField, PoseMovesTheCoilRigidly) {
   for (Quantity q : {Quantity::E, Quantity::B, Quantity::A}) {
     PointMatrix f_local = coil_field_cpu(c, local, Eigen::Matrix4d::Identity(), request(q, Device::Cpu));
     PointMatrix f_world = coil_field_cpu(c, world, T, request(q, Device::Cpu));
-    PointMatrix f_moved = coil_field_cpu(cm::coil::transformed(c, T), world, Eigen::Matrix4d::Identity(), request(q, Device::Cpu));
+    PointMatrix f_moved =
+        coil_field_cpu(cm::coil::transformed(c, T), world, Eigen::Matrix4d::Identity(), request(q, Device::Cpu));
     PointMatrix rotated = (T.topLeftCorner<3, 3>() * f_local.transpose()).transpose();
     EXPECT_LE(max_relative_difference(f_world, rotated), 1e-12);
     EXPECT_LE(max_relative_difference(f_moved, rotated), 1e-10);
@@ -145,7 +147,8 @@ TEST(CoilField, OpenClMatchesCpuReferenceFor_EveryElementType) {
     for (Quantity q : {Quantity::E, Quantity::B, Quantity::A}) {
       PointMatrix cpu = coil_field_cpu(c, world, T, request(q, Device::Cpu));
       PointMatrix gpu = coil_field_opencl(c, world, T, request(q, Device::OpenCL));
-      EXPECT_LE(max_relative_difference(gpu, cpu), 1e-4) << quantity_name(q) << " coil with " << c.element_count() << " elements";
+      EXPECT_LE(max_relative_difference(gpu, cpu), 1e-4)
+          << quantity_name(q) << " coil with " << c.element_count() << " elements";
     }
   }
 }

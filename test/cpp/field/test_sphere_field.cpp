@@ -98,8 +98,8 @@ Coil ring_eight() {
   Coil c;
   for (int wing = 0; wing < 2; ++wing)
     for (double r : {12.0, 20.0, 28.0})
-      c.rings.push_back({{wing ? 30.0 : -30.0, 0, -2}, Eigen::Vector3d(wing ? 0.1 : -0.1, 0, 1).normalized(), r,
-                         wing ? 1.0 : -1.0});
+      c.rings.push_back(
+          {{wing ? 30.0 : -30.0, 0, -2}, Eigen::Vector3d(wing ? 0.1 : -0.1, 0, 1).normalized(), r, wing ? 1.0 : -1.0});
   return c;
 }
 
@@ -185,8 +185,8 @@ TEST(SphereField, DipoleClosedFormEqualsTheQuadratureOfB) {
     const cm_vec3 r = cm_v(p(i, 0), p(i, 1), p(i, 2));
     const cm_vec3 closed = cm_coil_sphere_A_at(r, c.x(), c.y(), c.z(), pc.segments.data(), 0, pc.rings.data(), 0,
                                                pc.dipoles.data(), pc.n_dipoles);
-    const cm_vec3 quad = cm_sphere_A_quadrature(r, cm_v(c.x(), c.y(), c.z()), pc.segments.data(), 0,
-                                                pc.rings.data(), 0, pc.dipoles.data(), pc.n_dipoles);
+    const cm_vec3 quad = cm_sphere_A_quadrature(r, cm_v(c.x(), c.y(), c.z()), pc.segments.data(), 0, pc.rings.data(), 0,
+                                                pc.dipoles.data(), pc.n_dipoles);
     const cm_vec3 d = cm_sub(closed, quad);
     worst = std::max(worst, std::sqrt(cm_dot(d, d) / cm_dot(closed, closed)));
   }
@@ -200,8 +200,10 @@ TEST(SphereField, SegmentsAndRingsMatchAFineDipoleReference) {
   const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
   for (double depth : {5.0, 10.0, 20.0, 40.0}) {
     const PointMatrix p = inside_points(100, 5, depth, false);
-    auto [seg_pp, seg_max] = errors(coil_field(square_eight(), p, I, r), coil_field(square_eight_dipoles(0.5), p, I, r));
-    auto [ring_pp, ring_max] = errors(coil_field(ring_eight(), p, I, r), coil_field(ring_eight_dipoles(100, 360), p, I, r));
+    auto [seg_pp, seg_max] =
+        errors(coil_field(square_eight(), p, I, r), coil_field(square_eight_dipoles(0.5), p, I, r));
+    auto [ring_pp, ring_max] =
+        errors(coil_field(ring_eight(), p, I, r), coil_field(ring_eight_dipoles(100, 360), p, I, r));
     std::printf("depth %4.0f mm: segments %.2e per point, %.2e of max; rings %.2e per point, %.2e of max\n", depth,
                 seg_pp, seg_max, ring_pp, ring_max);
     EXPECT_LT(seg_max, 1e-2);
@@ -250,8 +252,8 @@ TEST(SphereField, BadInputIsRefused) {
   FieldRequest b = sphere_request(Device::Cpu);
   b.quantity = Quantity::B;
   EXPECT_THROW(coil_field(dipole_coil(), p, I, b), cm::InputError);
-  const SampledGrid g = sample_coil_grid(dipole_coil(), GridSpec{{-20, -20, 0}, {20, 20, 20}, 2.0}, Quantity::E,
-                                         Device::Cpu);
+  const SampledGrid g =
+      sample_coil_grid(dipole_coil(), GridSpec{{-20, -20, 0}, {20, 20, 20}, 2.0}, Quantity::E, Device::Cpu);
   EXPECT_THROW(grid_field(g, dipole_coil(), p, I, sphere_request(Device::Cpu)), cm::InputError);
   EXPECT_THROW(parse_head_model("spheres"), cm::InputError);
   EXPECT_EQ(parse_head_model(head_model_name(HeadModelKind::Sphere)), HeadModelKind::Sphere);

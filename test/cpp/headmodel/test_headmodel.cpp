@@ -185,7 +185,8 @@ TEST(HeadFromPoints, NoTrianglesBridgeTheGapBetweenFaceAndScalp) {
     const TriangleMesh m = head_from_points(p, o);
     PointMatrix centroids(m.faces.rows(), 3), c;
     for (Eigen::Index f = 0; f < m.faces.rows(); ++f)
-      centroids.row(f) = (m.vertices.row(m.faces(f, 0)) + m.vertices.row(m.faces(f, 1)) + m.vertices.row(m.faces(f, 2))) / 3;
+      centroids.row(f) =
+          (m.vertices.row(m.faces(f, 0)) + m.vertices.row(m.faces(f, 1)) + m.vertices.row(m.faces(f, 2))) / 3;
     Eigen::VectorXd dist;
     surface.closest(centroids, c, dist);
     EXPECT_LT(dist.maxCoeff(), 3.0) << int(method);

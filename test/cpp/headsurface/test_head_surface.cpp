@@ -11,8 +11,8 @@
 
 #include "core/input_error.h"
 #include "headsurface/head_surface.h"
-#include "meshquery/triangle_closest_point.h"
 #include "io/io_fixtures.h"
+#include "meshquery/triangle_closest_point.h"
 
 namespace cm::headsurface {
 namespace {
@@ -23,7 +23,8 @@ Eigen::Vector3d reference_triangle_point(const Eigen::Vector3d& p, const Eigen::
                                          const Eigen::Vector3d& c) {
   const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
   const Eigen::Vector3d q = p - n.dot(p - a) * n;
-  const bool in = n.dot((b - a).cross(q - a)) >= 0 && n.dot((c - b).cross(q - b)) >= 0 && n.dot((a - c).cross(q - c)) >= 0;
+  const bool in =
+      n.dot((b - a).cross(q - a)) >= 0 && n.dot((c - b).cross(q - b)) >= 0 && n.dot((a - c).cross(q - c)) >= 0;
   if (in) return q;
   auto seg = [&](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
     const double t = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
@@ -76,7 +77,8 @@ TEST(HeadSurface, RayHitsMatchClosedFormSphere) {
     EXPECT_NEAR(h.distance_mm, t, dev / cos_inc + 1e-9) << i;
     EXPECT_GE(h.distance_mm, t - 1e-9);  // the mesh lies inside the sphere
     // Exact on the hit triangle's plane, and the hit lies in that triangle (float search tolerance).
-    const Eigen::Vector3d a = V(mesh, h.face, 0), n = (V(mesh, h.face, 1) - a).cross(V(mesh, h.face, 2) - a).normalized();
+    const Eigen::Vector3d a = V(mesh, h.face, 0),
+                          n = (V(mesh, h.face, 1) - a).cross(V(mesh, h.face, 2) - a).normalized();
     EXPECT_NEAR(n.dot(h.point - a), 0, 1e-9);
     EXPECT_LT((reference_triangle_point(h.point, a, V(mesh, h.face, 1), V(mesh, h.face, 2)) - h.point).norm(), 1e-3);
     // The batch (rtcIntersect16) path gives the same hits.
@@ -94,7 +96,8 @@ TEST(HeadSurface, RaysThroughVerticesAndEdgesDoNotSlipThrough) {
   const TriangleMesh mesh = test::icosphere(5, 90);
   const HeadSurface s(mesh);
   for (long f = 0; f < mesh.faces.rows(); f += 7) {
-    for (const Eigen::Vector3d& x : {Eigen::Vector3d(V(mesh, f, 0)), Eigen::Vector3d((V(mesh, f, 0) + V(mesh, f, 1)) / 2)}) {
+    for (const Eigen::Vector3d& x :
+         {Eigen::Vector3d(V(mesh, f, 0)), Eigen::Vector3d((V(mesh, f, 0) + V(mesh, f, 1)) / 2)}) {
       const Eigen::Vector3d d = -x.normalized(), o = x - 200 * d;
       const RayHit h = s.ray_cast(o, d);
       ASSERT_TRUE(h.hit) << f;

@@ -12,9 +12,9 @@
 
 namespace nav_test {
 
-using cm::test::temp_dir;                         // a fresh folder per call
+using cm::test::temp_dir;  // a fresh folder per call
 inline std::string write_bytes(const std::string& name, const std::string& bytes) {
-  return cm::test::write_temp(name, bytes);      // byte for byte (binary stream)
+  return cm::test::write_temp(name, bytes);  // byte for byte (binary stream)
 }
 
 inline Eigen::Matrix4d pose(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z,

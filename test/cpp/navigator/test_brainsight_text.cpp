@@ -42,11 +42,12 @@ std::string sample_row(int i, const Eigen::Matrix4d* T, const std::string& p2p1,
 
 std::string brainsight_file(const std::string& space, const std::vector<std::string>& rows, const std::string& nl) {
   const Eigen::Matrix4d target = known_brainsight();
-  std::string s = "# Version: 13" + nl + "# Coordinate system: " + space + nl + "# Created by: Brainsight 2.5.3" + nl +
-                  "# Units: millimetres, degrees, milliseconds, and microvolts" + nl + "# Encoding: UTF-8" + nl +
-                  "# Notes: Each column is delimited by a tab. Each value within a column is delimited by a semicolon." + nl +
-                  "# Target Name\tLoc. X\tLoc. Y\tLoc. Z\tm0n0\tm0n1\tm0n2\tm1n0\tm1n1\tm1n2\tm2n0\tm2n1\tm2n2" + nl +
-                  "hotspot\t" + pose_fields(&target) + nl + "# " + kSampleColumns + nl;
+  std::string s =
+      "# Version: 13" + nl + "# Coordinate system: " + space + nl + "# Created by: Brainsight 2.5.3" + nl +
+      "# Units: millimetres, degrees, milliseconds, and microvolts" + nl + "# Encoding: UTF-8" + nl +
+      "# Notes: Each column is delimited by a tab. Each value within a column is delimited by a semicolon." + nl +
+      "# Target Name\tLoc. X\tLoc. Y\tLoc. Z\tm0n0\tm0n1\tm0n2\tm1n0\tm1n1\tm1n2\tm2n0\tm2n1\tm2n2" + nl + "hotspot\t" +
+      pose_fields(&target) + nl + "# " + kSampleColumns + nl;
   for (const auto& r : rows) s += r + nl;
   s += "# Session Name\tSession Start\tSession End" + nl + "Session 1\t12:00:00\t12:10:00" + nl;
   return s;

@@ -18,15 +18,12 @@ using namespace nav_test;
 
 std::string trigger_marker(const Eigen::Matrix4d& T, const std::string& valueA, const std::string& amplitudeA,
                            const std::string& time, const std::string& nl) {
-  return "    <TriggerMarker description=\"\" recordingTime=\"" + time + "\">" + nl +
-         "        <ResponseValues>" + nl +
+  return "    <TriggerMarker description=\"\" recordingTime=\"" + time + "\">" + nl + "        <ResponseValues>" + nl +
          "            <Value key=\"valueA\" response=\"" + valueA + "\"/>" + nl +
          "            <Value key=\"valueB\" response=\"0.0\"/>" + nl +
          "            <Value key=\"amplitudeA\" response=\"" + amplitudeA + "\"/>" + nl +
-         "            <Value key=\"amplitudeB\" response=\"0.0\"/>" + nl +
-         "        </ResponseValues>" + nl +
-         "        <Matrix4D" + matrix4d_attributes(T) + "/>" + nl +
-         "    </TriggerMarker>" + nl;
+         "            <Value key=\"amplitudeB\" response=\"0.0\"/>" + nl + "        </ResponseValues>" + nl +
+         "        <Matrix4D" + matrix4d_attributes(T) + "/>" + nl + "    </TriggerMarker>" + nl;
 }
 
 std::string trigger_file(const std::vector<std::string>& markers, const std::string& space, const std::string& nl,
@@ -76,7 +73,8 @@ TEST(LocaliteXml, LpsSpaceFlipsWorldXAndY) {
   Eigen::Matrix4d lps = known_localite();
   lps.row(0) *= -1;
   lps.row(1) *= -1;
-  const std::string path = write_bytes("lps.xml", trigger_file({trigger_marker(lps, "1", "1", "0", "\n")}, "LPS", "\n", false));
+  const std::string path =
+      write_bytes("lps.xml", trigger_file({trigger_marker(lps, "1", "1", "0", "\n")}, "LPS", "\n", false));
   const NavigatorSession s = read_localite_xml(path);
   EXPECT_EQ(s.frame, "lps");
   EXPECT_TRUE(s.pulses[0].pose.isApprox(known_simnibs(), 0));
@@ -117,7 +115,8 @@ void expect_error(const std::string& name, const std::string& bytes, const std::
 
 TEST(LocaliteXml, BadInputNamesFileLineAndElement) {
   // Malformed XML: the marker is never closed.
-  expect_error("malformed.xml", "<?xml version=\"1.0\"?>\n<TriggerMarkerList coordinateSpace=\"RAS\">\n<TriggerMarker>\n",
+  expect_error("malformed.xml",
+               "<?xml version=\"1.0\"?>\n<TriggerMarkerList coordinateSpace=\"RAS\">\n<TriggerMarker>\n",
                {"malformed XML"});
   // A missing matrix attribute.
   std::string m = trigger_marker(known_localite(), "1", "1", "0", "\n");
@@ -130,13 +129,16 @@ TEST(LocaliteXml, BadInputNamesFileLineAndElement) {
   // Wrong handedness: z_L mirrored (det -1), as a file written with another axis convention.
   Eigen::Matrix4d left = known_localite();
   left.col(2) *= -1;
-  expect_error("left_handed.xml",
-               trigger_file({trigger_marker(known_localite(), "1", "1", "0", "\n"), trigger_marker(left, "1", "1", "5", "\n")},
-                            "RAS", "\n", false),
-               {"left-handed", ":19:", "<TriggerMarker> 2"});
+  expect_error(
+      "left_handed.xml",
+      trigger_file({trigger_marker(known_localite(), "1", "1", "0", "\n"), trigger_marker(left, "1", "1", "5", "\n")},
+                   "RAS", "\n", false),
+      {"left-handed", ":19:", "<TriggerMarker> 2"});
   // No coordinate space, wrong root, no markers.
-  expect_error("no_space.xml", "<TriggerMarkerList>\n" + trigger_marker(known_localite(), "1", "1", "0", "\n") + "</TriggerMarkerList>\n",
-               {"coordinateSpace", "--localite-frame"});
+  expect_error(
+      "no_space.xml",
+      "<TriggerMarkerList>\n" + trigger_marker(known_localite(), "1", "1", "0", "\n") + "</TriggerMarkerList>\n",
+      {"coordinateSpace", "--localite-frame"});
   expect_error("root.xml", "<Markers/>\n", {"<Markers>", "TriggerMarkerList"});
   expect_error("empty.xml", "<InstrumentMarkerList coordinateSpace=\"RAS\"/>\n", {"no <InstrumentMarker>"});
   // read_navigator refuses what is neither format.

@@ -40,8 +40,10 @@ TEST(OpenCLPrograms, MissingKernelAndArgumentCountAreReported) {
 TEST(OpenCLPrograms, WorkGroupSizeFitsTheKernel) {
   if (!cm::opencl::available()) GTEST_SKIP() << "no OpenCL device";
   auto& rt = cm::opencl::runtime();
-  for (const auto& [file, name] : std::vector<std::pair<std::string, std::string>>{
-           {"coil_field.cl", "coil_field_A"}, {"stats_map.cl", "stats_kendall_merge"}, {"field_matrix.cl", "field_matrix_grid"}}) {
+  for (const auto& [file, name] :
+       std::vector<std::pair<std::string, std::string>>{{"coil_field.cl", "coil_field_A"},
+                                                        {"stats_map.cl", "stats_kendall_merge"},
+                                                        {"field_matrix.cl", "field_matrix_grid"}}) {
     cl::Kernel k = cm::opencl::kernel(file, name);
     const size_t local = cm::opencl::local_size(k);
     EXPECT_GE(local, 1u) << name;

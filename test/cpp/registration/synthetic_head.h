@@ -8,15 +8,16 @@
 #include <utility>
 #include <vector>
 
-#include "io/per_vertex_normals.h"
 #include "core/triangle_mesh.h"
+#include "io/per_vertex_normals.h"
 #include "support/meshes.h"
 
 namespace cm::test {
 
 inline double synthetic_head_radius(const Eigen::Vector3d& dir) {
   const Eigen::Vector3d d = dir.normalized();
-  const double re = 1.0 / std::sqrt(d.x() * d.x() / (75.0 * 75) + d.y() * d.y() / (95.0 * 95) + d.z() * d.z() / (85.0 * 85));
+  const double re =
+      1.0 / std::sqrt(d.x() * d.x() / (75.0 * 75) + d.y() * d.y() / (95.0 * 95) + d.z() * d.z() / (85.0 * 85));
   const Eigen::Vector3d nose = Eigen::Vector3d(0, 1, -0.35).normalized();
   const double a = std::acos(std::min(1.0, d.dot(nose)));
   return re * (1 + 0.14 * std::exp(-a * a / (2 * 0.12 * 0.12)));
@@ -37,7 +38,7 @@ inline TriangleMesh synthetic_head(int subdivisions = 4) {
 
 inline std::map<std::string, Eigen::Vector3d> synthetic_head_fiducials() {
   auto at = [](double x, double y, double z) { return synthetic_head_point(Eigen::Vector3d(x, y, z)); };
-  return {{"nasion", at(0, 1, -0.05)}, {"lpa", at(-1, 0, -0.1)}, {"rpa", at(1, 0, -0.1)},
+  return {{"nasion", at(0, 1, -0.05)}, {"lpa", at(-1, 0, -0.1)},     {"rpa", at(1, 0, -0.1)},
           {"Cz", at(0, -0.05, 1)},     {"C3", at(-0.7, -0.05, 0.7)}, {"C4", at(0.7, -0.05, 0.7)}};
 }
 

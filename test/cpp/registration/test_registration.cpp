@@ -65,9 +65,9 @@ TEST_P(SurfaceClosestPointBackends, EqualsBruteForceOverAllTriangles) {
   for (int i = 0; i < q.rows(); ++i) {
     double best = 1e300;
     for (int f = 0; f < m.faces.rows(); ++f) {
-      const Eigen::Vector3d p = brute_closest_on_triangle(q.row(i).transpose(), m.vertices.row(m.faces(f, 0)).transpose(),
-                                                          m.vertices.row(m.faces(f, 1)).transpose(),
-                                                          m.vertices.row(m.faces(f, 2)).transpose());
+      const Eigen::Vector3d p = brute_closest_on_triangle(
+          q.row(i).transpose(), m.vertices.row(m.faces(f, 0)).transpose(), m.vertices.row(m.faces(f, 1)).transpose(),
+          m.vertices.row(m.faces(f, 2)).transpose());
       best = std::min(best, (p - q.row(i).transpose()).norm());
     }
     EXPECT_NEAR(d(i), best, 1e-9) << "query " << i;
@@ -121,7 +121,8 @@ TEST(Icp, RecoversExactTransformFromNoiseFreeSurfacePoints) {
     const Eigen::Matrix4d T_hi = random_rigid(rng, 20, 20);  // ^H T_I
     PointMatrix p(m.vertices.rows() / 4, 3);
     for (int i = 0; i < p.rows(); ++i)
-      p.row(i) = (T_hi.topLeftCorner<3, 3>() * m.vertices.row(4 * i).transpose() + T_hi.topRightCorner<3, 1>()).transpose();
+      p.row(i) =
+          (T_hi.topLeftCorner<3, 3>() * m.vertices.row(4 * i).transpose() + T_hi.topRightCorner<3, 1>()).transpose();
     const Eigen::Matrix4d truth = T_hi.inverse();
     const Eigen::Matrix4d start = random_rigid(rng, 5, 5) * truth;
     IcpOptions o;
@@ -183,7 +184,8 @@ TEST(Acceptance, SyntheticHeadTargetErrorBelowOneMillimetre) {
 TEST(Acceptance, FsaverageHeadTargetErrorBelowOneMillimetre) {
   const char* src = std::getenv("CORTICOMAP_SOURCE_DIR");
   const std::string dir = std::string(src ? src : ".") + "/meshes/";
-  if (!std::filesystem::exists(dir + "fsaverage_head.vtp") || !std::filesystem::exists(dir + "fsaverage_fiducials.json"))
+  if (!std::filesystem::exists(dir + "fsaverage_head.vtp") ||
+      !std::filesystem::exists(dir + "fsaverage_fiducials.json"))
     GTEST_SKIP() << "meshes/fsaverage_head.vtp or fsaverage_fiducials.json missing (run scripts/setup-anatomy.py); "
                     "the synthetic-head acceptance test covers the same logic";
   expect_acceptance(io::read_mesh(dir + "fsaverage_head.vtp"), read_fiducials(dir + "fsaverage_fiducials.json"));

@@ -32,10 +32,10 @@ Pose chain_fk(const Robot& r, const Joints& q) {
   using Eigen::Translation3d;
   using Eigen::Vector3d;
   Eigen::Affine3d T = Eigen::Affine3d::Identity();
-  T = T * AngleAxisd(t[0], Vector3d::UnitZ()) * Translation3d(p.a1, p.b, p.c1) *
-      AngleAxisd(t[1], Vector3d::UnitY()) * Translation3d(0, 0, p.c2) * AngleAxisd(t[2], Vector3d::UnitY()) *
-      Translation3d(p.a2, 0, p.c3) * AngleAxisd(t[3], Vector3d::UnitZ()) * AngleAxisd(t[4], Vector3d::UnitY()) *
-      AngleAxisd(t[5], Vector3d::UnitZ()) * Translation3d(0, 0, p.c4);
+  T = T * AngleAxisd(t[0], Vector3d::UnitZ()) * Translation3d(p.a1, p.b, p.c1) * AngleAxisd(t[1], Vector3d::UnitY()) *
+      Translation3d(0, 0, p.c2) * AngleAxisd(t[2], Vector3d::UnitY()) * Translation3d(p.a2, 0, p.c3) *
+      AngleAxisd(t[3], Vector3d::UnitZ()) * AngleAxisd(t[4], Vector3d::UnitY()) * AngleAxisd(t[5], Vector3d::UnitZ()) *
+      Translation3d(0, 0, p.c4);
   return T.matrix();
 }
 
@@ -84,7 +84,8 @@ TEST(Robot, BadDefinitionsAreInputErrors) {
   EXPECT_THROW(parse_robot_json("not json", "x.json"), cm::InputError);
   try {
     parse_robot_json(R"({"opw": {"a1":0,"a2":0,"b":0,"c1":1,"c2":1,"c3":1,"c4":1}, "signs": [1,1,2,1,1,1],
-      "joint_lower_deg": [-1,-1,-1,-1,-1,-1], "joint_upper_deg": [1,1,1,1,1,1]})", "bad.json");
+      "joint_lower_deg": [-1,-1,-1,-1,-1,-1], "joint_upper_deg": [1,1,1,1,1,1]})",
+                     "bad.json");
     FAIL();
   } catch (const cm::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("signs'[2]"), std::string::npos) << e.what();
@@ -203,8 +204,8 @@ TEST(Jacobian, MatchesFiniteDifferencesOfFK) {
         const Pose Tp = forward_kinematics(r, qp), Tm = forward_kinematics(r, qm), T = forward_kinematics(r, q);
         const double h = 2 * h_deg * kDeg;
         const Eigen::Vector3d v = (Tp.topRightCorner<3, 1>() - Tm.topRightCorner<3, 1>()) / h;
-        const Eigen::Matrix3d W = (Tp.topLeftCorner<3, 3>() - Tm.topLeftCorner<3, 3>()) / h *
-                                  T.topLeftCorner<3, 3>().transpose();
+        const Eigen::Matrix3d W =
+            (Tp.topLeftCorner<3, 3>() - Tm.topLeftCorner<3, 3>()) / h * T.topLeftCorner<3, 3>().transpose();
         const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
         EXPECT_LE((v - J.block<3, 1>(0, i)).norm(), 1e-5 * (1 + v.norm())) << name << " joint " << i;
         EXPECT_LE((w - J.block<3, 1>(3, i)).norm(), 1e-7) << name << " joint " << i;

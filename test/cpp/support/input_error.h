@@ -17,7 +17,8 @@ void expect_input_error(F f, std::initializer_list<const char*> parts) {
     ADD_FAILURE() << "expected cm::InputError";
   } catch (const cm::InputError& e) {
     const std::string msg = e.what();
-    for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "message '" << msg << "' lacks '" << p << "'";
+    for (const char* p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "message '" << msg << "' lacks '" << p << "'";
   }
 }
 

@@ -37,12 +37,11 @@ enum class SphereProjection {
 inline TriangleMesh icosphere(int levels, double r = 1.0, SphereProjection projection = SphereProjection::at_end) {
   const bool each = projection == SphereProjection::each_level;
   const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3i> f = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                                    {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   if (each)
     for (auto& p : v) p.normalize();
   for (int l = 0; l < levels; ++l) {
@@ -65,7 +64,8 @@ inline TriangleMesh icosphere(int levels, double r = 1.0, SphereProjection proje
   TriangleMesh m;
   m.vertices.resize(Eigen::Index(v.size()), 3);
   for (size_t i = 0; i < v.size(); ++i)
-    m.vertices.row(Eigen::Index(i)) = each ? Eigen::Vector3d(r * v[i]).transpose() : Eigen::Vector3d(v[i] * (r / v[i].norm())).transpose();
+    m.vertices.row(Eigen::Index(i)) =
+        each ? Eigen::Vector3d(r * v[i]).transpose() : Eigen::Vector3d(v[i] * (r / v[i].norm())).transpose();
   m.faces.resize(Eigen::Index(f.size()), 3);
   for (size_t i = 0; i < f.size(); ++i) m.faces.row(Eigen::Index(i)) = f[i].transpose();
   return m;
