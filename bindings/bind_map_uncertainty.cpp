@@ -1,8 +1,10 @@
 // corticomap.mapping: joining the shards of a resampled map (mapping/map_uncertainty.h): the FWE p values
-// from null maxima and the bootstrap hotspot region from replicate hotspots, as the engine forms them.
+// from null maxima and the bootstrap hotspot region from replicate hotspots, as the engine forms and names
+// them.
 #include <algorithm>
 
 #include "convert.h"
+#include "mapping/map_outputs.h"
 #include "mapping/map_uncertainty.h"
 #include "mapping/motor_map.h"
 
@@ -61,6 +63,9 @@ void bind_map_uncertainty(py::module_& m) {
       py::arg("confidence") = mapping::MapOptions{}.confidence,
       "The bootstrap confidence region of hotspot_vertex from the replicates' hotspots, as `map --bootstrap` forms "
       "it.");
+  mp.def("region_array_name", &mapping::region_array_name, py::arg("layer"), py::arg("confidence"),
+         "The name of a layer's region mask in MapResult.maps: '<layer>_region<confidence in %, rounded>', e.g. "
+         "('APB_kendall', 0.95) -> 'APB_kendall_region95'.");
 }
 
 }  // namespace cm::py_bindings

@@ -51,10 +51,12 @@ std::vector<std::pair<std::string, std::vector<double>>> layer_arrays(const MapL
   for (size_t k = 0; k < layer.parameter_names.size(); ++k)
     a.push_back({name + "_" + layer.parameter_names[k], layer.parameters[k]});
   if (!layer.p_fwe.empty()) a.push_back({name + "_pfwe", layer.p_fwe});
-  if (!layer.region.mask.empty())
-    a.push_back({name + "_region" + std::to_string(static_cast<int>(std::lround(100 * layer.region.confidence))),
-                 layer.region.mask});
+  if (!layer.region.mask.empty()) a.push_back({region_array_name(name, layer.region.confidence), layer.region.mask});
   return a;
+}
+
+std::string region_array_name(const std::string& layer, double confidence) {
+  return layer + "_region" + std::to_string(std::lround(100 * confidence));
 }
 
 nlohmann::json layer_summary_json(const MapLayer& layer, const Hotspot& h, std::uint64_t seed) {

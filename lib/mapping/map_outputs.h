@@ -40,6 +40,10 @@ std::vector<Hotspot> map_hotspots(const MotorMap& map, const TriangleMesh& corte
 // "<muscle>_<stat>_region95" (bootstrap region mask, 1 inside; the number is the confidence in %).
 std::vector<std::pair<std::string, std::vector<double>>> layer_arrays(const MapLayer& layer);
 
+// The name of a layer's bootstrap region mask: "<layer>_region<confidence in %, rounded>", e.g.
+// ("APB_kendall", 0.95) -> "APB_kendall_region95" (layer_arrays, and corticomap.study_map's joined shards).
+std::string region_array_name(const std::string& layer, double confidence);
+
 // The summary entry of one layer: the hotspot's keys, "metrics"; with a regression
 // "parameters_at_hotspot"; with permutations "permutations" (n, seed, fwe_threshold_05,
 // hotspot_p_fwe, n_significant_05); with bootstrap "bootstrap" (the HotspotRegion and seed).

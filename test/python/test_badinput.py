@@ -111,6 +111,7 @@ def test_bad_input_is_refused_cleanly(tmp_path, lineno, case_id, expected, comma
     assert "internal error" not in r.stderr, where
     assert "ERR|" not in r.stderr and "vtkOutputWindow" not in r.stderr, f"raw VTK log output; {where}"
     assert r.stderr.count("error:") == 1, f"expected one error message; {where}"
+    assert r.stderr.count("usage:") <= 1, f"expected at most one usage line; {where}"
     after = snapshot(tmp_path)
     assert after.keys() == before.keys(), (
         f"files appeared or vanished: +{sorted(after.keys() - before.keys())} "
@@ -131,3 +132,15 @@ def test_every_class_and_corpus_file_is_used():
             if f.is_file() and f.suffix != ".md":
                 rel = str(f.relative_to(CORPUS))
                 assert rel in text, f"{rel} is used by no case in cases.txt"
+
+
+def test_python_verb_usage_error_names_the_option_and_prints_usage_once(capsys):
+    """A usage error of a Python verb (corticomap.cli's argparse parsers): exit 2, one "error:" naming the
+    missing option, one "usage:" line (argparse's format_usage() already starts with "usage: ")."""
+    from corticomap import cli
+
+    assert cli.main(["emg", "recording.edf"]) == 2
+    err = capsys.readouterr().err
+    assert "corticomap emg: error: the following arguments are required: --out" in err, err
+    assert err.count("usage:") == 1, err
+    assert "\nusage: corticomap emg " in err, err

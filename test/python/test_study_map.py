@@ -260,3 +260,20 @@ def test_cli_import_session_equals_session_import(tmp_path):
     with study.open_store(store) as s:
         assert s.session_keys() == ["s1/day1"]
     assert not os.path.exists(store + ".files/s1/day2")
+
+
+def test_joined_region_mask_is_named_by_the_engine(tmp_path):
+    """join_resamples names the joined region mask with the engine's own mapping.region_array_name (the
+    name MapResult.maps and the .vtp use: std::lround, halves away from zero), so confidence 0.125 gives
+    '_region13' as `map --bootstrap --confidence 0.125` does (Python's round(12.5) would give 12)."""
+    assert mapping.region_array_name("APB_kendall", 0.95) == "APB_kendall_region95"
+    assert mapping.region_array_name("APB_kendall", 0.125) == "APB_kendall_region13"
+    v = np.array([[50, 0, 0], [-50, 0, 0], [0, 50, 0], [0, -50, 0], [0, 0, 50], [0, 0, -50]], float)
+    f = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
+    path = str(tmp_path / "octahedron.vtp")
+    io.write_vtp(path, v, f)
+    result = {"maps": {"APB_kendall": np.zeros(6)},
+              "hotspots": [{"muscle": "APB", "stat": "kendall", "hotspot_vertex": 4}]}
+    out = study_map.join_resamples(result, path, [], [{"APB_kendall": [4, 4, 2]}], confidence=0.125)
+    assert set(out["maps"]) == {"APB_kendall", "APB_kendall_region13"}
+    assert out["maps"]["APB_kendall_region13"][4] == 1.0

@@ -35,7 +35,7 @@ class BadInput(ValueError):
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # argparse's exit code for usage errors is 2 already; keep one message form
-        raise BadInput(f"{message}\nusage: {self.format_usage().strip()}")
+        raise BadInput(f"{message}\n{self.format_usage().strip()}")  # format_usage() starts with "usage: "
 
 
 def _pair(text, name):

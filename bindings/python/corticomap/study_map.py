@@ -115,7 +115,7 @@ def join_resamples(result, cortex_path, null_parts, hotspot_parts, confidence=No
         for name in (n for n in hotspot_parts[0] if n in maps):
             hotspots = [v for part in hotspot_parts for v in part[name]]
             region = _mapping.hotspot_region(vertices, faces, best[name], hotspots, **level)
-            maps[f"{name}_region{round(100 * region.confidence)}"] = np.asarray(region.mask)
+            maps[_mapping.region_array_name(name, region.confidence)] = np.asarray(region.mask)
     return result
 
 
