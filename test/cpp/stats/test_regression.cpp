@@ -3,9 +3,7 @@
 // independent reference, SciPy's least_squares from the same starts, is in test/python/test_regression.py.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <random>
 
 #include "opencl/opencl_runtime.h"
@@ -134,17 +132,4 @@ TEST(Regression, OpenCLMatchesTheCpuReference) {
   }
 }
 
-}  // namespace
-
-namespace {
-TEST(Regression, DISABLED_Timing) {
-  Session s = planted(327684 / 4, 100, 0.25, 6);
-  const PreparedResponses y = prepare_responses(s.y);
-  for (int rep = 0; rep < 2; ++rep) {
-    auto t = std::chrono::steady_clock::now();
-    const RegressionMap g = regression_map_opencl(RegressionModel::Sigmoid4, y, vertex_major(s.X.data(), s.V, s.n));
-    std::printf("opencl %d vertices: %.3f s\n", s.V,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
-  }
-}
 }  // namespace
