@@ -1,5 +1,6 @@
 #include "coil/generators.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -22,6 +23,7 @@ std::string g(double v) {
 
 std::vector<double> ring_radii(int turns, double inner, double outer) {
   std::vector<double> r;
+  r.reserve(size_t(std::max(turns, 0)));
   for (int i = 0; i < turns; ++i) r.push_back(turns == 1 ? inner : inner + (outer - inner) * i / (turns - 1));
   return r;
 }
@@ -86,7 +88,7 @@ Coil wing(const Figure8Params& p, int n_polygon) {
   return poly;
 }
 
-Coil shifted(Coil c, double dx) {
+Coil shifted(const Coil& c, double dx) {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   T(0, 3) = dx;
   return transformed(c, T);

@@ -64,12 +64,12 @@ std::string base64_encode(const std::string& bytes) {
   return out;
 }
 
-std::string zlib_inflate(const std::string& in, size_t max_bytes) {
+std::string zlib_inflate(const std::string& compressed, size_t max_bytes) {
   z_stream zs;
   std::memset(&zs, 0, sizeof(zs));
   if (inflateInit2(&zs, 15 + 32) != Z_OK) throw std::runtime_error("zlib inflateInit failed");  // zlib or gzip
-  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
-  zs.avail_in = static_cast<uInt>(in.size());
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
+  zs.avail_in = static_cast<uInt>(compressed.size());
   std::string out;
   char chunk[1 << 16];
   int rc = Z_OK;

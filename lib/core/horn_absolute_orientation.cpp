@@ -30,7 +30,7 @@ Eigen::Matrix4d horn_absolute_orientation(const Eigen::Matrix3Xd& source, const 
       Szx - Sxz, Sxy + Syx, -Sxx + Syy - Szz, Syz + Szy,  //
       Sxy - Syx, Szx + Sxz, Syz + Szy, -Sxx - Syy + Szz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(N);
-  const Eigen::Vector4d ev = eig.eigenvalues();  // ascending
+  const Eigen::Vector4d& ev = eig.eigenvalues();  // ascending
   // Collinear or coincident points leave the two largest eigenvalues equal: no unique rotation.
   const double scale = std::max(1e-300, (source.colwise() - ps).squaredNorm() + (target.colwise() - pt).squaredNorm());
   if (ev(3) - ev(2) <= 1e-12 * scale)

@@ -1,7 +1,7 @@
 #include "core/output_files.h"
 
 #include <fcntl.h>
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX sigaction, SIGHUP live here, not in <csignal>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -193,8 +193,11 @@ std::string create_temporary(const Planned& p) {
   const std::string ext = dot == std::string::npos ? "" : name.substr(dot);
   static int counter = 0;
   for (int attempt = 0; attempt < 1000; ++attempt) {
-    const std::string tmp =
-        join(dir, stem + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ext);
+    std::string leaf = stem;
+    leaf += ".tmp-" + std::to_string(::getpid());
+    leaf += "-" + std::to_string(counter++);
+    leaf += ext;
+    std::string tmp = join(dir, leaf);
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
       ::close(fd);

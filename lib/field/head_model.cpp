@@ -51,15 +51,15 @@ void validate_head_model(const HeadModel& m) {
   require_magnitude(m.sphere.radius, limits::kMaxCoordinateMm, "sphere radius", "mm");
 }
 
-std::vector<Sphere> pose_spheres(const HeadModel& m, const std::vector<Eigen::Matrix4d>& poses) {
+std::vector<Sphere> pose_spheres(const HeadModel& m, const std::vector<Eigen::Matrix4d>& coil_to_world) {
   if (m.kind == HeadModelKind::Air) return {};
   validate_head_model(m);
-  if (!m.scalp) return std::vector<Sphere>(poses.size(), m.sphere);
+  if (!m.scalp) return std::vector<Sphere>(coil_to_world.size(), m.sphere);
   std::vector<Sphere> out;
-  out.reserve(poses.size());
+  out.reserve(coil_to_world.size());
   const PointMatrix& s = *m.scalp;
-  for (size_t k = 0; k < poses.size(); ++k) {
-    const Eigen::RowVector3d o = poses[k].topRightCorner<3, 1>().transpose();
+  for (size_t k = 0; k < coil_to_world.size(); ++k) {
+    const Eigen::RowVector3d o = coil_to_world[k].topRightCorner<3, 1>().transpose();
     std::vector<Eigen::Index> near;
     for (Eigen::Index i = 0; i < s.rows(); ++i)
       if ((s.row(i) - o).norm() <= m.fit_radius_mm) near.push_back(i);
@@ -121,11 +121,12 @@ Closest closest_element(const coil::Coil& coil, const Eigen::Vector3d& c) {
 }  // namespace
 
 size_t check_sphere_geometry(const HeadModel& m, const std::vector<Sphere>& spheres, const coil::Coil& coil,
-                             const PointsRef& points, const std::vector<Eigen::Matrix4d>& poses, bool refuse_points) {
+                             const PointsRef& points, const std::vector<Eigen::Matrix4d>& coil_to_world,
+                             bool refuse_points) {
   if (m.kind == HeadModelKind::Air) return 0;
-  const std::vector<double> centres = sphere_centres_in_coil(spheres, poses);
+  const std::vector<double> centres = sphere_centres_in_coil(spheres, coil_to_world);
   std::vector<char> failed(refuse_points ? 0 : points.rows(), 0);
-  for (size_t k = 0; k < poses.size(); ++k) {
+  for (size_t k = 0; k < coil_to_world.size(); ++k) {
     const Sphere& s = spheres[k];
     const Closest near = closest_element(coil, Eigen::Vector3d(centres[3 * k], centres[3 * k + 1], centres[3 * k + 2]));
     const std::string at = " at pose " + std::to_string(k);
@@ -155,11 +156,11 @@ size_t check_sphere_geometry(const HeadModel& m, const std::vector<Sphere>& sphe
 }
 
 std::vector<double> sphere_centres_in_coil(const std::vector<Sphere>& spheres,
-                                           const std::vector<Eigen::Matrix4d>& poses) {
+                                           const std::vector<Eigen::Matrix4d>& coil_to_world) {
   std::vector<double> out;
-  out.reserve(3 * poses.size());
-  for (size_t k = 0; k < poses.size(); ++k) {
-    const Eigen::Matrix4d& T = poses[k];
+  out.reserve(3 * coil_to_world.size());
+  for (size_t k = 0; k < coil_to_world.size(); ++k) {
+    const Eigen::Matrix4d& T = coil_to_world[k];
     const Eigen::Vector3d c = T.topLeftCorner<3, 3>().transpose() * (spheres[k].centre - T.topRightCorner<3, 1>());
     out.insert(out.end(), {c.x(), c.y(), c.z()});
   }

@@ -43,6 +43,9 @@ class Reader {
   Reader(const std::string& path, std::string bytes) : path_(path), b_(std::move(bytes)) {}
 
   [[noreturn]] void fail(const std::string& what) const { throw_input_error(path_, binary_ ? 0 : line(), what); }
+  [[noreturn]] void fail_not_a_number(const std::string& type, const std::string& what, const std::string& w) const {
+    fail("expected a number (" + type + ") for " + what + ", found '" + w + "'");
+  }
 
   bool at_end() {
     skip_space();
@@ -114,11 +117,12 @@ class Reader {
       fail("legacy VTK file ends early (expected " + std::to_string(n) + " values for " + what + ")");
     out.resize(n);
     const bool integer = type != "float" && type != "double";
+    const std::string expected = std::to_string(n) + " values for " + what;
     for (size_t i = 0; i < n; ++i) {
-      const std::string w = word(std::to_string(n) + " values for " + what);
+      const std::string w = word(expected);
       char* end = nullptr;
       out[i] = integer ? double(std::strtoll(w.c_str(), &end, 10)) : std::strtod(w.c_str(), &end);
-      if (*end != '\0') fail("expected a number (" + type + ") for " + what + ", found '" + w + "'");
+      if (*end != '\0') fail_not_a_number(type, what, w);
     }
     return out;
   }

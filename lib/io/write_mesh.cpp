@@ -38,8 +38,7 @@ std::string mesh_output_format(const std::string& path, const std::string& optio
   std::string lower = path;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
   const size_t slash = lower.find_last_of('/'), dot = lower.find_last_of('.');
-  const std::string ext =
-      dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : lower.substr(dot);
+  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : lower.substr(dot);
   for (const char* known : {".vtp", ".vtk", ".stl", ".ply", ".obj"})
     if (ext == known) return ext;
   throw_input_error(
