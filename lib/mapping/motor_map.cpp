@@ -240,6 +240,7 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
         return stats::prepare_responses(yr, "resampled responses");
       };
       std::vector<stats::PreparedResponses> permuted;
+      permuted.reserve(perms.size());
       for (const auto& p : perms) permuted.push_back(resampled(p));
       for (size_t s = 0; s < n_stats; ++s) {
         if (o.statistics[s] == stats::Statistic::CoG) continue;

@@ -84,11 +84,11 @@ struct MotorMap {
   ArtificialZeros artificial;                 // the sites added (empty poses when none)
 };
 
-// With options.artificial_zeros > 0 the records are extended by artificial_zeros.h first (the
-// pulse count everywhere, e.g. the summary's n_pulses, then includes them). Throws cm::InputError
+// With options.artificial_zeros > 0 the session's records are extended by artificial_zeros.h first
+// (the pulse count everywhere, e.g. the summary's n_pulses, then includes them). Throws cm::InputError
 // for resample counts outside 0..kMaxResamples, a confidence outside (0, 1), a metric fraction
 // outside (0, 1], regression statistics with threshold data or too few pulses for the model.
-MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords& records, const coil::Coil& coil,
+MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords& session, const coil::Coil& coil,
                            const MapOptions& options);
 
 // "<muscle>_<stat>", the point-data array name of a layer.

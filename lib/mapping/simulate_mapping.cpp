@@ -146,9 +146,8 @@ StimulationRecords simulate_mapping(const TriangleMesh& cortex, const TriangleMe
     req.didt = s.didt;
     req.device = field::Device::Cpu;
     Eigen::Vector3d E = field::coil_field_cpu(coil, hp, T, req).row(0).transpose();
-    Eigen::Vector3d nc = hn;
-    double x = s.quantity == FieldQuantity::Normal       ? E.dot(nc)
-               : s.quantity == FieldQuantity::Tangential ? (E - E.dot(nc) * nc).norm()
+    double x = s.quantity == FieldQuantity::Normal       ? E.dot(hn)
+               : s.quantity == FieldQuantity::Tangential ? (E - E.dot(hn) * hn).norm()
                                                          : E.norm();
     field_at_hotspot.push_back(x);
   }
