@@ -16,12 +16,14 @@ Eigen::Matrix4d brainsight_flip() { return Eigen::Vector4d(-1, 1, -1, 1).asDiago
 
 }  // namespace
 
-Eigen::Matrix4d localite_to_simnibs(const Eigen::Matrix4d& T) { return T * localite_flip(); }
-Eigen::Matrix4d simnibs_to_localite(const Eigen::Matrix4d& T) { return T * localite_flip(); }
-Eigen::Matrix4d brainsight_to_simnibs(const Eigen::Matrix4d& T) { return T * brainsight_flip(); }
-Eigen::Matrix4d simnibs_to_brainsight(const Eigen::Matrix4d& T) { return T * brainsight_flip(); }
-Eigen::Matrix4d lps_ras_flip(const Eigen::Matrix4d& T) {
-  return Eigen::Matrix4d(Eigen::Vector4d(-1, -1, 1, 1).asDiagonal()) * T;
+Eigen::Matrix4d localite_to_simnibs(const Eigen::Matrix4d& localite_pose) { return localite_pose * localite_flip(); }
+Eigen::Matrix4d simnibs_to_localite(const Eigen::Matrix4d& simnibs_pose) { return simnibs_pose * localite_flip(); }
+Eigen::Matrix4d brainsight_to_simnibs(const Eigen::Matrix4d& brainsight_pose) {
+  return brainsight_pose * brainsight_flip();
+}
+Eigen::Matrix4d simnibs_to_brainsight(const Eigen::Matrix4d& simnibs_pose) { return simnibs_pose * brainsight_flip(); }
+Eigen::Matrix4d lps_ras_flip(const Eigen::Matrix4d& pose) {
+  return Eigen::Matrix4d(Eigen::Vector4d(-1, -1, 1, 1).asDiagonal()) * pose;
 }
 
 }  // namespace cm::navigator

@@ -95,6 +95,10 @@ NavigatorSession read_localite_xml(const std::string& path, const LocaliteOption
   }
   s.frame = localite_frame_name(frame);
 
+  // An error at the line of node, prefix + detail (the line is found only then: line_at scans the text).
+  auto error_at = [&](const pugi::xml_node& node, const std::string& prefix, const std::string& detail) {
+    return InputError(located(path, line_at(text, node.offset_debug()), prefix + detail));
+  };
   size_t index = 0;
   for (pugi::xml_node m = root.child(marker.c_str()); m; m = m.next_sibling(marker.c_str())) {
     ++index;
@@ -120,8 +124,7 @@ NavigatorSession read_localite_xml(const std::string& path, const LocaliteOption
         if (value == "NaN" || value.empty())
           x = kMissing;
         else if (!parse_double(value.c_str(), x))
-          throw InputError(located(path, line_at(text, v.offset_debug()),
-                                   "<Value key=\"" + key + "\"> response=\"" + value + "\" is not a number"));
+          throw error_at(v, "<Value key=\"" + key + "\"> ", "response=\"" + value + "\" is not a number");
         if (key == "valueA")
           p.didt = (std::isfinite(x) && x > 0) ? x * 1e6 : kMissing;  // A/us -> A/s; 0 = not recorded
         else
@@ -130,16 +133,15 @@ NavigatorSession read_localite_xml(const std::string& path, const LocaliteOption
     }
     const pugi::xml_node mat = holder.child("Matrix4D");
     if (!mat) throw InputError(where + ": no <Matrix4D> element (the coil pose)");
+    const std::string matrix = "<Matrix4D> of <" + marker + "> " + std::to_string(index) + ": ";
     Eigen::Matrix4d T;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) {
         const std::string name = "data" + std::to_string(r) + std::to_string(c);
         const pugi::xml_attribute a = mat.attribute(name.c_str());
-        const std::string mwhere =
-            located(path, line_at(text, mat.offset_debug()), "<Matrix4D> of <" + marker + "> " + std::to_string(index));
-        if (!a) throw InputError(mwhere + ": missing attribute " + name + " (expected data00 ... data33)");
+        if (!a) throw error_at(mat, matrix, "missing attribute " + name + " (expected data00 ... data33)");
         if (!parse_double(a.value(), T(r, c)))
-          throw InputError(mwhere + ": " + name + "=\"" + a.value() + "\" is not a number");
+          throw error_at(mat, matrix, name + "=\"" + a.value() + "\" is not a number");
       }
     if (T == Eigen::Matrix4d::Identity()) {
       p.tracked = false;  // Localite writes the identity when the coil was not tracked
