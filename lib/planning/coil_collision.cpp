@@ -78,13 +78,14 @@ CasingSamples casing_part_samples(const CoilCasing& c) {
 
 PointMatrix casing_samples(const CoilCasing& casing) { return casing_part_samples(casing).points; }
 
-PoseClearance casing_clearance(const headsurface::HeadSurface& head, const Pose& T, const CoilCasing& casing) {
-  if (!T.allFinite()) throw InputError("coil casing check: the coil pose is not finite");
+PoseClearance casing_clearance(const headsurface::HeadSurface& head, const Pose& coil_pose, const CoilCasing& casing) {
+  if (!coil_pose.allFinite()) throw InputError("coil casing check: the coil pose is not finite");
   const CasingSamples S = casing_part_samples(casing);
   PoseClearance out;
   out.clearance_mm = 1e300;
   for (long r = 0; r < S.points.rows(); ++r) {
-    const Eigen::Vector3d p = (T * Eigen::Vector4d(S.points(r, 0), S.points(r, 1), S.points(r, 2), 1)).head<3>();
+    const Eigen::Vector3d p =
+        (coil_pose * Eigen::Vector4d(S.points(r, 0), S.points(r, 1), S.points(r, 2), 1)).head<3>();
     const double sd = head.signed_distance(p);
     if (sd < out.clearance_mm) out.clearance_mm = sd, out.closest_sample = p, out.part = casing_part_name(S.part[r]);
   }

@@ -105,17 +105,17 @@ void CollisionChecker::check_cell(const Cell& c, const Eigen::Matrix3d& R, const
   }
 }
 
-Contact CollisionChecker::coil_pose(const Pose& T) const {
+Contact CollisionChecker::coil_pose(const Pose& image_coil) const {
   double slack = 0;
-  return coil_pose(T, slack);
+  return coil_pose(image_coil, slack);
 }
 
-Contact CollisionChecker::coil_pose(const Pose& T, double& slack) const {
-  if (!T.allFinite()) throw InputError("collision check: the coil pose is not finite");
+Contact CollisionChecker::coil_pose(const Pose& image_coil, double& slack) const {
+  if (!image_coil.allFinite()) throw InputError("collision check: the coil pose is not finite");
   Contact out;
   double deepest = -model_.casing.contact_tolerance_mm;  // report the deepest sample beyond the tolerance
-  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-  const Eigen::Vector3d t = T.topRightCorner<3, 1>();
+  const Eigen::Matrix3d R = image_coil.topLeftCorner<3, 3>();
+  const Eigen::Vector3d t = image_coil.topRightCorner<3, 1>();
   slack = std::numeric_limits<double>::infinity();
   for (const Cell& c : cells_) check_cell(c, R, t, deepest, out, slack);
   return out;
@@ -212,10 +212,10 @@ std::vector<double> CollisionChecker::motion_samples(const robot::Joints& a, con
   }
 }
 
-Contact CollisionChecker::motion(const robot::Joints& a, const robot::Joints& b, int* count) const {
+Contact CollisionChecker::motion(const robot::Joints& a, const robot::Joints& b, int* samples) const {
   if (!a.allFinite() || !b.allFinite()) throw InputError("collision check: joint values are not finite");
   const auto S = motion_samples(a, b);
-  if (count) *count = static_cast<int>(S.size());
+  if (samples) *samples = static_cast<int>(S.size());
   // Bisection order: the end points, then midpoints of ever finer halvings, each sample once.
   const int n = static_cast<int>(S.size()) - 1;
   std::vector<char> seen(n + 1, 0);

@@ -27,58 +27,62 @@ SimulatedForceSensor::SimulatedForceSensor(const ForceSensorModel& m, std::uint6
   m.validate();
 }
 
-Eigen::Vector3d SimulatedForceSensor::read(const Eigen::Matrix3d& R, double depth) {
+Eigen::Vector3d SimulatedForceSensor::read(const Eigen::Matrix3d& world_from_coil, double depth_mm) {
   std::normal_distribution<double> n(0, 1);
-  const Eigen::Vector3d weight = R.transpose() * Eigen::Vector3d(0, 0, -m_.coil_mass_kg * kG);
-  const Eigen::Vector3d contact(0, 0, -m_.contact_stiffness_N_per_mm * std::max(0.0, depth));
+  const Eigen::Vector3d weight = world_from_coil.transpose() * Eigen::Vector3d(0, 0, -m_.coil_mass_kg * kG);
+  const Eigen::Vector3d contact(0, 0, -m_.contact_stiffness_N_per_mm * std::max(0.0, depth_mm));
   return weight + contact + m_.noise_N * Eigen::Vector3d(n(rng_), n(rng_), n(rng_));
 }
 
-ContactLevel classify_contact(const Eigen::Vector3d& F, const Eigen::Vector3d& F0, const ForceSensorModel& m) {
-  const double d = (F - F0).norm();
+ContactLevel classify_contact(const Eigen::Vector3d& force, const Eigen::Vector3d& baseline,
+                              const ForceSensorModel& m) {
+  const double d = (force - baseline).norm();
   return d > m.strong_contact_N ? ContactLevel::strong : d > m.weak_contact_N ? ContactLevel::weak : ContactLevel::none;
 }
 
-ApproachResult simulate_contact_approach(const ForceSensorModel& m, const ApproachSettings& a) {
-  m.validate();
-  if (!(a.start_distance_mm > 0) || !(a.speed_mm_s > 0) || !(a.deceleration_mm_s2 > 0) || !(a.duration_s > 0) ||
-      !std::isfinite(a.surface_error_mm) || !std::isfinite(a.tilt_deg) || !std::isfinite(a.start_distance_mm) ||
-      !std::isfinite(a.speed_mm_s) || !std::isfinite(a.deceleration_mm_s2) || !std::isfinite(a.duration_s))
+ApproachResult simulate_contact_approach(const ForceSensorModel& model, const ApproachSettings& settings) {
+  model.validate();
+  if (!(settings.start_distance_mm > 0) || !(settings.speed_mm_s > 0) || !(settings.deceleration_mm_s2 > 0) ||
+      !(settings.duration_s > 0) || !std::isfinite(settings.surface_error_mm) || !std::isfinite(settings.tilt_deg) ||
+      !std::isfinite(settings.start_distance_mm) || !std::isfinite(settings.speed_mm_s) ||
+      !std::isfinite(settings.deceleration_mm_s2) || !std::isfinite(settings.duration_s))
     throw InputError("contact approach: expected start distance, speed, deceleration and duration > 0 (finite)");
   ApproachResult r;
-  SimulatedForceSensor sensor(m, a.seed);
+  SimulatedForceSensor sensor(model, settings.seed);
   // Coil +z (into the head) points down, tilted about the world x axis.
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(a.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-                            Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(settings.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+      Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Matrix3d upright = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const double dt = 1 / m.rate_hz;
+  const double dt = 1 / model.rate_hz;
   // x: travel along the approach (mm); the true scalp is at x = start + surface_error... i.e. the coil's
   // distance to the true scalp is start_distance - surface_error - x.
-  const double gap0 = a.start_distance_mm - a.surface_error_mm;
-  double x = 0, v = a.speed_mm_s;
+  const double gap0 = settings.start_distance_mm - settings.surface_error_mm;
+  double x = 0, v = settings.speed_mm_s;
   enum { approaching, braking, backing, holding, halted } state = approaching;
   const Eigen::Vector3d baseline =
-      a.use_baseline ? sensor.read(R, 0) : upright.transpose() * Eigen::Vector3d(0, 0, -m.coil_mass_kg * kG);
+      settings.use_baseline ? sensor.read(R, 0) : upright.transpose() * Eigen::Vector3d(0, 0, -model.coil_mass_kg * kG);
   double back_target = 0;
-  for (int k = 1; k * dt <= a.duration_s + 1e-12; ++k) {
+  for (int k = 1; k * dt <= settings.duration_s + 1e-12; ++k) {
     const double t = k * dt;
     // kinematics over one sensor period
     if (state == approaching) {
       x += v * dt;
-      if (x >= a.start_distance_mm) x = a.start_distance_mm, state = holding;  // reached d = 0 without contact
+      if (x >= settings.start_distance_mm)
+        x = settings.start_distance_mm, state = holding;  // reached d = 0 without contact
     } else if (state == braking) {
-      const double dv = a.deceleration_mm_s2 * dt;
+      const double dv = settings.deceleration_mm_s2 * dt;
       if (v <= dv) {
-        x += v * v / (2 * a.deceleration_mm_s2);
+        x += v * v / (2 * settings.deceleration_mm_s2);
         v = 0;
-        back_target = x - m.back_off_mm;
+        back_target = x - model.back_off_mm;
         state = backing;
       } else {
         x += (v - dv / 2) * dt;
         v -= dv;
       }
     } else if (state == backing) {
-      x = std::max(back_target, x - a.speed_mm_s * dt);
+      x = std::max(back_target, x - settings.speed_mm_s * dt);
       if (x <= back_target + 1e-12) state = holding, r.backed_off = true;
     }
     const double gap = gap0 - x, depth = std::max(0.0, -gap);
@@ -87,7 +91,7 @@ ApproachResult simulate_contact_approach(const ForceSensorModel& m, const Approa
     const Eigen::Vector3d F = sensor.read(R, depth);
     r.t_s.push_back(t), r.distance_mm.push_back(gap), r.force_N.push_back((F - baseline).norm());
     if (state == halted) continue;
-    const ContactLevel c = classify_contact(F, baseline, m);
+    const ContactLevel c = classify_contact(F, baseline, model);
     if (c == ContactLevel::none || (c == ContactLevel::weak && state != approaching && state != holding) ||
         (state == holding && r.backed_off && c != ContactLevel::strong))
       continue;
@@ -96,19 +100,19 @@ ApproachResult simulate_contact_approach(const ForceSensorModel& m, const Approa
     ss << "force change " << (F - baseline).norm() << " N at " << depth << " mm contact depth";
     if (c == ContactLevel::strong) {
       r.events.push_back(
-          {t, SafetyEventKind::contact_emergency, (F - baseline).norm(), m.strong_contact_N, true, ss.str()});
+          {t, SafetyEventKind::contact_emergency, (F - baseline).norm(), model.strong_contact_N, true, ss.str()});
       r.emergency = r.stopped = true;
       state = halted;
     } else {
-      r.events.push_back({t, SafetyEventKind::contact_stop, (F - baseline).norm(), m.weak_contact_N, false,
-                          ss.str() + "; normal stop, back off " + std::to_string(m.back_off_mm) + " mm"});
+      r.events.push_back({t, SafetyEventKind::contact_stop, (F - baseline).norm(), model.weak_contact_N, false,
+                          ss.str() + "; normal stop, back off " + std::to_string(model.back_off_mm) + " mm"});
       r.stopped = true;
       state = braking;
     }
   }
-  const double v0 = a.speed_mm_s;
-  r.penetration_bound_mm = (m.weak_contact_N + 4 * m.noise_N) / m.contact_stiffness_N_per_mm + v0 / m.rate_hz +
-                           v0 * v0 / (2 * a.deceleration_mm_s2);
+  const double v0 = settings.speed_mm_s;
+  r.penetration_bound_mm = (model.weak_contact_N + 4 * model.noise_N) / model.contact_stiffness_N_per_mm +
+                           v0 / model.rate_hz + v0 * v0 / (2 * settings.deceleration_mm_s2);
   r.final_distance_mm = gap0 - x;
   return r;
 }

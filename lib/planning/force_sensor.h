@@ -64,7 +64,7 @@ struct ApproachResult {
   bool stopped = false, emergency = false, backed_off = false;
   std::vector<double> t_s, distance_mm, force_N;  // trace at the sensor rate
 };
-ApproachResult simulate_contact_approach(const ForceSensorModel& sensor, const ApproachSettings& settings);
+ApproachResult simulate_contact_approach(const ForceSensorModel& model, const ApproachSettings& settings);
 nlohmann::json to_json(const ApproachResult& r);
 
 }  // namespace cm::planning

@@ -28,6 +28,7 @@ CompensationStep compensation_step(const robot::Robot& robot, const robot::Joint
     return out;
   }
   std::vector<Joints> qs;
+  qs.reserve(sols.size());
   for (const auto& s : sols) qs.push_back(s.q_deg);
   const int k = nearest_solution(current, qs, alpha);
   const int now = robot::configuration_of(robot, current);

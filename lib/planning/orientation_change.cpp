@@ -14,8 +14,8 @@ WristAngles wrist_angles_of(const robot::Robot& robot, const robot::Joints& q) {
   return WristAngles{{t[0], t[1] + t[2], t[3], t[4], t[5]}};
 }
 
-double orientation_change_deg(const WristAngles& a, const WristAngles& b, const Eigen::Matrix3d& R_EC, int m) {
-  if (m < 2) m = 2;
+double orientation_change_deg(const WristAngles& a, const WristAngles& b, const Eigen::Matrix3d& R_EC, int intervals) {
+  int m = std::max(intervals, 2);  // Simpson intervals: at least 2, even
   if (m % 2) ++m;
   double d[5], c[5], s[5], cd[5], sd[5];
   for (int k = 0; k < 5; ++k) {

@@ -151,6 +151,7 @@ PlannedPath plan_path(const robot::Robot& robot, const PathRequest& req) {
   const EdgeWeight& lb = req.objective == PathObjective::rjm ? rjm : coc_bound;
 
   std::vector<int> sizes;
+  sizes.reserve(layers.size());
   for (const auto& l : layers) sizes.push_back(static_cast<int>(l.size()));
   LayeredPath p;
   Contact last_contact;

@@ -41,17 +41,18 @@ nlohmann::json to_json(const SafetyEvent& e) {
           {"bound", e.bound}, {"emergency_stop", e.emergency_stop}, {"detail", e.detail}};
 }
 
-SafetyMonitor::SafetyMonitor(const SafetyLimits& limits, double f, double sigma) : L_(limits), f_(f) {
+SafetyMonitor::SafetyMonitor(const SafetyLimits& limits, double tracker_rate_hz, double tracker_sigma_mm)
+    : L_(limits), f_(tracker_rate_hz) {
   limits.validate();
-  if (!(f > 0) || !std::isfinite(f)) throw InputError("safety monitor: the tracker rate must be > 0 Hz");
+  if (!(f_ > 0) || !std::isfinite(f_)) throw InputError("safety monitor: the tracker rate must be > 0 Hz");
   n_ = limits.velocity_average > 0 ? limits.velocity_average
-       : limits.v_crit_mm_s > 0    ? moving_average_length(f, std::max(0.0, sigma), limits.v_crit_mm_s)
+       : limits.v_crit_mm_s > 0    ? moving_average_length(f_, std::max(0.0, tracker_sigma_mm), limits.v_crit_mm_s)
                                    : 1;
 }
 
 std::optional<SafetyEvent> SafetyMonitor::update(double t, const std::optional<Eigen::Vector3d>& head,
                                                  const std::optional<Eigen::Vector3d>& coil,
-                                                 const Eigen::Vector3d& cmd) {
+                                                 const Eigen::Vector3d& coil_commanded) {
   if (head) {
     last_head_t_ = t, seen_head_ = true;
   } else if (seen_head_ && t - last_head_t_ > L_.max_marker_loss_s) {
@@ -63,7 +64,7 @@ std::optional<SafetyEvent> SafetyMonitor::update(double t, const std::optional<E
     head_.clear(), coil_.clear(), cmd_.clear();
     return std::nullopt;
   }
-  head_.push_back(*head), coil_.push_back(*coil), cmd_.push_back(cmd);
+  head_.push_back(*head), coil_.push_back(*coil), cmd_.push_back(coil_commanded);
   while (static_cast<int>(head_.size()) > n_ + 1) head_.pop_front(), coil_.pop_front(), cmd_.pop_front();
   if (static_cast<int>(head_.size()) < n_ + 1) return std::nullopt;
   // Eq. 3.33: the mean of the last n velocities = f / n (p_i - p_{i-n}).

@@ -50,7 +50,7 @@ double JointMove::sdot_at(double t) const {
 }
 
 JointMove plan_joint_move(const RobotDynamics& d, const robot::Joints& a, const robot::Joints& b, double t_start,
-                          double cap) {
+                          double extra_speed_cap_s) {
   JointMove m;
   m.from = a, m.to = b, m.t_start = t_start;
   const robot::Joints dq = (b - a).cwiseAbs();
@@ -61,7 +61,7 @@ JointMove plan_joint_move(const RobotDynamics& d, const robot::Joints& a, const 
       acc = std::min(acc, d.acceleration_fraction * d.max_acceleration_deg_s2[j] / dq[j]);
     }
   if (!std::isfinite(v)) return m;  // no motion: duration 0
-  if (cap > 0) v = std::min(v, cap);
+  if (extra_speed_cap_s > 0) v = std::min(v, extra_speed_cap_s);
   m.v_s = v, m.a_s = acc;
   m.duration = v * v / acc >= 1 ? 2 * std::sqrt(1 / acc) : 1 / v + v / acc;
   return m;

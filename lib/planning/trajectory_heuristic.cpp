@@ -56,7 +56,8 @@ double arc_yaw_deg(const Pose& coil_pose, const Eigen::Vector3d& head_centre, co
 }
 
 HeuristicTrajectory heuristic_trajectory(const headsurface::HeadSurface& head, const Pose& start, const Pose& target,
-                                         const Eigen::Vector3d& m, const TrajectoryHeuristic& P) {
+                                         const Eigen::Vector3d& head_centre, const TrajectoryHeuristic& P) {
+  const Eigen::Vector3d& m = head_centre;  // the formulas' name (header: F_x = k x (c - m))
   for (const Pose* T : {&start, &target})
     if (!T->allFinite() || orthonormality_error(T->topLeftCorner<3, 3>()) > 1e-6)
       throw InputError(std::string("trajectory: the ") + (T == &start ? "start" : "target") +

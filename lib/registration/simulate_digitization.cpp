@@ -61,7 +61,7 @@ Fiducials read_fiducials(const std::string& path) {
   return f;
 }
 
-Digitization simulate_digitization(const TriangleMesh& m, const Fiducials& fid, const DigitizationOptions& o) {
+Digitization simulate_digitization(const TriangleMesh& surface, const Fiducials& fid, const DigitizationOptions& o) {
   if (o.n < 1) throw InputError("simulate digitization: --n must be at least 1");
   require_count(o.n, limits::kMaxSimulatedSamples, "simulate digitization: --n", 1);
   require_range(o.noise, 0, limits::kMaxCoordinateMm, "simulate digitization: --noise");
@@ -79,10 +79,12 @@ Digitization simulate_digitization(const TriangleMesh& m, const Fiducials& fid, 
 
   Region hat, face;
   std::vector<double> hat_w, face_w;
-  for (Eigen::Index f = 0; f < m.faces.rows(); ++f) {
-    const Eigen::Vector3d c = (vertex(m, f, 0) + vertex(m, f, 1) + vertex(m, f, 2)) / 3 - origin;
+  for (Eigen::Index f = 0; f < surface.faces.rows(); ++f) {
+    const Eigen::Vector3d c = (vertex(surface, f, 0) + vertex(surface, f, 1) + vertex(surface, f, 2)) / 3 - origin;
     const double x = c.dot(ex), y = c.dot(ey), z = c.dot(ez);
-    const double area = 0.5 * (vertex(m, f, 1) - vertex(m, f, 0)).cross(vertex(m, f, 2) - vertex(m, f, 0)).norm();
+    const double area =
+        0.5 *
+        (vertex(surface, f, 1) - vertex(surface, f, 0)).cross(vertex(surface, f, 2) - vertex(surface, f, 0)).norm();
     if (z > o.hat_height) {
       hat.faces.push_back(f);
       hat_w.push_back(area);
@@ -115,7 +117,7 @@ Digitization simulate_digitization(const TriangleMesh& m, const Fiducials& fid, 
   d.outlier.assign(size_t(o.n), 0);
   for (int i = 0; i < o.n; ++i) {
     Eigen::Vector3d normal;
-    Eigen::Vector3d s = i < n_face ? sample(m, face, rng, normal) : sample(m, hat, rng, normal);
+    Eigen::Vector3d s = i < n_face ? sample(surface, face, rng, normal) : sample(surface, hat, rng, normal);
     s += o.noise * Eigen::Vector3d(g(rng), g(rng), g(rng));
     d.points.row(i) = to_head(s).transpose();
   }
@@ -123,7 +125,7 @@ Digitization simulate_digitization(const TriangleMesh& m, const Fiducials& fid, 
   for (int k = 0; k < n_outliers; ++k) {
     const int i = int((long(k) * o.n) / n_outliers);
     Eigen::Vector3d normal;
-    Eigen::Vector3d s = i < n_face ? sample(m, face, rng, normal) : sample(m, hat, rng, normal);
+    Eigen::Vector3d s = i < n_face ? sample(surface, face, rng, normal) : sample(surface, hat, rng, normal);
     s += (o.outlier_min + u(rng) * (o.outlier_max - o.outlier_min)) * normal;
     d.points.row(i) = to_head(s).transpose();
     d.outlier[size_t(i)] = 1;

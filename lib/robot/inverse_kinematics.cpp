@@ -40,11 +40,11 @@ void wrist_angles(const Eigen::Matrix3d& m, bool flip, double& t4, double& t5, d
 }
 }  // namespace
 
-std::vector<IkSolution> inverse_kinematics_unlimited(const Robot& robot, const Pose& T) {
-  require_rigid(T, "inverse kinematics: flange pose T");
+std::vector<IkSolution> inverse_kinematics_unlimited(const Robot& robot, const Pose& flange_pose) {
+  require_rigid(flange_pose, "inverse kinematics: flange pose T");
   const auto& p = robot.opw;
-  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-  const Eigen::Vector3d C = T.topRightCorner<3, 1>() - p.c4 * R.col(2);
+  const Eigen::Matrix3d R = flange_pose.topLeftCorner<3, 3>();
+  const Eigen::Vector3d C = flange_pose.topRightCorner<3, 1>() - p.c4 * R.col(2);
   const double rho2 = C.x() * C.x() + C.y() * C.y() - p.b * p.b;
   std::vector<IkSolution> out;
   if (rho2 < 0) return out;
@@ -97,17 +97,17 @@ void expand(const Robot& robot, IkSolution s, int joint, std::vector<IkSolution>
 }
 }  // namespace
 
-std::vector<IkSolution> inverse_kinematics(const Robot& robot, const Pose& T) {
+std::vector<IkSolution> inverse_kinematics(const Robot& robot, const Pose& flange_pose) {
   std::vector<IkSolution> out;
-  for (const auto& s : inverse_kinematics_unlimited(robot, T)) expand(robot, s, 0, out);
+  for (const auto& s : inverse_kinematics_unlimited(robot, flange_pose)) expand(robot, s, 0, out);
   return out;
 }
 
-std::string unreachable_reason(const Robot& robot, const Pose& T) {
-  const auto raw = inverse_kinematics_unlimited(robot, T);
+std::string unreachable_reason(const Robot& robot, const Pose& flange_pose) {
+  const auto raw = inverse_kinematics_unlimited(robot, flange_pose);
   const auto& p = robot.opw;
   if (raw.empty()) {
-    const Eigen::Vector3d C = T.topRightCorner<3, 1>() - p.c4 * T.block<3, 1>(0, 2);
+    const Eigen::Vector3d C = flange_pose.topRightCorner<3, 1>() - p.c4 * flange_pose.block<3, 1>(0, 2);
     std::ostringstream ss;
     ss << "workspace: wrist centre (" << C.x() << ", " << C.y() << ", " << C.z()
        << ") mm is out of the arm's reach (shoulder-to-wrist distance must lie within ["
