@@ -1,0 +1,65 @@
+// spatial_order (core/spatial_order.h) against a brute-force reference: the Morton code by a bit loop
+// and a stable comparison sort.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/spatial_order.h"
+
+using namespace cm;
+
+namespace {
+
+std::uint32_t morton_by_bits(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  std::uint32_t code = 0;
+  for (int b = 0; b < 10; ++b)
+    code |= ((x >> b) & 1u) << (3 * b) | ((y >> b) & 1u) << (3 * b + 1) | ((z >> b) & 1u) << (3 * b + 2);
+  return code;
+}
+
+}  // namespace
+
+TEST(SpatialOrder, MortonCodeInterleavesBits) {
+  std::mt19937 rng(1);
+  for (int i = 0; i < 10000; ++i) {
+    const std::uint32_t x = rng() % 1024, y = rng() % 1024, z = rng() % 1024;
+    ASSERT_EQ(morton_code(x, y, z), morton_by_bits(x, y, z));
+  }
+  EXPECT_EQ(morton_code(1023, 1023, 1023), (1u << 30) - 1);
+}
+
+TEST(SpatialOrder, IsTheStableSortByCellCode) {
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> U(-80, 80);
+  for (int n : {0, 1, 2, 7, 5000}) {
+    PointMatrix p(n, 3);
+    for (int i = 0; i < n; ++i) p.row(i) << U(rng), U(rng), 0.25 * U(rng);
+    if (n > 10) p.row(3) = p.row(9);  // a tie: input order kept
+    const std::vector<int> order = spatial_order(p, 2.0);
+    ASSERT_EQ(order.size(), static_cast<size_t>(n));
+    if (n < 2) continue;
+    const Eigen::RowVector3d lo = p.colwise().minCoeff();
+    const double cell = std::max(2.0, (p.colwise().maxCoeff() - lo).maxCoeff() / 1023.0);
+    std::vector<std::uint32_t> code(n);
+    for (int i = 0; i < n; ++i) {
+      std::uint32_t q[3];
+      for (int k = 0; k < 3; ++k) q[k] = static_cast<std::uint32_t>(std::floor((p(i, k) - lo[k]) / cell));
+      code[i] = morton_by_bits(q[0], q[1], q[2]);
+    }
+    std::vector<int> expected(n);
+    std::iota(expected.begin(), expected.end(), 0);
+    std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return code[a] < code[b]; });
+    EXPECT_EQ(order, expected);
+  }
+}
+
+TEST(SpatialOrder, CoarsensCellsForLargeBoxesAndKeepsDegenerateInput) {
+  PointMatrix p(3, 3);
+  p << 0, 0, 0, 1e6, 0, 0, 5e5, 0, 0;  // 1 mm cells would need 2^20 per axis
+  EXPECT_EQ(spatial_order(p), (std::vector<int>{0, 2, 1}));
+  PointMatrix same = PointMatrix::Constant(4, 3, 2.5);
+  EXPECT_EQ(spatial_order(same), (std::vector<int>{0, 1, 2, 3}));
+}
