@@ -2,12 +2,15 @@
 // A coil flattened into the element arrays of kernels/coil_layout.h, in float for OpenCL or
 // double for the CPU reference, and a sampled grid as the kernels' cm_grid. Internal to the
 // modules that compile kernel headers (field, mapping).
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "coil/coil.h"
 #include "coil_layout.h"
 #include "field/sampled_grid.h"
 #include "grid_sample.h"
+#include "ring_multipole.h"
 
 namespace cm::field {
 
@@ -54,6 +57,76 @@ PackedCoil<Real> pack_coil(const coil::Coil& c) {
     for (int k = 0; k < 3; ++k) {
       e[CM_DIP_PX + k] = Real(d.position[k]);
       e[CM_DIP_MX + k] = Real(d.moment[k]);
+    }
+  }
+  return p;
+}
+
+// The coil's rings grouped by common centre and unit normal (coaxial windings, e.g. one wing of a
+// figure-of-eight), in the layout of kernels/ring_multipole.h: `rings` in group order (groups in the
+// order of their first ring, rings in coil order within a group), and per group its record with the
+// multipole moments and stopping bounds (computed in double). One zero record each when there are none.
+template <class Real>
+struct PackedRingGroups {
+  std::vector<Real> rings, groups;  // CM_ELEMENT_STRIDE, CM_GROUP_STRIDE reals per ring, group
+  int n_groups = 0;
+};
+
+template <class Real>
+PackedRingGroups<Real> pack_ring_groups(const coil::Coil& c) {
+  const PackedCoil<double> all = pack_coil<double>(c);
+  auto same_axis = [&](int i, int j) {
+    for (int k = 0; k < 6; ++k)
+      if (all.rings[CM_ELEMENT_STRIDE * i + k] != all.rings[CM_ELEMENT_STRIDE * j + k]) return false;
+    return true;
+  };
+  std::vector<std::vector<int>> members;
+  for (int i = 0; i < all.n_rings; ++i) {
+    size_t g = 0;
+    while (g < members.size() && !same_axis(members[g][0], i)) ++g;
+    if (g == members.size()) members.emplace_back();
+    members[g].push_back(i);
+  }
+  PackedRingGroups<Real> p;
+  p.n_groups = static_cast<int>(members.size());
+  p.rings.assign(CM_ELEMENT_STRIDE * (all.n_rings + 1), Real(0));
+  p.groups.assign(CM_GROUP_STRIDE * (p.n_groups + 1), Real(0));
+  int next = 0;
+  for (int g = 0; g < p.n_groups; ++g) {
+    Real* rec = &p.groups[CM_GROUP_STRIDE * g];
+    double amax = 0;
+    for (int i : members[g]) amax = std::max(amax, all.rings[CM_ELEMENT_STRIDE * i + CM_RING_RADIUS]);
+    for (int k = 0; k < 6; ++k) rec[CM_GROUP_CX + k] = Real(all.rings[CM_ELEMENT_STRIDE * members[g][0] + k]);
+    rec[CM_GROUP_AMAX] = Real(amax);
+    rec[CM_GROUP_FIRST] = Real(next);
+    rec[CM_GROUP_COUNT] = Real(members[g].size());
+    for (int i : members[g]) {
+      for (int k = 0; k < CM_ELEMENT_STRIDE; ++k)
+        p.rings[CM_ELEMENT_STRIDE * next + k] = Real(all.rings[CM_ELEMENT_STRIDE * i + k]);
+      ++next;
+    }
+    // S_n = sum w (a / amax)^(2n+2), W_n the same with |w|; P = P^1_(2n+1)(0).
+    auto sums = [&](int n, bool absolute) {
+      double s = 0;
+      for (int i : members[g]) {
+        const double a = all.rings[CM_ELEMENT_STRIDE * i + CM_RING_RADIUS];
+        const double w = all.rings[CM_ELEMENT_STRIDE * i + CM_RING_W];
+        s += (absolute ? std::abs(w) : w) * std::pow(a / amax, 2 * n + 2);
+      }
+      return s;
+    };
+    const double W0 = sums(0, true);
+    double P = 1;
+    for (int n = 0; n < CM_RING_MOMENTS; ++n) {
+      const double l = 2 * n + 1, P_next = -P * (2 * n + 3) / (2 * n + 2);
+      Real* t = rec + CM_GROUP_TERMS + CM_GROUP_TERM_STRIDE * n;
+      t[0] = Real(2e-7 * M_PI * P / (l * (l + 1)) * sums(n, false));  // mu0/2 c_n S_n
+      t[1] = Real(W0 > 0 ? 3 * std::abs(P_next) * sums(n + 1, true) / W0 : 0.0);
+      t[2] = Real((2 * l + 1) / l);
+      t[3] = Real((l + 1) / l);
+      t[4] = Real((2 * l + 3) / (l + 1));
+      t[5] = Real((l + 2) / (l + 1));
+      P = P_next;
     }
   }
   return p;
