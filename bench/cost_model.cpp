@@ -9,8 +9,9 @@ std::vector<PathCost> field_path_costs() {
       // d = r - p (3), d.d (5), d2 * sqrt (1), 0.1 / (..) (1 div), m x d (9), scale (3), sum (3).
       {"dipole", 24, 2, 0, "kernels/dipole_field.h cm_dipole_A: 24 flops, 1 sqrt, 1 division"},
       // Geometry (sub, dot, r_perp, rho, D^2, Q^2, m, mc: ~27 flops, 2 sqrt, 2 div); per lane both
-      // elliptic forms: series 14 terms x 9 flops, AGM ~6 steps x (8 flops + 1 sqrt) and its tail
-      // (~8 flops, 4 div); A (~20 flops, 1 div): ~230 flops, 8 sqrt, 7 div.
+      // elliptic forms (when the 16 lanes disagree on the form, as the benchmark's random points do):
+      // series 14 terms x 9 flops, AGM ~6 steps x (8 flops + 1 sqrt) and its tail (~8 flops, 4 div);
+      // A (~20 flops, 1 div): ~230 flops, 8 sqrt, 7 div.
       {"ring", 230, 15, 0, "kernels/ring_field.h + loop_elliptic.h: ~230 flops, 8 sqrt, 7 divisions"},
       // Chained polyline (d1, R1 reused): d2, d1 x d2, R2, d1.d2, |d1 x d2|^2, S (~30 flops, 1 sqrt),
       // A's ratio (1 div), the division-free log1p (~25 flops), scale and sum (~13 flops).
@@ -31,8 +32,6 @@ PathBound path_bound(const PathCost& cost, const MachineLimits& limits) {
   b.limited_by = t == t_flops ? "flops" : t == t_sqrt_div ? "sqrt_div" : "bytes";
   return b;
 }
-
-
 
 std::map<std::string, double> cost_model_figures(const MachineLimits& limits) {
   std::map<std::string, double> f;

@@ -52,10 +52,11 @@ TriangleMesh nearest_region(const TriangleMesh& m, const Eigen::Vector3d& p, siz
 }
 
 double time_map(const TriangleMesh& cortex, const StimulationRecords& rec, const coil::Coil& coil, field::Device d,
-                FieldMode f, std::map<std::string, double>& out) {
+                FieldMode f, std::map<std::string, double>& out, FarField far = FarField::Multipole) {
   MapOptions o;
   o.device = d;
   o.field = f;
+  o.far_field = far;
   MotorMap m = compute_motor_map(cortex, rec, coil, o);
   if (m.timing_s.count("grid_tabulation")) out["grid_tabulation_s"] = m.timing_s["grid_tabulation"];
   return m.timing_s["field_and_statistics"];
@@ -80,6 +81,10 @@ std::map<std::string, double> run_map_benchmark(const MapBenchmarkOptions& o) {
     time_map(cortex, rec, coil, d, FieldMode::Grid, r);  // warm-up: builds programs, first-touch memory
     r["tau_full_cortex_s_" + name + "_grid"] = time_map(cortex, rec, coil, d, FieldMode::Grid, r);
     r["tau_full_cortex_s_" + name + "_exact"] = time_map(cortex, rec, coil, d, FieldMode::Exact, r);
+    // The exact path before issue 17 (every ring's closed form), right after the current one.
+    if (d == field::Device::OpenCL)
+      r["tau_full_cortex_s_opencl_exact_direct"] =
+          time_map(cortex, rec, coil, d, FieldMode::Exact, r, FarField::Direct);
   }
   if (o.large_n) {
     TriangleMesh region = nearest_region(cortex, cortex.vertices.row(sim.hotspot_vertex).transpose(), 100000);

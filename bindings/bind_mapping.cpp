@@ -88,27 +88,30 @@ void bind_mapping(py::module_& m) {
       .def_readonly("n_pulses", &MapResult::n_pulses);
 
   using MO = MapOptions;
-  CM_MEMBERS(Options<MO>(mp, "MapOptions",
-                         "map's options, named and defaulted as `corticomap map`'s: stat (a name, 'all' or a list), "
-                         "quantity, field, response_kind, device, grid_spacing (mm), field_summary, "
-                         "no_response_value, artificial_zeros and artificial_radius (mm), permutations, bootstrap, "
-                         "seed, confidence, metric_fraction, permutation_slice / bootstrap_slice (begin, end: one "
-                         "shard of the seeded resamples, end -1: to the last; corticomap.study_map joins them)")
-                 .prop(
-                     "stat", [](const MO& o) { return column(o.statistics, stats::statistic_name); },
-                     [](MO& o, const Stats& stat) {
-                       o.statistics.clear();
-                       for (const auto& s : std::holds_alternative<std::string>(stat)
-                                                ? std::vector<std::string>{std::get<std::string>(stat)}
-                                                : std::get<1>(stat))
-                         for (auto x : parse_statistics(s)) o.statistics.push_back(x);
-                     })
-                 .choice("quantity", &MO::quantity, parse_field_quantity, field_quantity_name)
-                 .choice("field", &MO::field, parse_field_mode, field_mode_name)
-                 .choice("response_kind", &MO::kind, stats::parse_response_kind, stats::response_kind_name)
-                 .choice("device", &MO::device, field::parse_device, field::device_name),
-             rw, MO, grid_spacing, field_summary, no_response_value, artificial_zeros, artificial_radius, permutations,
-             bootstrap, seed, confidence, metric_fraction, permutation_slice, bootstrap_slice);
+  CM_MEMBERS(
+      Options<MO>(
+          mp, "MapOptions",
+          "map's options, named and defaulted as `corticomap map`'s: stat (a name, 'all' or a list), "
+          "quantity, field, far_field (multipole|direct), response_kind, device, grid_spacing (mm), field_summary, "
+          "no_response_value, artificial_zeros and artificial_radius (mm), permutations, bootstrap, "
+          "seed, confidence, metric_fraction, permutation_slice / bootstrap_slice (begin, end: one "
+          "shard of the seeded resamples, end -1: to the last; corticomap.study_map joins them)")
+          .prop(
+              "stat", [](const MO& o) { return column(o.statistics, stats::statistic_name); },
+              [](MO& o, const Stats& stat) {
+                o.statistics.clear();
+                for (const auto& s : std::holds_alternative<std::string>(stat)
+                                         ? std::vector<std::string>{std::get<std::string>(stat)}
+                                         : std::get<1>(stat))
+                  for (auto x : parse_statistics(s)) o.statistics.push_back(x);
+              })
+          .choice("quantity", &MO::quantity, parse_field_quantity, field_quantity_name)
+          .choice("field", &MO::field, parse_field_mode, field_mode_name)
+          .choice("far_field", &MO::far_field, parse_far_field, far_field_name)
+          .choice("response_kind", &MO::kind, stats::parse_response_kind, stats::response_kind_name)
+          .choice("device", &MO::device, field::parse_device, field::device_name),
+      rw, MO, grid_spacing, field_summary, no_response_value, artificial_zeros, artificial_radius, permutations,
+      bootstrap, seed, confidence, metric_fraction, permutation_slice, bootstrap_slice);
   mp.def(
       "map",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,
@@ -136,10 +139,11 @@ void bind_mapping(py::module_& m) {
       "field_matrix",
       [](const PointMatrix& vertices, const PointMatrix& normals, const std::vector<Pose>& poses,
          const coil::Coil& coil, const Floats& didt, const std::string& quantity, const std::string& field,
-         double grid_spacing) {
+         double grid_spacing, const std::string& far_field) {
         if (normals.rows() != vertices.rows()) throw py::value_error("normals must match vertices");
         const std::vector<double> d1(poses.size(), field::FieldRequest{}.didt);  // 1 A/us
-        FieldMatrixInput in{&coil, nullptr, poses, didt.value_or(d1), parse_field_quantity(quantity), {}};
+        FieldMatrixInput in{
+            &coil, nullptr, poses, didt.value_or(d1), parse_field_quantity(quantity), {}, parse_far_field(far_field)};
         if (in.didt.size() != in.poses.size()) throw py::value_error("didt needs one value per pose");
         const bool grid = parse_field_mode(field) == FieldMode::Grid;
         py::gil_scoped_release release;
@@ -154,7 +158,7 @@ void bind_mapping(py::module_& m) {
       },
       py::arg("vertices"), py::arg("normals"), py::arg("poses"), py::arg("coil"), py::arg("didt") = py::none(),
       py::arg("quantity") = field_quantity_name(MO{}.quantity), py::arg("field") = field_mode_name(MO{}.field),
-      py::arg("grid_spacing") = MO{}.grid_spacing,
+      py::arg("grid_spacing") = MO{}.grid_spacing, py::arg("far_field") = far_field_name(MO{}.far_field),
       "x_i(p): the (n_vertices, n_pulses) field-quantity matrix of a session (CPU, double); same defaults as map");
   CM_MEMBERS(Options<bench::MapBenchmarkOptions>(mp, "MapBenchmarkOptions", "what bench map times"), rw,
              bench::MapBenchmarkOptions, cpu, large_n, uncertainty);

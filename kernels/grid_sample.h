@@ -28,10 +28,13 @@ static inline cm_grid cm_grid_from(float4 origin_h, int4 dims) {
 }
 #endif
 
+#ifndef CM_LANES
 /* Branch-free (vectorises across work-items): the position is clamped into the box and always
    interpolated; the return value says whether it was inside. */
 static inline cm_vec3 cm_grid_sample_clamped(cm_grid g, CM_GLOBAL const float* values, cm_vec3 p, int* inside) {
-  CM_REAL fx = (p.x - g.ox) / g.h, fy = (p.y - g.oy) / g.h, fz = (p.z - g.oz) / g.h;
+  /* One reciprocal (hoisted out of the callers' pulse loops) instead of three divisions per lookup. */
+  const CM_REAL inv_h = CM_C(1) / g.h;
+  CM_REAL fx = (p.x - g.ox) * inv_h, fy = (p.y - g.oy) * inv_h, fz = (p.z - g.oz) * inv_h;
   const CM_REAL mx = (CM_REAL)(g.nx - 1), my = (CM_REAL)(g.ny - 1), mz = (CM_REAL)(g.nz - 1);
   *inside = fx >= CM_C(0) && fy >= CM_C(0) && fz >= CM_C(0) && fx <= mx && fy <= my && fz <= mz;
   fx = fmin(fmax(fx, CM_C(0)), mx);
@@ -73,5 +76,41 @@ static inline int cm_grid_sample(cm_grid g, CM_GLOBAL const float* values, cm_ve
   *out = cm_grid_sample_clamped(g, values, p, &inside);
   return inside;
 }
+
+#else
+/* cm_grid_sample_clamped for CM_LANES points in float16 lanes: the cell positions and weights are
+   computed across lanes, the 8 nodes of each lane loaded and mixed as float4; inside: -1 / 0 per lane. */
+static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* values, cm_vec3 p, CM_MASK* inside) {
+  const float inv_h = 1.0f / g.h.s0;
+  CM_REAL fx = (p.x - g.ox) * inv_h, fy = (p.y - g.oy) * inv_h, fz = (p.z - g.oz) * inv_h;
+  const float mx = (float)(g.nx - 1), my = (float)(g.ny - 1), mz = (float)(g.nz - 1);
+  *inside = fx >= 0.0f & fy >= 0.0f & fz >= 0.0f & fx <= mx & fy <= my & fz <= mz;
+  fx = fmin(fmax(fx, 0.0f), mx);
+  fy = fmin(fmax(fy, 0.0f), my);
+  fz = fmin(fmax(fz, 0.0f), mz);
+  CM_INT ix = min(convert_int16(fx), g.nx - 2), iy = min(convert_int16(fy), g.ny - 2),
+         iz = min(convert_int16(fz), g.nz - 2);
+  const int sx = CM_GRID_NODE_STRIDE, sy = sx * g.nx, sz = sy * g.ny;
+  int base[CM_LANES];
+  float t[3][CM_LANES], r[3][CM_LANES];
+  vstore16(ix * sx + iy * sy + iz * sz, 0, base);
+  vstore16(fx - convert_float16(ix), 0, t[0]);
+  vstore16(fy - convert_float16(iy), 0, t[1]);
+  vstore16(fz - convert_float16(iz), 0, t[2]);
+  for (int k = 0; k < CM_LANES; ++k) {
+    __global const float* v = values + base[k];
+    const float tx = t[0][k], ty = t[1][k], tz = t[2][k];
+    float4 c00 = mix(vload4(0, v), vload4(0, v + sx), tx);
+    float4 c10 = mix(vload4(0, v + sy), vload4(0, v + sy + sx), tx);
+    float4 c01 = mix(vload4(0, v + sz), vload4(0, v + sz + sx), tx);
+    float4 c11 = mix(vload4(0, v + sz + sy), vload4(0, v + sz + sy + sx), tx);
+    float4 c = mix(mix(c00, c10, ty), mix(c01, c11, ty), tz);
+    r[0][k] = c.x;
+    r[1][k] = c.y;
+    r[2][k] = c.z;
+  }
+  return cm_v(vload16(0, r[0]), vload16(0, r[1]), vload16(0, r[2]));
+}
+#endif
 
 #endif

@@ -75,9 +75,11 @@ static inline cm_loop_terms cm_loop_terms_agm(CM_REAL m, CM_REAL mc) {
 
 static inline cm_loop_terms cm_loop_terms_at(CM_REAL m, CM_REAL mc) {
 #ifdef CM_LANES
-  /* Lanes differ: evaluate both forms and select per lane (m is kept away from 0 in the AGM form
-     of the lanes that do not use it). */
+  /* When all lanes agree (spatially coherent points), only their form is evaluated; otherwise both,
+     selected per lane (m is kept away from 0 in the AGM form of the lanes that do not use it). */
   CM_MASK small = m < CM_LOOP_SERIES_M;
+  if (CM_ALL(small)) return cm_loop_terms_series(m);
+  if (CM_ALL(!small)) return cm_loop_terms_agm(m, mc);
   cm_loop_terms s = cm_loop_terms_series(m);
   cm_loop_terms g = cm_loop_terms_agm(small ? CM_LOOP_SERIES_M : m, small ? CM_C(1) - CM_LOOP_SERIES_M : mc);
   cm_loop_terms t;

@@ -22,6 +22,11 @@ DeviceCoil upload_coil(const coil::Coil& coil) {
   return d;
 }
 
+DeviceRingGroups upload_ring_groups(const coil::Coil& coil, bool far_field) {
+  const PackedRingGroups<float> p = pack_ring_groups<float>(coil);
+  return {opencl::upload(p.rings), opencl::upload(p.groups), p.n_groups, far_field ? 1 : 0};
+}
+
 DeviceGrid device_grid(const SampledGrid& grid) {
   if (!grid.device) grid.device = std::make_shared<DeviceGridValues>(DeviceGridValues{opencl::upload(grid.values)});
   DeviceGrid d;

@@ -54,6 +54,8 @@ SampledGrid sample_coil_grid(const coil::Coil& coil, const GridSpec& spec, Quant
   g.values.assign(CM_GRID_NODE_STRIDE * n, 0.0f);
   for (long i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) g.values[CM_GRID_NODE_STRIDE * i + k] = static_cast<float>(v(i, k));
+  // Tabulated for OpenCL: the table goes to the device now, once, not on its first lookup.
+  if (resolve_device(device) == Device::OpenCL) device_grid(g);
   return g;
 }
 

@@ -7,6 +7,7 @@
 #include "field/internal/packed_coil.h"
 #include "field_matrix_entry.h"
 #include "grid_sample.h"
+#include "ring_multipole.h"
 #include "sphere_field.h"
 
 namespace cm::mapping {
@@ -29,6 +30,14 @@ FieldMode parse_field_mode(const std::string& s) {
 }
 
 std::string field_mode_name(FieldMode m) { return m == FieldMode::Exact ? "exact" : "grid"; }
+
+FarField parse_far_field(const std::string& s) {
+  if (s == "multipole") return FarField::Multipole;
+  if (s == "direct") return FarField::Direct;
+  throw InputError("unknown far-field evaluation '" + s + "' (expected multipole or direct)");
+}
+
+std::string far_field_name(FarField f) { return f == FarField::Multipole ? "multipole" : "direct"; }
 
 field::GridSpec mapping_grid_spec(const PointsRef& vertices, const std::vector<Eigen::Matrix4d>& poses, double spacing,
                                   double max_nodes) {
@@ -62,6 +71,8 @@ field::GridSpec mapping_grid_spec(const PointsRef& vertices, const std::vector<E
 
 void field_matrix_cpu(const FieldMatrixInput& in, const PointsRef& vertices, const PointsRef& normals, double* X) {
   const field::PackedCoil<double> pc = field::pack_coil<double>(*in.coil);
+  const field::PackedRingGroups<double> rg = field::pack_ring_groups<double>(*in.coil);
+  const int far_field = in.far_field == FarField::Multipole ? 1 : 0;
   const long V = static_cast<long>(vertices.rows());
   const int n = static_cast<int>(in.poses.size());
   const std::vector<double> poses = field::pack_poses<double>(in.poses);
@@ -84,8 +95,8 @@ void field_matrix_cpu(const FieldMatrixInput& in, const PointsRef& vertices, con
         a = cm_coil_sphere_A_at(q, c[0], c[1], c[2], pc.segments.data(), pc.n_segments, pc.rings.data(), pc.n_rings,
                                 pc.dipoles.data(), pc.n_dipoles);
       } else if (!in.grid || !cm_grid_sample(g, in.grid->values.data(), q, &a))
-        a = cm_coil_field_at(q, pc.segments.data(), pc.n_segments, pc.rings.data(), pc.n_rings, pc.dipoles.data(),
-                             pc.n_dipoles, CM_QUANTITY_A);
+        a = cm_coil_A_far_field(q, pc.segments.data(), pc.n_segments, pc.rings.data(), pc.n_rings, pc.dipoles.data(),
+                                pc.n_dipoles, rg.rings.data(), rg.groups.data(), rg.n_groups, far_field);
       X[static_cast<long>(i) * V + v] = cm_field_quantity(cm_scale(a, -in.didt[i]), cm_rotate_to_coil(pose, nrm), kind);
     }
   }

@@ -18,10 +18,19 @@ enum class FieldQuantity { Magnitude, Normal, Tangential };
 // exact: the coil's elements for every entry; grid: trilinear in the coil's tabulated A.
 enum class FieldMode { Exact, Grid };
 
+// How the exact field (FieldMode::Exact, and points outside the grid) evaluates rings: multipole: each
+// group of coaxial rings (one wing's windings) by its exterior multipole sum, to working precision,
+// where the point is at least 1.5 times the group's largest radius from its centre, elsewhere every
+// ring's closed form (kernels/ring_multipole.h); direct: every ring's closed form everywhere (the path
+// before issue 17, kept for comparison). Segments and dipoles are the same in both.
+enum class FarField { Multipole, Direct };
+
 FieldQuantity parse_field_quantity(const std::string& s);  // magnitude | normal | tangential
 std::string field_quantity_name(FieldQuantity q);
 FieldMode parse_field_mode(const std::string& s);  // exact | grid
 std::string field_mode_name(FieldMode m);
+FarField parse_far_field(const std::string& s);  // multipole | direct
+std::string far_field_name(FarField f);
 
 // The grid a mapping run tabulates: the box that all vertices occupy in the coil frames of all
 // pulses, limited to |x|, |y| <= 150 mm and 0 <= z <= 200 mm (points outside get the exact field),
@@ -35,7 +44,8 @@ struct FieldMatrixInput {
   std::vector<Eigen::Matrix4d> poses;        // ^M T_C per pulse
   std::vector<double> didt;                  // A/s per pulse
   FieldQuantity quantity = FieldQuantity::Magnitude;
-  std::vector<field::Sphere> spheres;  // per pulse for the sphere model (exact only); empty: air
+  std::vector<field::Sphere> spheres;        // per pulse for the sphere model (exact only); empty: air
+  FarField far_field = FarField::Multipole;  // in air (the sphere model evaluates every ring)
 };
 
 // Fills X (n_pulses * n_vertices doubles, pulse-major) for the given vertices and unit normals.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/spatial_order.h"
 #include "field/internal/device_field.h"
 #include "field/internal/packed_coil.h"
 #include "opencl/internal/kernel_args.h"
@@ -80,12 +81,22 @@ struct PulseArgs {
 struct GridMatrixArgs {
   field::DeviceGrid grid;
   PulseArgs pulses;
-  auto fields() const { return std::tie(grid, pulses); }
+  cl::Buffer outside;  // one int per vertex: 1 where some pulse fell outside the grid
+  auto fields() const { return std::tie(grid, pulses, outside); }
+};
+struct FixupArgs {
+  field::DeviceCoil coil;
+  field::DeviceRingGroups groups;
+  PulseArgs pulses;
+  cl::Buffer list;  // the vertices to fill
+  cl_int n_list;
+  auto fields() const { return std::tie(coil, groups, pulses, list, n_list); }
 };
 struct CoilMatrixArgs {
   field::DeviceCoil coil;
+  field::DeviceRingGroups groups;
   PulseArgs pulses;
-  auto fields() const { return std::tie(coil, pulses); }
+  auto fields() const { return std::tie(coil, groups, pulses); }
 };
 struct SphereMatrixArgs {
   field::DeviceCoil coil;
@@ -93,6 +104,9 @@ struct SphereMatrixArgs {
   PulseArgs pulses;
   auto fields() const { return std::tie(coil, centres, pulses); }
 };
+
+// CM_LANES of kernels/field_matrix.cl and field_matrix_exact.cl: vertices per work-item.
+constexpr size_t kLanes = 16;
 
 struct GatherArgs {
   cl::Buffer X;
@@ -109,6 +123,7 @@ class OpenCLSource : public FieldMatrixSource {
                size_t chunk)
       : grid_(in.grid), o_(o), n_(in.poses.size()), chunk_(chunk) {
     coil_ = field::upload_coil(*in.coil);
+    groups_ = field::upload_ring_groups(*in.coil, in.far_field == FarField::Multipole);
     sphere_ = !in.spheres.empty();
     if (sphere_) {
       const std::vector<double> c = field::sphere_centres_in_coil(in.spheres, in.poses);
@@ -121,42 +136,61 @@ class OpenCLSource : public FieldMatrixSource {
     X_ = opencl::device_buffer<float>(chunk * n_ + stats::kRegressionPadding);
     map_ = opencl::device_buffer<float>(chunk, CL_MEM_WRITE_ONLY);
   }
+  // The chunk is computed in a spatially coherent order (core/spatial_order.h): work-groups and 16-lane
+  // vectors then get neighbouring vertices, whose grid lookups share cache lines and whose lanes agree
+  // on a ring group's multipole test. X and the maps on the device are in that order; everything read
+  // back is returned in the caller's order.
   void compute(const PointsRef& vertices, const PointsRef& normals) override {
     cv_ = static_cast<size_t>(vertices.rows());
     if (cv_ == 0) return;
+    order_ = spatial_order(vertices);
+    PointMatrix sv(cv_, 3), sn(cv_, 3);
+    for (size_t k = 0; k < cv_; ++k) {
+      sv.row(k) = vertices.row(order_[k]);
+      sn.row(k) = normals.row(order_[k]);
+    }
     const PulseArgs pulses{poses_,
                            didt_,
                            static_cast<cl_int>(n_),
-                           opencl::upload_points(vertices),
-                           opencl::upload_points(normals),
+                           opencl::upload_points(sv),
+                           opencl::upload_points(sn),
                            static_cast<cl_int>(cv_),
                            kind_,
                            X_};
     if (grid_) {
-      // Grid entries first; those outside the grid (NaN) are then filled from the exact elements.
-      opencl::run("field_matrix.cl", "field_matrix_grid", GridMatrixArgs{field::device_grid(*grid_), pulses}, cv_);
-      opencl::run("field_matrix.cl", "field_matrix_fixup", CoilMatrixArgs{coil_, pulses}, cv_);
+      // Grid entries first; those outside the grid (NaN) are then filled from the exact elements, at
+      // the vertices the grid kernel flagged.
+      if (outside_.get() == nullptr) outside_ = opencl::device_buffer<cl_int>(chunk_);
+      opencl::run("field_matrix.cl", "field_matrix_grid", GridMatrixArgs{field::device_grid(*grid_), pulses, outside_},
+                  (cv_ + kLanes - 1) / kLanes);
+      std::vector<cl_int> flags(cv_);
+      opencl::check(opencl::runtime().queue.enqueueReadBuffer(outside_, CL_TRUE, 0, sizeof(cl_int) * cv_, flags.data()),
+                    "reading the grid's outside flags");
+      std::vector<cl_int> list;
+      for (size_t v = 0; v < cv_; ++v)
+        if (flags[v]) list.push_back(static_cast<cl_int>(v));
+      if (!list.empty())
+        opencl::run("field_matrix.cl", "field_matrix_fixup",
+                    FixupArgs{coil_, groups_, pulses, opencl::upload(list), static_cast<cl_int>(list.size())},
+                    (list.size() + kLanes - 1) / kLanes);
     } else {
-      const size_t lanes = 16;  // CM_LANES of kernels/field_matrix_exact.cl: vertices per work-item
       if (sphere_)
         opencl::run("field_matrix_exact.cl", "field_matrix_exact_sphere", SphereMatrixArgs{coil_, centres_, pulses},
-                    (cv_ + lanes - 1) / lanes);
+                    (cv_ + kLanes - 1) / kLanes);
       else
-        opencl::run("field_matrix_exact.cl", "field_matrix_exact", CoilMatrixArgs{coil_, pulses},
-                    (cv_ + lanes - 1) / lanes);
+        opencl::run("field_matrix_exact.cl", "field_matrix_exact", CoilMatrixArgs{coil_, groups_, pulses},
+                    (cv_ + kLanes - 1) / kLanes);
     }
   }
   void statistic_map(stats::Statistic s, size_t muscle, double* values) override {
     stats::statistic_map_opencl(s, y_[muscle], X_, cv_, map_, 0, o_);
-    opencl::read_floats(map_, cv_, values, "reading a map");
+    read_map(map_, 0, values, "reading a map");
   }
   void regression_map(stats::Statistic s, size_t muscle, double* r2, const std::vector<double*>& params) override {
     if (params_.get() == nullptr) params_ = opencl::device_buffer<float>(chunk_ * 4);
     stats::regression_map_opencl(stats::regression_model(s), y_[muscle], X_, cv_, map_, 0, params_);
-    opencl::read_floats(map_, cv_, r2, "reading a map");
-    std::vector<double> p(cv_ * params.size());
-    opencl::read_floats(params_, p.size(), p.data(), "reading the fitted parameters");
-    for (size_t k = 0; k < params.size(); ++k) std::copy(p.begin() + k * cv_, p.begin() + (k + 1) * cv_, params[k]);
+    read_map(map_, 0, r2, "reading a map");
+    for (size_t k = 0; k < params.size(); ++k) read_map(params_, k, params[k], "reading the fitted parameters");
   }
   void resampled_map(stats::Statistic s, const stats::PreparedResponses& y, const std::vector<int>& pulses,
                      double* values) override {
@@ -170,7 +204,7 @@ class OpenCLSource : public FieldMatrixSource {
       X = &gathered_;
     }
     stats::statistic_map_opencl(s, dy, *X, cv_, map_, 0, o_);
-    opencl::read_floats(map_, cv_, values, "reading a map");
+    read_map(map_, 0, values, "reading a map");
   }
   void permutation_maxima(stats::Statistic s, size_t muscle, const std::vector<stats::PreparedResponses>& permuted,
                           size_t n_vertices, double* maxima) override {
@@ -182,16 +216,29 @@ class OpenCLSource : public FieldMatrixSource {
   }
   const double* field() override {
     host_.resize(cv_ * n_);
-    opencl::read_floats(X_, cv_ * n_, host_.data(), "reading the field");
+    for (size_t i = 0; i < n_; ++i) read_map(X_, i, host_.data() + i * cv_, "reading the field");
     return host_.data();
   }
 
  private:
+  // Row `row` (cv_ values from row * cv_) of a device buffer in the computed order, into out in the
+  // caller's order.
+  void read_map(const cl::Buffer& buffer, size_t row, double* out, const std::string& what) {
+    if (cv_ == 0) return;
+    std::vector<float> host(cv_);
+    opencl::check(opencl::runtime().queue.enqueueReadBuffer(buffer, CL_TRUE, sizeof(float) * row * cv_,
+                                                            sizeof(float) * cv_, host.data()),
+                  what);
+    for (size_t k = 0; k < cv_; ++k) out[order_[k]] = host[k];
+  }
+
   const field::SampledGrid* grid_;
   stats::StatOptions o_;
   size_t n_, chunk_;
   field::DeviceCoil coil_;
-  cl::Buffer poses_, didt_, X_, map_, centres_, params_, gathered_;
+  field::DeviceRingGroups groups_;
+  std::vector<int> order_;  // of the last chunk: its k-th computed vertex is vertex order_[k]
+  cl::Buffer poses_, didt_, X_, map_, centres_, params_, gathered_, outside_;
   bool sphere_ = false;
   cl_int kind_ = 0;
   std::vector<stats::DeviceResponses> y_;

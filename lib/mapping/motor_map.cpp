@@ -192,6 +192,7 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   in.poses = records.poses;
   in.didt = records.didt;
   in.quantity = o.quantity;
+  in.far_field = o.far_field;
   in.spheres = spheres;
   std::unique_ptr<field::SampledGrid> grid;
   if (coil.potential) {  // a sampled coil: its own grid (zero outside), whatever the field mode

@@ -27,7 +27,8 @@ struct MapOptions {
   std::vector<stats::Statistic> statistics{stats::Statistic::Kendall};
   FieldQuantity quantity = FieldQuantity::Magnitude;
   FieldMode field = FieldMode::Grid;
-  double grid_spacing = 1.5;  // mm, for FieldMode::Grid
+  double grid_spacing = 1.5;                 // mm, for FieldMode::Grid
+  FarField far_field = FarField::Multipole;  // rings of the exact field (field_matrix.h); direct: as before
   stats::ResponseKind kind = stats::ResponseKind::Amplitude;
   field::Device device = field::Device::Auto;
   bool field_summary = false;  // also return the per-vertex mean and max of x over pulses

@@ -28,6 +28,8 @@ ROOT = Path(__file__).resolve().parents[3]
 RATIOS = (
     ("segments_opencl_vs_numpy", "segment_points_per_s_opencl", "segment_points_per_s_numpy"),
     ("tau_full_cortex_opencl_grid_vs_numpy", "tau_full_cortex_s_numpy_baseline", "tau_full_cortex_s_opencl_grid"),
+    ("tau_full_cortex_opencl_exact_vs_direct", "tau_full_cortex_s_opencl_exact_direct",
+     "tau_full_cortex_s_opencl_exact"),
 )
 
 

@@ -23,6 +23,17 @@ struct DeviceCoil {
 
 DeviceCoil upload_coil(const coil::Coil& coil);
 
+// (grouped_rings, groups, n_groups, far_field): the coil's rings by coaxial group (packed_coil.h
+// pack_ring_groups, kernels/ring_multipole.h) and whether kernels use them (1) or every ring's closed form (0).
+struct DeviceRingGroups {
+  cl::Buffer rings, groups;
+  cl_int n_groups = 0;
+  cl_int far_field = 0;
+  auto fields() const { return std::tie(rings, groups, n_groups, far_field); }
+};
+
+DeviceRingGroups upload_ring_groups(const coil::Coil& coil, bool far_field);
+
 // (grid_values, grid_origin_h, grid_dims): values uploaded once per grid (kept in grid.device).
 struct DeviceGrid {
   cl::Buffer values;

@@ -105,6 +105,55 @@ TEST(FieldMatrix, EntriesEqualTheFieldModule) {
     }
 }
 
+// The rings' multipole far field (kernels/ring_multipole.h) against every ring's closed form, in double.
+TEST(FieldMatrix, FarFieldMultipoleEqualsDirectRings) {
+  Session s = make_session(8, 9);
+  FieldMatrixInput in = session_input(s);
+  const long V = s.cortex.vertices.rows();
+  std::vector<double> multipole(V * in.poses.size()), direct(multipole.size());
+  field_matrix_cpu(in, s.cortex.vertices, s.cortex.normals, multipole.data());
+  in.far_field = FarField::Direct;
+  field_matrix_cpu(in, s.cortex.vertices, s.cortex.normals, direct.data());
+  double worst = 0;
+  for (size_t k = 0; k < direct.size(); ++k) worst = std::max(worst, std::abs(multipole[k] - direct[k]) / direct[k]);
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_GT(worst, 0.0);  // the multipole path was taken (identical sums would mean it was not)
+}
+
+// OpenCL computes each chunk in a spatial order (core/spatial_order.h) and returns everything in the
+// caller's: its field summary matches the CPU's vertex by vertex, for the exact field (multipole and
+// direct rings on OpenCL against direct rings on the CPU) and for the grid; the cortex scaled 3x puts
+// many vertices outside the grid's box (|x|, |y| <= 150 mm, z >= 0 in the coil frames), which then
+// take the exact field (field_matrix_fixup).
+TEST(MotorMap, OpenClFieldIsReturnedInVertexOrder) {
+  if (!opencl::available()) GTEST_SKIP() << "no OpenCL platform";
+  Session s = make_session(20, 10);
+  TriangleMesh large = s.cortex;
+  large.vertices *= 3.0;
+  for (const TriangleMesh* cortex : {&s.cortex, &large})
+    for (FieldMode mode : {FieldMode::Exact, FieldMode::Grid})
+      for (FarField far : {FarField::Multipole, FarField::Direct}) {
+        if (cortex == &large && mode == FieldMode::Exact) continue;
+        MapOptions o = options(field::Device::Cpu, mode);
+        o.field_summary = true;
+        o.far_field = FarField::Direct;
+        MotorMap cpu = compute_motor_map(*cortex, s.records, s.coil, o);
+        o.device = field::Device::OpenCL;
+        o.far_field = far;
+        MotorMap gpu = compute_motor_map(*cortex, s.records, s.coil, o);
+        ASSERT_EQ(gpu.field_max.size(), cpu.field_max.size());
+        double worst = 0;
+        for (size_t v = 0; v < cpu.field_max.size(); ++v) {
+          worst = std::max(worst, std::abs(gpu.field_max[v] - cpu.field_max[v]) / cpu.field_max[v]);
+          worst = std::max(worst, std::abs(gpu.field_mean[v] - cpu.field_mean[v]) / cpu.field_mean[v]);
+        }
+        // Float against double, measured: exact multipole 4.1e-6, exact direct 3.6e-5 (the float closed
+        // forms' AGM branch loses more than the multipole sum), grid 3.2e-5 (the cell position in float).
+        EXPECT_LE(worst, mode == FieldMode::Exact && far == FarField::Multipole ? 1e-5 : 1e-4)
+            << field_mode_name(mode) << " " << far_field_name(far) << (cortex == &large ? " large" : "");
+      }
+}
+
 TEST(MotorMap, PlantedHotspotIsFoundOnTheSphere) {
   Session s = make_session(40, 3);
   MotorMap m = compute_motor_map(s.cortex, s.records, s.coil, options(field::Device::Cpu, FieldMode::Exact));
