@@ -13,18 +13,62 @@
 namespace cm::py_bindings {
 namespace {
 
-using coil::Coil;
-using Rows = RowMatrix;
+using namespace coil;
+using OptRows = std::optional<RowMatrix>;
+constexpr auto kSegment = std::tuple(&Segment::a, &Segment::b, &Segment::weight);
+constexpr auto kRing = std::tuple(&Ring::centre, &Ring::normal, &Ring::radius, &Ring::weight);
+constexpr auto kDipole = std::tuple(&Dipole::position, &Dipole::moment);
 
-// Rows of an (n, cols) array; None or an empty array give 0 rows.
-Rows rows(const std::optional<Rows>& a, long cols, const char* name) {
-  if (!a || a->size() == 0) return Rows(0, cols);
-  if (a->cols() != cols)
-    throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(cols) + ")");
-  if (!a->allFinite()) throw py::value_error(std::string(name) + " contains a non-finite value");
-  return *a;
+// The columns of an element member: 3 for a Vector3d, 1 for a number.
+template <class M>
+constexpr long width = std::is_same_v<M, Eigen::Vector3d> ? 3 : 1;
+
+// An element member as a column of numbers.
+inline const Eigen::Vector3d& as_column(const Eigen::Vector3d& v) { return v; }
+inline Eigen::Matrix<double, 1, 1> as_column(double x) { return Eigen::Matrix<double, 1, 1>(x); }
+
+// Elements as a read-only (n, cols) array, one member after another along a row.
+template <class E, class... M>
+py::array to_rows(const std::vector<E>& elements, std::tuple<M E::*...> members) {
+  RowMatrix a(long(elements.size()), (width<M> + ...));
+  for (size_t i = 0; i < elements.size(); ++i) {
+    long col = 0;
+    std::apply(
+        [&](auto... m) {
+          ((a.row(long(i)).segment(col, width<M>) = as_column(elements[i].*m).transpose(), col += width<M>), ...);
+        },
+        members);
+  }
+  py::array out = py::cast(a);
+  out.attr("setflags")("write"_a = false);
+  return out;
 }
 
+// One element member from its columns of a row.
+template <class R>
+void to_member(Eigen::Vector3d& v, const R& row) {
+  v = row.transpose();
+}
+template <class R>
+void to_member(double& v, const R& row) {
+  v = row(0);
+}
+
+// Elements from the rows of an (n, cols) array (None: none), named `name` in a wrong-shape error.
+template <class E, class... M>
+std::vector<E> from_rows(const OptRows& a, std::tuple<M E::*...> members, const char* name) {
+  constexpr long cols = (width<M> + ...);
+  if (a && a->size() && a->cols() != cols)
+    throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(cols) + ")");
+  std::vector<E> out(a ? size_t(a->size() ? a->rows() : 0) : 0);
+  for (size_t i = 0; i < out.size(); ++i) {
+    long col = 0;
+    std::apply(
+        [&](auto... m) { ((to_member(out[i].*m, a->row(long(i)).segment(col, width<M>)), col += width<M>), ...); },
+        members);
+  }
+  return out;
+}
 // Name, source and dI/dt overrides shared by from_elements and the generators.
 Coil finish(Coil c, const std::optional<std::string>& name, const std::optional<std::string>& source,
             std::optional<double> didt_max) {
@@ -35,31 +79,15 @@ Coil finish(Coil c, const std::optional<std::string>& name, const std::optional<
   return c;
 }
 
-Coil from_elements(const std::optional<Rows>& segments, const std::optional<Rows>& rings,
-                   const std::optional<Rows>& dipoles, const std::string& name, const std::string& source,
-                   std::optional<double> didt_max) {
+Coil from_elements(const OptRows& segments, const OptRows& rings, const OptRows& dipoles, const std::string& name,
+                   const std::string& source, std::optional<double> didt_max) {
   Coil c;
-  const Rows s = rows(segments, 7, "segments"), r = rows(rings, 8, "rings"), d = rows(dipoles, 6, "dipoles");
-  for (long i = 0; i < s.rows(); ++i) c.segments.push_back({s.row(i).head<3>(), s.row(i).segment<3>(3), s(i, 6)});
-  for (long i = 0; i < r.rows(); ++i) {
-    const Eigen::Vector3d normal = r.row(i).segment<3>(3);
-    if (normal.norm() == 0) throw py::value_error("rings row " + std::to_string(i) + ": the normal is zero");
-    if (!(r(i, 6) > 0)) throw py::value_error("rings row " + std::to_string(i) + ": the radius must be positive (mm)");
-    c.rings.push_back({r.row(i).head<3>(), normal.normalized(), r(i, 6), r(i, 7)});
-  }
-  for (long i = 0; i < d.rows(); ++i) c.dipoles.push_back({d.row(i).head<3>(), d.row(i).segment<3>(3)});
-  coil::validate_coil(c, "Coil.from_elements");
+  c.segments = from_rows(segments, kSegment, "segments");
+  c.rings = from_rows(rings, kRing, "rings");
+  c.dipoles = from_rows(dipoles, kDipole, "dipoles");
+  validate_coil(c, "Coil.from_elements");
+  for (auto& r : c.rings) r.normal.normalize();
   return finish(c, name, source, didt_max);
-}
-
-// The elements as a read-only (n, cols) array.
-template <class E, class F>
-py::array element_rows(const std::vector<E>& elements, long cols, F row) {
-  Rows a(long(elements.size()), cols);
-  for (size_t i = 0; i < elements.size(); ++i) a.row(long(i)) = row(elements[i]);
-  py::array out = py::cast(a);
-  out.attr("setflags")(py::arg("write") = false);
-  return out;
 }
 
 // A generator: the naming overrides and the keyword options of its parameter struct P (and of P's bases).
@@ -72,21 +100,18 @@ auto generator(F make) {
     return finish(make(p), name, source, didt_max);
   };
 }
-#define CM_NAMING py::arg("name") = py::none(), py::arg("source") = py::none(), py::arg("didt_max") = py::none()
+#define CM_NAMING "name"_a = py::none(), "source"_a = py::none(), "didt_max"_a = py::none()
 
 }  // namespace
 
 void bind_coil(py::module_& m) {
   auto mod = m.def_submodule("coil", "coil models: files (.json, .ccd, .tcd), parametric generators, summaries");
-  using CI = coil::CoilInfo;
-  fields(CM_MEMBERS(result_class<CI>(
-                        mod, "CoilInfo",
-                        "coil summary (CLI `coil info --json`): name, source, element counts segments, rings, "
-                        "dipoles, wire_length_mm (filaments), ampere_turn_length_mm (|weight| * length), bbox_min, "
-                        "bbox_max (mm), dipole_moment_sum (A*m^2 per A), didt_max (A/s, None when unknown), notes"),
-                    def_readonly, CI, name, source, segments, rings, dipoles, bbox_min, bbox_max, dipole_moment_sum,
-                    didt_max, notes),
-         "wire_length_mm", &CI::wire_length, "ampere_turn_length_mm", &CI::ampere_turn_length);
+  fields(CM_CLASS(mod, CoilInfo,
+                  "coil summary (CLI `coil info --json`): name, source, element counts segments, rings, dipoles, "
+                  "wire_length_mm (filaments), ampere_turn_length_mm (|weight| * length), bbox_min, bbox_max (mm), "
+                  "dipole_moment_sum (A*m^2 per A), didt_max (A/s, None when unknown), notes",
+                  name, source, segments, rings, dipoles, bbox_min, bbox_max, dipole_moment_sum, didt_max, notes),
+         "wire_length_mm", &CoilInfo::wire_length, "ampere_turn_length_mm", &CoilInfo::ampere_turn_length);
   py::class_<Coil> cls(mod, "Coil",
                        "A TMS coil as current elements in the coil frame (mm; +z into the head). "
                        "Weights are ampere-turns per ampere; dipole moments A*m^2 per ampere.");
@@ -95,75 +120,49 @@ void bind_coil(py::module_& m) {
           "load",
           [](const std::string& path, std::optional<int> stimulator) {
             if (stimulator && *stimulator < 0) throw py::value_error("stimulator must be >= 0");
-            coil::TcdOptions t;
+            TcdOptions t;
             if (stimulator) t.stimulator = *stimulator;
-            return coil::load_coil(path, t);
+            return load_coil(path, t);
           },
-          py::arg("path"), py::arg("stimulator") = py::none(),
+          "path"_a, "stimulator"_a = py::none(),
           "Loads .json (corticomap), .ccd, .tcd or .nii[.gz] A field (SimNIBS); stimulator selects one .tcd "
           "stimulator.")
       .def(
-          "save", [](const Coil& c, const std::string& path) { coil::save_coil(path, c); }, py::arg("path"),
+          "save", [](const Coil& c, const std::string& path) { save_coil(path, c); }, "path"_a,
           "Saves as corticomap .json (or .ccd when the coil has only dipoles; a sampled coil as .nii[.gz]).")
-      .def_static("from_elements", &from_elements, py::arg("segments") = py::none(), py::arg("rings") = py::none(),
-                  py::arg("dipoles") = py::none(), py::arg("name") = "", py::arg("source") = "",
-                  py::arg("didt_max") = py::none(),
+      .def_static("from_elements", &from_elements, "segments"_a = py::none(), "rings"_a = py::none(),
+                  "dipoles"_a = py::none(), "name"_a = "", "source"_a = "", "didt_max"_a = py::none(),
                   "segments (n, 7) [ax, ay, az, bx, by, bz, w], rings (n, 8) [cx, cy, cz, nx, ny, nz, radius, w], "
                   "dipoles (n, 6) [px, py, pz, mx, my, mz]; mm, A*m^2.")
       .def_property_readonly(
-          "segments",
-          [](const Coil& c) {
-            return element_rows(c.segments, 7, [](const auto& s) {
-              Eigen::Matrix<double, 1, 7> r;
-              r << s.a.transpose(), s.b.transpose(), s.weight;
-              return r;
-            });
-          },
+          "segments", [](const Coil& c) { return to_rows(c.segments, kSegment); },
           "(n, 7) [ax, ay, az, bx, by, bz, weight], a copy")
       .def_property_readonly(
-          "rings",
-          [](const Coil& c) {
-            return element_rows(c.rings, 8, [](const auto& g) {
-              Eigen::Matrix<double, 1, 8> r;
-              r << g.centre.transpose(), g.normal.transpose(), g.radius, g.weight;
-              return r;
-            });
-          },
+          "rings", [](const Coil& c) { return to_rows(c.rings, kRing); },
           "(n, 8) [cx, cy, cz, nx, ny, nz, radius, weight], a copy")
       .def_property_readonly(
-          "dipoles",
-          [](const Coil& c) {
-            return element_rows(c.dipoles, 6, [](const auto& d) {
-              Eigen::Matrix<double, 1, 6> r;
-              r << d.position.transpose(), d.moment.transpose();
-              return r;
-            });
-          },
+          "dipoles", [](const Coil& c) { return to_rows(c.dipoles, kDipole); },
           "(n, 6) [px, py, pz, mx, my, mz], a copy")
       .def_readwrite("name", &Coil::name)
       .def_readwrite("source", &Coil::source)
       .def_readwrite("didt_max", &Coil::didt_max, "A/s, or None when unknown")
       .def_readonly("notes", &Coil::notes, "what the reader did to the data")
       .def_property_readonly("element_count", &Coil::element_count)
-      .def("info", &coil::coil_info, "element counts, wire length (mm), bounding box (mm), didt_max (A/s), notes")
-      .def("transformed", &coil::transformed, py::arg("T"),
-           "the coil moved by the rigid transform T (coil frame -> new frame)")
+      .def("info", &coil_info, "element counts, wire length (mm), bounding box (mm), didt_max (A/s), notes")
+      .def("transformed", &transformed, "T"_a, "the coil moved by the rigid transform T (coil frame -> new frame)")
       .def("__repr__", [](const Coil& c) {
         return "<corticomap.Coil '" + c.name + "': " + std::to_string(c.segments.size()) + " segments, " +
                std::to_string(c.rings.size()) + " rings, " + std::to_string(c.dipoles.size()) + " dipoles>";
       });
 
   // Generators: the parameters and their defaults are the C++ structs', as for the CLI.
-  using namespace coil;
-  CM_MEMBERS(Options<ConcentricParams>(mod, "ConcentricParams", "concentric rings (mm)"), rw, ConcentricParams, layers,
-             turns, inner_radius, outer_radius, layer_spacing, z);
-  CM_MEMBERS(Options<SpiralParams>(mod, "SpiralParams", "an Archimedean spiral (mm)"), rw, SpiralParams, turns,
-             inner_radius, outer_radius, points_per_turn, layers, layer_spacing, z);
-  CM_MEMBERS(Options<Figure8Params>(mod, "Figure8Params", "a figure-of-eight (mm), wing 'rings' or 'spiral'"), rw,
-             Figure8Params, wing, layers, turns, inner_radius, outer_radius, layer_spacing, separation, points_per_turn,
+  CM_OPTIONS(mod, ConcentricParams, "concentric rings (mm)", layers, turns, inner_radius, outer_radius, layer_spacing,
              z);
-  Options<AngledFigure8Params>(mod, "AngledFigure8Params", "the wing inclination (deg)")
-      .rw("inclination", &AngledFigure8Params::inclination);
+  CM_OPTIONS(mod, SpiralParams, "an Archimedean spiral (mm)", turns, inner_radius, outer_radius, points_per_turn,
+             layers, layer_spacing, z);
+  CM_OPTIONS(mod, Figure8Params, "a figure-of-eight (mm), wing 'rings' or 'spiral'", wing, layers, turns, inner_radius,
+             outer_radius, layer_spacing, separation, points_per_turn, z);
+  CM_OPTIONS(mod, AngledFigure8Params, "the wing inclination (deg)", inclination);
   mod.def(
       "concentric", generator<ConcentricParams>(concentric_coil), CM_NAMING,
       options_doc<ConcentricParams>("layers x turns concentric rings (mm), layer k at z - k * layer_spacing").c_str());
@@ -178,8 +177,8 @@ void bind_coil(py::module_& m) {
               "figure-of-eight whose wing parts beyond the wing centres are inclined upwards by `inclination` degrees")
               .c_str());
   mod.def(
-      "load", [](const std::string& path) { return coil::load_coil(path); }, py::arg("path"), "Coil.load(path)");
-  mod.def("import_measured", &coil::read_measured_grid, py::arg("path"), py::arg("didt"),
+      "load", [](const std::string& path) { return load_coil(path); }, "path"_a, "Coil.load(path)");
+  mod.def("import_measured", &read_measured_grid, "path"_a, "didt"_a,
           "A measured E grid (CSV x,y,z,Ex,Ey,Ez in mm and V/m, or a NIfTI E image) at dI/dt `didt` (A/s) as a "
           "sampled coil (CLI `coil import-measured`; save it with Coil.save('x.nii.gz')).");
   m.attr("Coil") = cls;

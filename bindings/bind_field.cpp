@@ -11,7 +11,8 @@
 namespace cm::py_bindings {
 namespace {
 
-// One evaluation: exact elements or the default sampled grid (exact outside it); E also in a head model.
+// One evaluation (without the GIL): exact elements or the default sampled grid (exact outside it); E also in a head
+// model.
 PointMatrix evaluate(field::Quantity q, const coil::Coil& coil, const PointMatrix& points,
                      const std::optional<Pose>& pose, double scale, const std::string& device, const std::string& mode,
                      const field::HeadModel& head_model = {}) {
@@ -21,7 +22,6 @@ PointMatrix evaluate(field::Quantity q, const coil::Coil& coil, const PointMatri
   r.device = field::parse_device(device);
   r.head_model = head_model;
   const Pose T = pose.value_or(Pose::Identity());
-  py::gil_scoped_release release;
   if (mapping::parse_field_mode(mode) == mapping::FieldMode::Exact) return field::coil_field(coil, points, T, r);
   return field::grid_field(field::sample_coil_grid(coil, field::GridSpec{}, q, r.device), coil, points, T, r);
 }
@@ -36,38 +36,28 @@ auto evaluate(field::Quantity q) {
 void bind_field(py::module_& m) {
   auto f = m.def_submodule("field", "coil fields: E = -dI/dt A (V/m), B (T), A (T*m)");
   const field::FieldRequest d;
-#define CM_FIELD_ARGS py::arg("coil"), py::arg("points"), py::arg("pose") = py::none()
-#define CM_FIELD_WHERE py::arg("device") = field::device_name(d.device), py::arg("field") = "exact"
-  CM_MEMBERS(Options<HeadModelArgs>(f, "HeadModelArgs",
-                                    "head_model 'sphere': the total E in a homogeneous sphere (sphere_centre (3,) and "
-                                    "sphere_radius mm, or scalp vertices (N, 3) for a local fit under the coil; exact "
-                                    "field only; field/head_model.h)"),
-             rw, HeadModelArgs, head_model, sphere_centre, sphere_radius, scalp);
-  f.def(
-      "efield",
+  const auto nogil = py::call_guard<py::gil_scoped_release>();
+#define CM_FIELD_ARGS "coil"_a, "points"_a, "pose"_a = py::none()
+#define CM_FIELD_WHERE "device"_a = field::device_name(d.device), "field"_a = "exact"
+  CM_OPTIONS(f, HeadModelArgs,
+             "head_model 'sphere': the total E in a homogeneous sphere (sphere_centre (3,) and sphere_radius mm, or "
+             "scalp vertices (N, 3) for a local fit under the coil; exact field only; field/head_model.h)",
+             head_model, sphere_centre, sphere_radius, scalp);
+  def_options<HeadModelArgs>(
+      f, "efield",
       [](const coil::Coil& c, const PointMatrix& p, const std::optional<Pose>& pose, double didt,
-         const std::string& device, const std::string& field, const py::kwargs& kw) {
-        return evaluate(field::Quantity::E, c, p, pose, didt, device, field, options<HeadModelArgs>(kw).model());
-      },
-      CM_FIELD_ARGS, py::arg("didt") = d.didt, CM_FIELD_WHERE,
-      options_doc<HeadModelArgs>(
-          "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame).")
-          .c_str());
-  f.def("bfield", evaluate(field::Quantity::B), CM_FIELD_ARGS, py::arg("current") = d.current, CM_FIELD_WHERE,
+         const std::string& device, const std::string& field,
+         const HeadModelArgs& h) { return evaluate(field::Quantity::E, c, p, pose, didt, device, field, h.model()); },
+      "E (V/m) at points (N, 3) mm in world coordinates for coil pose ^W T_C (4x4; None = coil frame).", CM_FIELD_ARGS,
+      "didt"_a = d.didt, CM_FIELD_WHERE);
+  f.def("bfield", evaluate(field::Quantity::B), CM_FIELD_ARGS, "current"_a = d.current, CM_FIELD_WHERE, nogil,
         "B (T) at points for the coil current (A).");
-  f.def("afield", evaluate(field::Quantity::A), CM_FIELD_ARGS, py::arg("current") = d.current, CM_FIELD_WHERE,
+  f.def("afield", evaluate(field::Quantity::A), CM_FIELD_ARGS, "current"_a = d.current, CM_FIELD_WHERE, nogil,
         "A (T*m) at points for the coil current (A).");
   using FB = bench::FieldBenchmarkOptions;
   Options<FB>(f, "FieldBenchmarkOptions", "points per call, seconds per figure, the back ends")
       .rw("points", &FB::points, "seconds", &FB::min_seconds, "opencl", &FB::opencl, "cpu", &FB::cpu);
-  f.def(
-      "benchmark",
-      [](const py::kwargs& kw) {
-        const FB o = options<FB>(kw);
-        py::gil_scoped_release release;
-        return bench::run_field_benchmark(o);
-      },
-      options_doc<FB>("native field throughput figures (see bench field)").c_str());
+  def_options<FB>(f, "benchmark", &bench::run_field_benchmark, "native field throughput figures (see bench field)");
   f.def("opencl_available", [] { return field::resolve_device(field::Device::Auto) == field::Device::OpenCL; });
 }
 

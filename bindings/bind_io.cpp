@@ -17,7 +17,7 @@ void bind_io(py::module_& m) {
         TriangleMesh t = io::read_mesh(path, {apply_gifti_transform});
         return std::make_tuple(t.vertices, t.faces, t.normals);
       },
-      py::arg("path"), py::arg("apply_gifti_transform") = false, py::call_guard<py::gil_scoped_release>(),
+      "path"_a, "apply_gifti_transform"_a = false, py::call_guard<py::gil_scoped_release>(),
       "(vertices (N,3) mm, faces (F,3) int32, normals (N,3) area-weighted unit) from .vtp .vtk .stl .ply "
       ".obj .gii .gii.gz or a FreeSurfer surface (lh.pial). GIFTI transforms are ignored unless asked.");
   io.def(
@@ -35,8 +35,7 @@ void bind_io(py::module_& m) {
         }
         io::write_vtp(path, t, point_arrays);
       },
-      py::arg("path"), py::arg("vertices"), py::arg("faces"),
-      py::arg("arrays") = std::map<std::string, Eigen::MatrixXd>{},
+      "path"_a, "vertices"_a, "faces"_a, "arrays"_a = std::map<std::string, Eigen::MatrixXd>{},
       "Writes a .vtp surface (atomically) with point arrays {name: (N,) or (N,3)} and vertex normals.");
   io.def(
       "read_vtp_arrays",
@@ -53,7 +52,7 @@ void bind_io(py::module_& m) {
         }
         return out;
       },
-      py::arg("path"), "{name: (N,) or (N,k) float64} point arrays of a .vtp file (without the normals).");
+      "path"_a, "{name: (N,) or (N,k) float64} point arrays of a .vtp file (without the normals).");
   io.def(
       "write_nifti",
       [](const std::string& path, const py::array_t<double, py::array::f_style | py::array::forcecast>& values,
@@ -62,7 +61,7 @@ void bind_io(py::module_& m) {
         const std::array<int, 3> dims = {int(values.shape(0)), int(values.shape(1)), int(values.shape(2))};
         io::write_nifti(path, std::vector<double>(values.data(), values.data() + values.size()), origin, spacing, dims);
       },
-      py::arg("path"), py::arg("values"), py::arg("origin"), py::arg("spacing"),
+      "path"_a, "values"_a, "origin"_a, "spacing"_a,
       "Writes values[i,j,k] at origin + (i,j,k)*spacing mm as NIfTI-1 (.nii/.nii.gz), qform = sform.");
 }
 

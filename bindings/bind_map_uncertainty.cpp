@@ -21,20 +21,19 @@ void check_null_maxima(const std::vector<double>& null_maxima) {
 void bind_map_uncertainty(py::module_& m) {
   auto mp = py::reinterpret_borrow<py::module_>(m.attr("mapping"));
   using mapping::HotspotRegion;
-  CM_MEMBERS(result_class<HotspotRegion>(
-                 mp, "HotspotRegion",
-                 "the bootstrap confidence region of a hotspot (mapping/map_uncertainty.h): confidence, n_bootstrap, "
-                 "hotspot_vertex, radius_mm, area_mm2, extent_mm (mm), hotspot_frequency, n_distinct_hotspots, "
-                 "hotspot_counts [(vertex, replicates)], mask (1 inside, per vertex)"),
-             def_readonly, HotspotRegion, confidence, n_bootstrap, hotspot_vertex, radius_mm, area_mm2, extent_mm,
-             hotspot_frequency, n_distinct_hotspots, hotspot_counts, mask);
+  CM_CLASS(mp, HotspotRegion,
+           "the bootstrap confidence region of a hotspot (mapping/map_uncertainty.h): confidence, n_bootstrap, "
+           "hotspot_vertex, radius_mm, area_mm2, extent_mm (mm), hotspot_frequency, n_distinct_hotspots, "
+           "hotspot_counts [(vertex, replicates)], mask (1 inside, per vertex)",
+           confidence, n_bootstrap, hotspot_vertex, radius_mm, area_mm2, extent_mm, hotspot_frequency,
+           n_distinct_hotspots, hotspot_counts, mask);
   mp.def(
       "fwe_p_values",
       [](const std::vector<double>& values, const std::vector<double>& null_maxima) {
         check_null_maxima(null_maxima);
         return mapping::fwe_p_values(values, null_maxima);
       },
-      py::arg("values"), py::arg("null_maxima"),
+      "values"_a, "null_maxima"_a,
       "(1 + #{null maxima >= value}) / (N + 1) per map value: the FWE-corrected p value ([Nichols2002]).");
   mp.def(
       "fwe_threshold",
@@ -43,7 +42,7 @@ void bind_map_uncertainty(py::module_& m) {
         if (!(alpha > 0 && alpha < 1)) throw py::value_error("alpha: expected a value in (0, 1)");
         return mapping::fwe_threshold(null_maxima, alpha);
       },
-      py::arg("null_maxima"), py::arg("alpha") = 0.05, "The map value above which a vertex is significant at alpha.");
+      "null_maxima"_a, "alpha"_a = 0.05, "The map value above which a vertex is significant at alpha.");
   mp.def(
       "hotspot_region",
       [](const PointMatrix& vertices, const MeshFaces& faces, int hotspot_vertex,
@@ -57,8 +56,8 @@ void bind_map_uncertainty(py::module_& m) {
         if (!(confidence > 0 && confidence < 1)) throw py::value_error("confidence: expected a value in (0, 1)");
         return mapping::hotspot_region(cortex, hotspot_vertex, bootstrap_hotspots, confidence);
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("hotspot_vertex"), py::arg("bootstrap_hotspots"),
-      py::arg("confidence") = mapping::MapOptions{}.confidence,
+      "vertices"_a, "faces"_a, "hotspot_vertex"_a, "bootstrap_hotspots"_a,
+      "confidence"_a = mapping::MapOptions{}.confidence,
       "The bootstrap confidence region of hotspot_vertex from the replicates' hotspots, as `map --bootstrap` forms "
       "it.");
 }

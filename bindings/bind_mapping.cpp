@@ -15,6 +15,8 @@ namespace {
 using namespace cm::mapping;
 using Stats = std::variant<std::string, std::vector<std::string>>;
 using Floats = std::optional<std::vector<double>>;
+using Muscles = std::vector<std::string>;
+using Stack = std::vector<Pose>;
 
 TriangleMesh cortex_mesh(const PointMatrix& vertices, const MeshFaces& faces,
                          const std::optional<PointMatrix>& normals) {
@@ -37,28 +39,34 @@ auto per_layer(std::vector<T> MapLayer::*member) {
 
 }  // namespace
 
+StimulationRecords stimulation_records(const Stack& poses, const Eigen::MatrixXd& responses,
+                                       const std::optional<Muscles>& muscles, const Floats& didt) {
+  return make_stimulation_records(poses, responses, muscles.value_or(Muscles{}), didt.value_or(std::vector<double>{}));
+}
+
 void bind_mapping(py::module_& m) {
   auto mp = m.def_submodule("mapping", "motor-cortex maps ([Matthaeus2008] ch. 4)");
-  using SR = StimulationRecords;
-  CM_MEMBERS(
-      py::class_<SR>(mp, "StimulationRecords",
-                     "a mapping session: poses (n, 4, 4) ^M T_C (coil -> mesh, mm), didt (n,) A/s, muscles, "
-                     "responses (n, m) one column per muscle, lines (file line of each pulse, 0: not from a file)"),
-      def_readonly, SR, poses, didt, muscles, responses, lines);
-  CM_MEMBERS(
-      result_class<Hotspot>(mp, "Hotspot",
-                            "the best vertex of one map (muscle, stat): vertex, position_mm, value and n_max_regions, "
-                            "the connected regions within 5 % of it ([Matthaeus2008] §4.5.3)"),
-      def_readonly, Hotspot, muscle, stat, vertex, position_mm, value, n_max_regions);
-  using AZ = ArtificialZeros;
-  CM_MEMBERS(
-      py::class_<AZ>(mp, "ArtificialZeros",
-                     "[Matthaeus2008] §4.5.3.1-2: the sites added far from the stimulated region: poses (n, 4, 4) "
-                     "^M T_C, their response value, radius_mm (the ring's geodesic distance), sphere_centre and "
-                     "sphere_radius (mm)"),
-      def_readonly, AZ, poses, value, radius_mm, sphere_centre, sphere_radius);
-  result_class<MapResult>(mp, "MapResult", "a mapping run; to_dict() is the CLI's summary JSON")
-      .def_property_readonly(
+  CM_CLASS(mp, StimulationRecords,
+           "a mapping session: poses (n, 4, 4) ^M T_C (coil -> mesh, mm), didt (n,) A/s, muscles, responses (n, m) one "
+           "column per muscle, lines (file line of each pulse, 0: not from a file)",
+           poses, didt, muscles, responses, lines);
+  CM_CLASS(mp, Hotspot,
+           "the best vertex of one map (muscle, stat): vertex, position_mm, value and n_max_regions, the connected "
+           "regions within 5 % of it ([Matthaeus2008] §4.5.3)",
+           muscle, stat, vertex, position_mm, value, n_max_regions);
+  CM_CLASS(mp, ArtificialZeros,
+           "[Matthaeus2008] §4.5.3.1-2: the sites added far from the stimulated region: poses (n, 4, 4) ^M T_C, their "
+           "response value, radius_mm (the ring's geodesic distance), sphere_centre and sphere_radius (mm)",
+           poses, value, radius_mm, sphere_centre, sphere_radius);
+  via(fields(
+          CM_CLASS(mp, MapResult,
+                   "a mapping run; to_dict() is the CLI's summary JSON. maps: {'<muscle>_<stat>': (n_vertices,) "
+                   "array}, with '<muscle>_<stat>_<parameter>' (r2-*), '_pfwe' (permutations), '_region95' "
+                   "(bootstrap mask); hotspots (one per map); with permutations null_maxima {'<muscle>_<stat>': the "
+                   "map maximum under each permutation (sorted ascending)}; with bootstrap bootstrap_hotspots "
+                   "{'<muscle>_<stat>': the hotspot vertex of each resampled map}; field_mean, field_max (with "
+                   "field_summary)",
+                   hotspots, n_vertices, n_pulses),
           "maps",
           [](const MapResult& r) {
             std::map<std::string, Eigen::VectorXd> maps;
@@ -67,25 +75,11 @@ void bind_mapping(py::module_& m) {
                 maps[name] = Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
             return maps;
           },
-          "{'<muscle>_<stat>': (n_vertices,) array}, with '<muscle>_<stat>_<parameter>' (r2-*), '_pfwe' "
-          "(permutations), '_region95' (bootstrap mask); metrics, permutations, bootstrap in to_dict()['maps']")
-      .def_readonly("hotspots", &MapResult::hotspots, "one Hotspot per map")
-      .def_property_readonly(
-          "null_maxima", per_layer(&MapLayer::null_maxima),
-          "with permutations: {'<muscle>_<stat>': the map maximum under each permutation (sorted ascending)}")
-      .def_property_readonly(
-          "bootstrap_hotspots", per_layer(&MapLayer::bootstrap_hotspots),
-          "with bootstrap: {'<muscle>_<stat>': the hotspot vertex of each resampled map, in resample order}")
-      .def_property_readonly("timing_s", [](const MapResult& r) { return r.map.timing_s; })
-      .def_property_readonly("warnings", [](const MapResult& r) { return r.map.warnings; })
-      .def_property_readonly("device", [](const MapResult& r) { return r.map.device; })
-      .def_property_readonly(
-          "field_mean", [](const MapResult& r) { return r.map.field_mean; }, "with field_summary")
-      .def_property_readonly(
-          "field_max", [](const MapResult& r) { return r.map.field_max; }, "with field_summary")
-      .def_property_readonly("artificial_zeros", [](const MapResult& r) { return r.map.artificial; })
-      .def_readonly("n_vertices", &MapResult::n_vertices)
-      .def_readonly("n_pulses", &MapResult::n_pulses);
+          "null_maxima", per_layer(&MapLayer::null_maxima), "bootstrap_hotspots",
+          per_layer(&MapLayer::bootstrap_hotspots)),
+      &MapResult::map, "timing_s", &MotorMap::timing_s, "warnings", &MotorMap::warnings, "device", &MotorMap::device,
+      "field_mean", &MotorMap::field_mean, "field_max", &MotorMap::field_max, "artificial_zeros",
+      &MotorMap::artificial);
 
   using MO = MapOptions;
   CM_MEMBERS(Options<MO>(mp, "MapOptions",
@@ -109,29 +103,20 @@ void bind_mapping(py::module_& m) {
                  .choice("device", &MO::device, field::parse_device, field::device_name),
              rw, MO, grid_spacing, field_summary, no_response_value, artificial_zeros, artificial_radius, permutations,
              bootstrap, seed, confidence, metric_fraction, permutation_slice, bootstrap_slice);
-  mp.def(
-      "map",
+  def_options<MO, HeadModelArgs>(
+      mp, "map",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,
-         const Eigen::MatrixXd& responses, const coil::Coil& coil,
-         const std::optional<std::vector<std::string>>& muscles, const Floats& didt,
-         const std::optional<PointMatrix>& normals, const py::kwargs& kw) {
-        const TriangleMesh cortex = cortex_mesh(vertices, faces, normals);
-        const StimulationRecords rec = make_stimulation_records(
-            poses, responses, muscles.value_or(std::vector<std::string>{}), didt.value_or(std::vector<double>{}));
-        MO o;
-        HeadModelArgs h;
-        set_options(kw, o, h);
+         const Eigen::MatrixXd& responses, const coil::Coil& coil, const std::optional<Muscles>& muscles,
+         const Floats& didt, const std::optional<PointMatrix>& normals, MO o, const HeadModelArgs& h) {
         o.head_model = h.model();
-        py::gil_scoped_release release;
-        return run_map(cortex, rec, coil, o);
+        return run_map(cortex_mesh(vertices, faces, normals), stimulation_records(poses, responses, muscles, didt),
+                       coil, o);
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("poses"), py::arg("responses"), py::arg("coil"),
-      py::arg("muscles") = py::none(), py::arg("didt") = py::none(), py::arg("normals") = py::none(),
-      options_doc<MO, HeadModelArgs>(
-          "Maps of every muscle (response column) and statistic over the cortex (vertices (N, 3) mm, faces (F, 3)) "
-          "from coil poses (n, 4, 4) ^M T_C and responses (n,) or (n, m); same names and defaults as `corticomap "
-          "map`; head model options as in corticomap.efield. Returns a MapResult.")
-          .c_str());
+      "Maps of every muscle (response column) and statistic over the cortex (vertices (N, 3) mm, faces (F, 3)) from "
+      "coil poses (n, 4, 4) ^M T_C and responses (n,) or (n, m); same names and defaults as `corticomap map`; head "
+      "model options as in corticomap.efield. Returns a MapResult.",
+      "vertices"_a, "faces"_a, "poses"_a, "responses"_a, "coil"_a, "muscles"_a = py::none(), "didt"_a = py::none(),
+      "normals"_a = py::none());
   mp.def(
       "field_matrix",
       [](const PointMatrix& vertices, const PointMatrix& normals, const std::vector<Pose>& poses,
@@ -152,44 +137,36 @@ void bind_mapping(py::module_& m) {
         field_matrix_cpu(in, vertices, normals, X.data());
         return X;
       },
-      py::arg("vertices"), py::arg("normals"), py::arg("poses"), py::arg("coil"), py::arg("didt") = py::none(),
-      py::arg("quantity") = field_quantity_name(MO{}.quantity), py::arg("field") = field_mode_name(MO{}.field),
-      py::arg("grid_spacing") = MO{}.grid_spacing,
+      "vertices"_a, "normals"_a, "poses"_a, "coil"_a, "didt"_a = py::none(),
+      "quantity"_a = field_quantity_name(MO{}.quantity), "field"_a = field_mode_name(MO{}.field),
+      "grid_spacing"_a = MO{}.grid_spacing,
       "x_i(p): the (n_vertices, n_pulses) field-quantity matrix of a session (CPU, double); same defaults as map");
-  CM_MEMBERS(Options<bench::MapBenchmarkOptions>(mp, "MapBenchmarkOptions", "what bench map times"), rw,
-             bench::MapBenchmarkOptions, cpu, large_n, uncertainty);
-  mp.def(
-      "benchmark",
-      [](const std::string& cortex, const std::string& head, const std::string& coil, const py::kwargs& kw) {
-        auto o = options<bench::MapBenchmarkOptions>(kw);
+  using MB = bench::MapBenchmarkOptions;
+  CM_OPTIONS(mp, bench::MapBenchmarkOptions, "what bench map times", cpu, large_n, uncertainty);
+  def_options<MB>(
+      mp, "benchmark",
+      [](const std::string& cortex, const std::string& head, const std::string& coil, MB o) {
         o.cortex = cortex, o.head = head, o.coil = coil;
-        py::gil_scoped_release release;
         return bench::run_map_benchmark(o);
       },
-      py::arg("cortex"), py::arg("head"), py::arg("coil"),
-      options_doc<bench::MapBenchmarkOptions>("native mapping throughput (see corticomap bench map)").c_str());
-  using Muscles = std::vector<std::string>;
-  auto records = [](const std::vector<Pose>& poses, const Eigen::MatrixXd& responses, const Muscles& muscles,
-                    const Floats& didt) {
-    return make_stimulation_records(poses, responses, muscles, didt.value_or(std::vector<double>{}));
-  };
+      "native mapping throughput (see corticomap bench map)", "cortex"_a, "head"_a, "coil"_a);
+  const auto muscles = "muscles"_a = Muscles{}, didt = "didt"_a = py::none();
   mp.def(
       "check_stimuli",
-      [records](const std::vector<Pose>& poses, const Eigen::MatrixXd& responses, const Muscles& muscles,
-                const Floats& didt) { records(poses, responses, muscles, didt); },
-      py::arg("poses"), py::arg("responses"), py::arg("muscles") = Muscles{}, py::arg("didt") = py::none(),
+      [](const Stack& p, const Eigen::MatrixXd& r, const Muscles& names, const Floats& d) {
+        stimulation_records(p, r, names, d);
+      },
+      "poses"_a, "responses"_a, muscles, didt,
       "raises ValueError where write_stimuli would (>= 3 pulses, rigid poses, finite)");
   mp.def(
       "write_stimuli",
-      [records](const std::string& path, const std::vector<Pose>& poses, const Eigen::MatrixXd& responses,
-                const Muscles& muscles,
-                const Floats& didt) { write_stimulation_records(path, records(poses, responses, muscles, didt)); },
-      py::arg("path"), py::arg("poses"), py::arg("responses"), py::arg("muscles") = Muscles{},
-      py::arg("didt") = py::none(),
+      [](const std::string& path, const Stack& p, const Eigen::MatrixXd& r, const Muscles& names, const Floats& d) {
+        write_stimulation_records(path, stimulation_records(p, r, names, d));
+      },
+      "path"_a, "poses"_a, "responses"_a, muscles, didt,
       "writes stimulation records CSV (the input of `corticomap map`): poses (n, 4, 4), responses (n,) or (n, m)");
-  mp.def(
-      "read_stimuli", [](const std::string& path) { return read_stimulation_records(path); }, py::arg("path"),
-      "stimulation records CSV -> StimulationRecords (poses (n,4,4), didt (n,), muscles, responses (n,m))");
+  mp.def("read_stimuli", &read_stimulation_records, "path"_a, "tolerance"_a = 1e-3,
+         "stimulation records CSV -> StimulationRecords (poses (n,4,4), didt (n,), muscles, responses (n,m))");
   using MS = MappingSimulation;
   CM_MEMBERS(Options<MS>(mp, "MappingSimulation",
                          "a synthetic session: n pulses, seed, noise, spread (mm), yaw_jitter and handle_angle (deg), "
@@ -197,19 +174,15 @@ void bind_mapping(py::module_& m) {
                  .rw("n", &MS::n_pulses)
                  .choice("quantity", &MS::quantity, parse_field_quantity, field_quantity_name),
              rw, MS, seed, noise, spread, yaw_jitter, handle_angle, mep_max, muscle, didt);
-  mp.def(
-      "simulate",
+  def_options<MS>(
+      mp, "simulate",
       [](const PointMatrix& cv, const MeshFaces& cf, const PointMatrix& sv, const MeshFaces& sf, const coil::Coil& coil,
-         int hotspot_vertex, const py::kwargs& kw) {
-        MS s = options<MS>(kw);
+         int hotspot_vertex, MS s) {
         s.hotspot_vertex = hotspot_vertex;
-        const TriangleMesh cortex = cortex_mesh(cv, cf, std::nullopt), scalp = cortex_mesh(sv, sf, std::nullopt);
-        py::gil_scoped_release release;
-        return simulate_mapping(cortex, scalp, coil, s);
+        return simulate_mapping(cortex_mesh(cv, cf, std::nullopt), cortex_mesh(sv, sf, std::nullopt), coil, s);
       },
-      py::arg("cortex_vertices"), py::arg("cortex_faces"), py::arg("scalp_vertices"), py::arg("scalp_faces"),
-      py::arg("coil"), py::arg("hotspot_vertex"),
-      options_doc<MS>("a synthetic mapping session (see corticomap simulate mapping) as StimulationRecords").c_str());
+      "a synthetic mapping session (see corticomap simulate mapping) as StimulationRecords", "cortex_vertices"_a,
+      "cortex_faces"_a, "scalp_vertices"_a, "scalp_faces"_a, "coil"_a, "hotspot_vertex"_a);
 }
 
 }  // namespace cm::py_bindings

@@ -11,11 +11,6 @@ using namespace cm::navigator;
 using NS = NavigatorSession;
 using TR = TrackedRecords;
 
-// A per-pulse attribute: f(pulse) for every pulse.
-template <class F>
-auto per_pulse(F f) {
-  return [f](const NS& s) { return column(s.pulses, f); };
-}
 }  // namespace
 
 void bind_navigator(py::module_& m) {
@@ -25,48 +20,38 @@ void bind_navigator(py::module_& m) {
       "TriggerMarkers/InstrumentMarkers XML or Brainsight text to world RAS mm and SimNIBS coil axes (+z into the "
       "head, +y handle; untracked pulses stay, flagged), records() gives the mappable pulses, write_targets() "
       "writes poses for a navigator.");
-  CM_MEMBERS(
-      result_class<NS>(nv, "NavigatorSession",
-                       "A navigator export in world RAS mm and SimNIBS coil axes: path, format "
-                       "(localite-trigger-markers, localite-instrument-markers, brainsight-samples, "
-                       "brainsight-targets), coordinate_space (as the file states it), frame (the conversion: ras, "
-                       "lps, image, nifti-world, brainsight), muscles (response names), warnings; per pulse poses "
-                       "(n, 4, 4) ^W T_C (identity where untracked), tracked, didt (A/s), stimulator_output (% "
-                       "MSO), time_ms (NaN where not recorded), names, lines (file line), responses (n, muscles; "
-                       "NaN where missing). to_dict() is `corticomap session import`'s 'navigator' object."),
-      def_readonly, NS, path, format, coordinate_space, frame, muscles, warnings)
-      .def_property_readonly("poses", per_pulse([](const NavigatorPulse& p) { return Pose(p.pose); }))
-      .def_property_readonly("tracked", per_pulse([](const NavigatorPulse& p) { return p.tracked; }))
-      .def_property_readonly("didt", per_pulse([](const NavigatorPulse& p) { return p.didt; }))
-      .def_property_readonly("stimulator_output",
-                             per_pulse([](const NavigatorPulse& p) { return p.stimulator_output; }))
-      .def_property_readonly("time_ms", per_pulse([](const NavigatorPulse& p) { return p.time_ms; }))
-      .def_property_readonly("names", per_pulse([](const NavigatorPulse& p) { return p.name; }))
-      .def_property_readonly("lines", per_pulse([](const NavigatorPulse& p) { return p.line; }))
-      .def_property_readonly("responses",
-                             [](const NS& s) {
-                               Eigen::MatrixXd Y(s.pulses.size(), s.muscles.size());
-                               for (size_t i = 0; i < s.pulses.size(); ++i)
-                                 for (size_t k = 0; k < s.muscles.size(); ++k) Y(i, k) = s.pulses[i].responses[k];
-                               return Y;
-                             })
+  using P = NavigatorPulse;
+  fields(
+      via(CM_CLASS(nv, NavigatorSession,
+                   "A navigator export in world RAS mm and SimNIBS coil axes: path, format "
+                   "(localite-trigger-markers, localite-instrument-markers, brainsight-samples, brainsight-targets), "
+                   "coordinate_space (as the file states it), frame (the conversion: ras, lps, image, nifti-world, "
+                   "brainsight), muscles (response names), warnings; per pulse poses (n, 4, 4) ^W T_C (identity "
+                   "where untracked), tracked, didt (A/s), stimulator_output (% MSO), time_ms (NaN where not "
+                   "recorded), names, lines (file line), responses (n, muscles; NaN where missing). to_dict() is "
+                   "`corticomap session import`'s 'navigator' object.",
+                   path, format, coordinate_space, frame, muscles, warnings),
+          &NS::pulses, "poses", &P::pose, "tracked", &P::tracked, "didt", &P::didt, "stimulator_output",
+          &P::stimulator_output, "time_ms", &P::time_ms, "names", &P::name, "lines", &P::line),
+      "responses",
+      [](const NS& s) {
+        Eigen::MatrixXd Y(s.pulses.size(), s.muscles.size());
+        for (size_t i = 0; i < s.pulses.size(); ++i)
+          for (size_t k = 0; k < s.muscles.size(); ++k) Y(i, k) = s.pulses[i].responses[k];
+        return Y;
+      })
       .def("__len__", [](const NS& s) { return s.pulses.size(); });
-
-  auto rec = [](auto f) { return [f](const TR& t) { return f(t.records); }; };
-  CM_MEMBERS(
-      py::class_<TR>(nv, "TrackedRecords",
-                     "The mappable pulses of a session (navigator_session.h): poses (n, 4, 4), didt (n,), muscles, "
-                     "responses (n, m); kept (session pulse index of each record), dropped ((session pulse index, "
-                     "reason) of each pulse not mapped), warnings"),
-      def_readonly, TR, kept, dropped, warnings)
-      .def_property_readonly("poses", rec([](const mapping::StimulationRecords& r) { return r.poses; }))
-      .def_property_readonly("didt", rec([](const mapping::StimulationRecords& r) { return r.didt; }))
-      .def_property_readonly("muscles", rec([](const mapping::StimulationRecords& r) { return r.muscles; }))
-      .def_property_readonly("responses", rec([](const mapping::StimulationRecords& r) { return r.responses; }))
+  using SR = mapping::StimulationRecords;
+  via(CM_CLASS(nv, TrackedRecords,
+               "The mappable pulses of a session (navigator_session.h): poses (n, 4, 4), didt (n,), muscles, "
+               "responses (n, m); kept (session pulse index of each record), dropped ((session pulse index, reason) "
+               "of each pulse not mapped), warnings",
+               kept, dropped, warnings),
+      &TR::records, "poses", &SR::poses, "didt", &SR::didt, "muscles", &SR::muscles, "responses", &SR::responses)
       .def(
           "write_stimuli",
-          [](const TR& t, const std::string& path) { mapping::write_stimulation_records(path, t.records); },
-          py::arg("path"), "writes the stimulation records CSV (the input of `corticomap map`)");
+          [](const TR& t, const std::string& path) { mapping::write_stimulation_records(path, t.records); }, "path"_a,
+          "writes the stimulation records CSV (the input of `corticomap map`)");
 
   using NO = NavigatorImportOptions;
   Options<NO>(nv, "NavigatorImportOptions",
@@ -75,16 +60,14 @@ void bind_navigator(py::module_& m) {
       .choice("localite_frame", &NO::localite_frame, parse_localite_frame, localite_frame_name)
       .rw("t1", &NO::t1, "tolerance", &NO::tolerance);
   nv.attr("DEFAULT_LOCALITE_FRAME") = localite_frame_name(NO{}.localite_frame);  // for the CLI's --localite-frame
-  nv.def(
-      "read", [](const std::string& path, const py::kwargs& kw) { return read_navigator(path, options<NO>(kw)); },
-      py::arg("path"),
-      options_doc<NO>("reads a Localite TriggerMarkers/InstrumentMarkers XML or a Brainsight text export").c_str());
+  def_options<NO>(nv, "read", &read_navigator,
+                  "reads a Localite TriggerMarkers/InstrumentMarkers XML or a Brainsight text export", "path"_a);
   nv.def(
       "records",
       [](const NS& s, const std::optional<Eigen::MatrixXd>& responses, const std::vector<std::string>& muscles) {
         return tracked_records(s, responses.value_or(Eigen::MatrixXd()), muscles);
       },
-      py::arg("session"), py::arg("responses") = py::none(), py::arg("muscles") = std::vector<std::string>{},
+      "session"_a, "responses"_a = py::none(), "muscles"_a = std::vector<std::string>{},
       "the tracked pulses with responses (the session's own or the given (n, m) ones, e.g. MEPs), untracked and "
       "incomplete pulses dropped and named");
   nv.def(
@@ -93,16 +76,16 @@ void bind_navigator(py::module_& m) {
          const std::vector<std::string>& names) {
         write_navigator_targets(path, parse_navigator_format(format), poses, names);
       },
-      py::arg("path"), py::arg("format"), py::arg("poses"), py::arg("names") = std::vector<std::string>{},
+      "path"_a, "format"_a, "poses"_a, "names"_a = std::vector<std::string>{},
       "writes poses (n, 4, 4) ^W T_C (SimNIBS axes, world mm) as Localite InstrumentMarkers (format='localite') or "
       "a Brainsight target list (format='brainsight')");
   nv.def(
       "localite_image_from_world",
-      [](const std::string& t1) { return localite_image_from_world(io::read_nifti_grid(t1)); }, py::arg("t1"),
+      [](const std::string& t1) { return localite_image_from_world(io::read_nifti_grid(t1)); }, "t1"_a,
       "^L T_W: world (NIfTI RAS mm) -> Localite's image frame of this T1 (image_frames.h)");
   nv.def(
       "brainsight_from_world", [](const std::string& t1) { return brainsight_from_world(io::read_nifti_grid(t1)); },
-      py::arg("t1"), "^B T_W: world (NIfTI RAS mm) -> Brainsight's own frame of this T1 (image_frames.h)");
+      "t1"_a, "^B T_W: world (NIfTI RAS mm) -> Brainsight's own frame of this T1 (image_frames.h)");
 }
 
 }  // namespace cm::py_bindings

@@ -13,23 +13,20 @@ using Floats = std::optional<std::vector<double>>;
 
 void bind_next_site(py::module_& m) {
   py::module_ mp = m.attr("mapping").cast<py::module_>();
-  CM_MEMBERS(result_class<RankedSite>(mp, "RankedSite",
-                                      "one ranked candidate: rank (1 = best), candidate (index over all candidates), "
-                                      "file and index (its `plan grid` file and target; '' and the array index from "
-                                      "arrays), pose (4, 4) ^M T_C, concordance C(p) (lower is better)"),
-             def_readonly, RankedSite, rank, candidate, file, index, pose, concordance, visited);
-  CM_MEMBERS(result_class<NextSiteResult>(
-                 mp, "NextSiteResult",
-                 "the ranked next coil sites (mapping/next_site.h): muscle, stat, n_pulses, n_candidates, hotspot (of "
-                 "the map so far), leading_vertices / leading_weights / leading_source (the candidates separated), "
-                 "ranked (RankedSite, best first), concordance (n_candidates,) C(p) of every candidate, warnings; "
-                 "to_dict() is the CLI's JSON"),
-             def_readonly, NextSiteResult, muscle, n_pulses, n_candidates, hotspot, ranked, warnings)
-      .def_property_readonly("stat", [](const NextSiteResult& r) { return stats::statistic_name(r.statistic); })
-      .def_property_readonly("leading_vertices", [](const NextSiteResult& r) { return to_numpy(r.leading.vertices); })
-      .def_property_readonly("leading_weights", [](const NextSiteResult& r) { return to_numpy(r.leading.weights); })
-      .def_property_readonly("leading_source", [](const NextSiteResult& r) { return r.leading.source; })
-      .def_property_readonly("concordance", [](const NextSiteResult& r) { return to_numpy(r.concordance); });
+  CM_CLASS(mp, RankedSite,
+           "one ranked candidate: rank (1 = best), candidate (index over all candidates), file and index (its `plan "
+           "grid` file and target; '' and the array index from arrays), pose (4, 4) ^M T_C, concordance C(p) (lower "
+           "is better)",
+           rank, candidate, file, index, pose, concordance, visited);
+  via(fields(CM_CLASS(mp, NextSiteResult,
+                      "the ranked next coil sites (mapping/next_site.h): muscle, stat, n_pulses, n_candidates, hotspot "
+                      "(of the map so far), leading_vertices / leading_weights / leading_source (the candidates "
+                      "separated), ranked (RankedSite, best first), concordance (n_candidates,) C(p) of every "
+                      "candidate, warnings; to_dict() is the CLI's JSON",
+                      muscle, n_pulses, n_candidates, hotspot, ranked, warnings, concordance),
+             "stat", [](const NextSiteResult& r) { return stats::statistic_name(r.statistic); }),
+      &NextSiteResult::leading, "leading_vertices", as_array(&LeadingCandidates::vertices), "leading_weights",
+      &LeadingCandidates::weights, "leading_source", &LeadingCandidates::source);
 
   using NO = NextSiteOptions;
   Options<NO>(mp, "NextSiteOptions",
@@ -37,33 +34,26 @@ void bind_next_site(py::module_& m) {
               "(candidates: the map's best vertices), visited_mm / visited_deg (a candidate within these of a "
               "pulse ranks last; visited_mm <= 0: off); the map of the pulses so far takes MapOptions (one stat)")
       .rw("muscle", &NO::muscle, "count", &NO::count, "leading", &NO::leading, "visited_mm", &NO::visited_mm,
-          "visited_deg", &NO::visited_deg);
-  mp.def(
-      "next_site",
+          "visited_deg", &NO::visited_deg)
+      .nest(&NO::map);
+  def_options<NO>(
+      mp, "next_site",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,
          const Eigen::MatrixXd& responses, const coil::Coil& coil, const std::vector<Pose>& candidates,
-         const std::optional<std::vector<std::string>>& muscles, const Floats& didt, const py::kwargs& kw) {
-        const TriangleMesh cortex = mesh_from_numpy(vertices, faces, "vertices/faces");
-        const StimulationRecords rec = make_stimulation_records(
-            poses, responses, muscles.value_or(std::vector<std::string>{}), didt.value_or(std::vector<double>{}));
-        const CandidateSites sites = make_candidate_sites(candidates);
-        NO o;
-        set_options(kw, o, o.map);
-        py::gil_scoped_release release;
-        return next_site(cortex, rec, coil, sites, o);
+         const std::optional<std::vector<std::string>>& muscles, const Floats& didt, const NO& o) {
+        return next_site(mesh_from_numpy(vertices, faces, "vertices/faces"),
+                         stimulation_records(poses, responses, muscles, didt), coil, make_candidate_sites(candidates),
+                         o);
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("poses"), py::arg("responses"), py::arg("coil"),
-      py::arg("candidates"), py::arg("muscles") = py::none(), py::arg("didt") = py::none(),
-      options_doc<NO, MapOptions>(
-          "The best `count` of the candidate coil poses (n, 4, 4) ^M T_C for the next pulse, given the pulses so far "
-          "(poses (n, 4, 4), responses (n,) or (n, m)) on the cortex (vertices (N, 3) mm, faces (F, 3)): the lowest "
-          "field-order concordance of the map's leading candidate pairs (mapping/next_site.h); same names and "
-          "defaults as `corticomap next-site`. Returns a NextSiteResult.")
-          .c_str());
+      "The best `count` of the candidate coil poses (n, 4, 4) ^M T_C for the next pulse, given the pulses so far "
+      "(poses (n, 4, 4), responses (n,) or (n, m)) on the cortex (vertices (N, 3) mm, faces (F, 3)): the lowest "
+      "field-order concordance of the map's leading candidate pairs (mapping/next_site.h); same names and "
+      "defaults as `corticomap next-site`. Returns a NextSiteResult.",
+      "vertices"_a, "faces"_a, "poses"_a, "responses"_a, "coil"_a, "candidates"_a, "muscles"_a = py::none(),
+      "didt"_a = py::none());
   mp.def(
       "read_candidates", [](const std::vector<std::string>& paths) { return read_candidate_sites(paths).poses; },
-      py::arg("paths"),
-      "candidate poses (n, 4, 4) ^M T_C from `corticomap plan grid` JSON outputs (concatenated in order)");
+      "paths"_a, "candidate poses (n, 4, 4) ^M T_C from `corticomap plan grid` JSON outputs (concatenated in order)");
   mp.def(
       "site_concordance",
       [](const Eigen::MatrixXd& so_far, const Eigen::MatrixXd& candidates, const Floats& weights) {
@@ -74,16 +64,15 @@ void bind_next_site(py::module_& m) {
         if (w.size() != size_t(so_far.rows())) throw py::value_error("weights: one per leading vertex (row)");
         return site_concordance(so_far, candidates, w);
       },
-      py::arg("so_far"), py::arg("candidates"), py::arg("weights") = py::none(),
+      "so_far"_a, "candidates"_a, "weights"_a = py::none(),
       "The criterion C(p) (n_candidates,) from field profiles: so_far (n_leading, n_pulses) and candidates "
       "(n_leading, n_candidates) field values at the leading vertices; weights (n_leading,), default 1.");
   mp.def(
       "visited_sites",
       [](const std::vector<Pose>& candidates, const std::vector<Pose>& pulses, double mm, double deg) {
-        return to_numpy(column(visited_sites(candidates, pulses, mm, deg), [](char c) { return c != 0; }));
+        return flags(visited_sites(candidates, pulses, mm, deg));
       },
-      py::arg("candidates"), py::arg("pulses"), py::arg("visited_mm") = NO{}.visited_mm,
-      py::arg("visited_deg") = NO{}.visited_deg,
+      "candidates"_a, "pulses"_a, "visited_mm"_a = NO{}.visited_mm, "visited_deg"_a = NO{}.visited_deg,
       "per candidate pose (n, 4, 4): True when a pulse (m, 4, 4) lies within visited_mm of its centre with its "
       "handle (+y) within visited_deg (next_site ranks those after all others)");
   mp.def(
@@ -91,7 +80,7 @@ void bind_next_site(py::module_& m) {
       [](const std::vector<double>& values, int leading, bool best_is_maximum) {
         return leading_vertices(values, best_is_maximum, leading).vertices;
       },
-      py::arg("values"), py::arg("leading") = NO{}.leading, py::arg("best_is_maximum") = true,
+      "values"_a, "leading"_a = NO{}.leading, "best_is_maximum"_a = true,
       "the `leading` best vertices of a map (n_vertices,), best first (ties: lower index)");
 }
 

@@ -17,111 +17,69 @@ namespace {
 using namespace cm::planning;
 using robot::Joints;
 using robot::Robot;
-using OptJoints = std::optional<Joints>;
 
 // The path planners: robot, start joints, coil poses (n, 4, 4) ^R T_C, the tool ^E T_C and the
-// PathRequest/PitchRelaxation keyword options.
-PathRequest path_request(const Joints& start, const std::vector<Pose>& poses, const std::optional<Pose>& tool,
-                         const py::kwargs& kw) {
-  PathRequest r;
-  r.start_deg = start, r.coil_poses = poses, r.flange_to_coil = tool.value_or(Pose::Identity());
-  set_options(kw, r, r.relaxation);
-  return r;
-}
+// PathRequest keyword options (PitchRelaxation's nested); solver fixed where given.
 auto planner(std::optional<PathSolver> fixed_solver) {
-  return [fixed_solver](const Robot& robot, const Joints& start, const std::vector<Pose>& poses,
-                        const std::optional<Pose>& tool, const py::kwargs& kw) {
-    PathRequest r = path_request(start, poses, tool, kw);
+  return [fixed_solver](const Robot& robot, const Joints& start, const std::vector<Pose>& poses, const Pose& tool,
+                        PathRequest r) {
+    r.start_deg = start, r.coil_poses = poses, r.flange_to_coil = tool;
     if (fixed_solver) r.solver = *fixed_solver;
-    py::gil_scoped_release release;
     return plan_robot_path(robot, r);
   };
 }
-#define CM_PATH_ARGS py::arg("robot"), py::arg("start"), py::arg("coil_poses"), py::arg("tool") = py::none()
+#define CM_PATH_ARGS "robot"_a, "start"_a, "coil_poses"_a, "tool"_a = Pose(Pose::Identity())
 }  // namespace
 
 void bind_planning(py::module_& m) {
   auto p = m.def_submodule("planning", "trajectory optimisation, motion compensation, speed monitors");
-  using PP = PlannedPath;
-  auto per_pose = [](auto f) { return [f](const PP& x) { return column(x.poses, f); }; };
-  CM_MEMBERS(
-      result_class<PP>(p, "PlannedPath",
-                       "joint solutions along coil poses (Sec. 3.4.3): joints_deg (n, 6), configurations and "
-                       "pitch_deg (Eq. 3.26) per pose (the start excluded), value (the objective, deg), rjm_deg, "
-                       "coc_deg, layer_sizes (layer 0 = start), edges_evaluated, relaxed"),
-      def_readonly, PP, value, rjm_deg, coc_deg, layer_sizes, edges_evaluated, relaxed)
-      .def_property_readonly("joints_deg", per_pose([](const PathPose& v) { return v.q_deg; }))
-      .def_property_readonly("configurations", per_pose([](const PathPose& v) { return v.configuration; }))
-      .def_property_readonly("pitch_deg", per_pose([](const PathPose& v) { return v.pitch_deg; }));
-  CM_MEMBERS(
-      result_class<RobotPath>(p, "RobotPath",
-                              "CLI `plan path`: robot, objective, solver, start_joints_deg, the path and per pose "
-                              "flange_poses ^R T_E and coil_poses ^R T_C (n, 4, 4)"),
-      def_readonly, RobotPath, robot, start_joints_deg, path, flange_poses, coil_poses)
-      .def_property_readonly("objective", [](const RobotPath& x) { return objective_name(x.objective); })
-      .def_property_readonly("solver", [](const RobotPath& x) { return solver_name(x.solver); });
-  using CS = CompensationStep;
-  fields(CM_MEMBERS(
-             result_class<CS>(p, "CompensationStep",
-                              "one motion-compensation command (Sec. 3.4.4): moved (False: refused, joints_deg = the "
-                              "current joints), joints_deg, refusal (why not moved)"),
-             def_readonly, CS, moved, refusal),
-         "joints_deg", &CS::q_deg);
-  using CR = CompensationRun;
-  fields(CM_MEMBERS(result_class<CR>(
-                        p, "CompensationRun",
-                        "closed-loop motion compensation on a simulated head motion: final coil error vs the target "
-                        "(mm, deg), updates, moved, refused, configuration_changed, max_joint_step_deg, "
-                        "final_joints_deg, the head motion (head_shift_mm, head_rotation_deg)"),
-                    def_readonly, CR, final_error_mm, final_error_deg, updates, moved, refused, configuration_changed,
-                    max_joint_step_deg, head_shift_mm, head_rotation_deg),
-         "final_joints_deg", &CR::final_q_deg);
-  using FR = ForwardReport;
-  CM_MEMBERS(
-      result_class<FR>(p, "ForwardReport",
-                       "CLI `plan fk`: joints_deg, within_limits, configuration, flange_pose ^R T_E, coil_pose ^R T_C"),
-      def_readonly, FR, robot, joints_deg, within_limits, configuration, flange_pose, coil_pose);
-  using IR = InverseReport;
-  CM_MEMBERS(result_class<IR>(p, "InverseReport",
-                              "CLI `plan ik`: target_pose, flange_pose, solutions (joints_deg, configuration), nearest "
-                              "(-1 without a start) and nearest_distance_deg, unreachable ('' when reachable)"),
-             def_readonly, IR, robot, target_pose, flange_pose, nearest, nearest_distance_deg, unreachable)
-      .def_property_readonly("solutions", [](const IR& r) { return nlohmann::json(r.solutions); });
-  p.def(
-      "fk",
-      [](const Robot& r, const Joints& q, const std::optional<Pose>& tool) {
-        return forward_report(r, q, tool.value_or(Pose::Identity()));
-      },
-      py::arg("robot"), py::arg("q"), py::arg("tool") = py::none(),
-      "Forward kinematics with the coil (CLI `plan fk`).");
-  p.def(
-      "ik",
-      [](const Robot& r, const Pose& T, const std::optional<Pose>& tool, const OptJoints& start,
-         const OptJoints& alpha) {
-        return inverse_report(r, T, tool.value_or(Pose::Identity()), start, alpha.value_or(Joints::Ones()));
-      },
-      py::arg("robot"), py::arg("T"), py::arg("tool") = py::none(), py::arg("start") = py::none(),
-      py::arg("alpha") = py::none(), "All joint solutions for the coil pose T, the nearest to start (CLI `plan ik`).");
-  p.def(
-      "joint_distance",
-      [](const Joints& a, const Joints& b, const OptJoints& alpha) {
-        return joint_distance(a, b, alpha.value_or(Joints::Ones()));
-      },
-      py::arg("a"), py::arg("b"), py::arg("alpha") = py::none(), "Eq. (3.6), degrees.");
-  p.def(
-      "nearest_solution",
-      [](const Joints& start, const std::vector<Joints>& candidates, const OptJoints& alpha) {
-        return nearest_solution(start, candidates, alpha.value_or(Joints::Ones()));
-      },
-      py::arg("start"), py::arg("candidates"), py::arg("alpha") = py::none(),
-      "Sec. 3.2.3: index of the candidate (k, 6) (e.g. Robot.inverse(T)) nearest to start by Eq. (3.6); -1 if none.");
+  via(CM_CLASS(p, PlannedPath,
+               "joint solutions along coil poses (Sec. 3.4.3): joints_deg (n, 6), configurations and pitch_deg (Eq. "
+               "3.26) per pose (the start excluded), value (the objective, deg), rjm_deg, coc_deg, layer_sizes (layer "
+               "0 = start), edges_evaluated, relaxed",
+               value, rjm_deg, coc_deg, layer_sizes, edges_evaluated, relaxed),
+      &PlannedPath::poses, "joints_deg", &PathPose::q_deg, "configurations", &PathPose::configuration, "pitch_deg",
+      &PathPose::pitch_deg);
+  fields(
+      CM_CLASS(p, RobotPath,
+               "CLI `plan path`: robot, objective, solver, start_joints_deg, the path and per pose flange_poses ^R "
+               "T_E and coil_poses ^R T_C (n, 4, 4)",
+               robot, start_joints_deg, path, flange_poses, coil_poses),
+      "objective", [](const RobotPath& x) { return objective_name(x.objective); }, "solver",
+      [](const RobotPath& x) { return solver_name(x.solver); });
+  fields(CM_CLASS(p, CompensationStep,
+                  "one motion-compensation command (Sec. 3.4.4): moved (False: refused, joints_deg = the current "
+                  "joints), joints_deg, refusal (why not moved)",
+                  moved, refusal),
+         "joints_deg", &CompensationStep::q_deg);
+  fields(CM_CLASS(p, CompensationRun,
+                  "closed-loop motion compensation on a simulated head motion: final coil error vs the target (mm, "
+                  "deg), updates, moved, refused, configuration_changed, max_joint_step_deg, final_joints_deg, the "
+                  "head motion (head_shift_mm, head_rotation_deg)",
+                  final_error_mm, final_error_deg, updates, moved, refused, configuration_changed, max_joint_step_deg,
+                  head_shift_mm, head_rotation_deg),
+         "final_joints_deg", &CompensationRun::final_q_deg);
+  CM_CLASS(p, ForwardReport,
+           "CLI `plan fk`: joints_deg, within_limits, configuration, flange_pose ^R T_E, coil_pose ^R T_C", robot,
+           joints_deg, within_limits, configuration, flange_pose, coil_pose);
+  fields(CM_CLASS(p, InverseReport,
+                  "CLI `plan ik`: target_pose, flange_pose, solutions (joints_deg, configuration), nearest (-1 without "
+                  "a start) and nearest_distance_deg, unreachable ('' when reachable)",
+                  robot, target_pose, flange_pose, nearest, nearest_distance_deg, unreachable),
+         "solutions", [](const InverseReport& r) { return nlohmann::json(r.solutions); });
+  const auto tool_arg = "tool"_a = Pose(Pose::Identity()), alpha = "alpha"_a = Joints(Joints::Ones());
+  p.def("fk", &forward_report, "robot"_a, "q"_a, tool_arg, "Forward kinematics with the coil (CLI `plan fk`).");
+  p.def("ik", &inverse_report, "robot"_a, "T"_a, tool_arg, "start"_a = py::none(), alpha,
+        "All joint solutions for the coil pose T, the nearest to start (CLI `plan ik`).");
+  p.def("joint_distance", &joint_distance, "a"_a, "b"_a, alpha, "Eq. (3.6), degrees.");
+  p.def("nearest_solution", &nearest_solution, "start"_a, "candidates"_a, alpha,
+        "Sec. 3.2.3: index of the candidate (k, 6) (e.g. Robot.inverse(T)) nearest to start by Eq. (3.6); -1 if none.");
   p.def(
       "orientation_change",
-      [](const Robot& r, const Joints& a, const Joints& b, const std::optional<Pose>& tool, int intervals) {
-        return orientation_change_deg(r, tool.value_or(Pose::Identity()).topLeftCorner<3, 3>(), a, b, intervals);
+      [](const Robot& r, const Joints& a, const Joints& b, const Pose& tool, int intervals) {
+        return orientation_change_deg(r, tool.topLeftCorner<3, 3>(), a, b, intervals);
       },
-      py::arg("robot"), py::arg("a"), py::arg("b"), py::arg("tool") = py::none(),
-      py::arg("intervals") = PathRequest{}.coc_intervals,
+      "robot"_a, "a"_a, "b"_a, tool_arg, "intervals"_a = PathRequest{}.coc_intervals,
       "S of Eq. (3.17) for the joint-interpolated move a -> b, degrees.");
   using PR = PathRequest;
   Options<PR>(p, "PathRequest",
@@ -146,25 +104,27 @@ void bind_planning(py::module_& m) {
               r.configuration_mask |= 1u << i;
             }
           })
-      .rw("alpha", &PR::alpha, "intervals", &PR::coc_intervals);
+      .rw("alpha", &PR::alpha, "intervals", &PR::coc_intervals)
+      .nest(&PR::relaxation);
   Options<PitchRelaxation>(p, "PitchRelaxation",
                            "pitch range (deg) and the head distance (mm) from which the full range is used")
       .rw("pitch_min", &PitchRelaxation::min_deg, "pitch_max", &PitchRelaxation::max_deg, "pitch_step",
           &PitchRelaxation::step_deg, "full_range_distance", &PitchRelaxation::full_range_distance_mm);
-  p.def("optimal_path", planner(std::nullopt), CM_PATH_ARGS,
-        options_doc<PR, PitchRelaxation>("Joint solutions along coil poses (n, 4, 4) ^R T_C minimising coc or rjm: "
-                                         "a RobotPath (the CLI's `plan path`).")
-            .c_str());
-  p.def("greedy_path", planner(PathSolver::greedy), CM_PATH_ARGS,
-        "Eqs. (3.19)/(3.20): always the cheapest next edge (same arguments as optimal_path; solver is ignored).");
-  p.def(
-      "two_step_path",
+  def_options<PR>(p, "optimal_path", planner(std::nullopt),
+                  "Joint solutions along coil poses (n, 4, 4) ^R T_C minimising coc or rjm: a RobotPath (the CLI's "
+                  "`plan path`).",
+                  CM_PATH_ARGS);
+  def_options<PR>(p, "greedy_path", planner(PathSolver::greedy),
+                  "Eqs. (3.19)/(3.20): always the cheapest next edge (solver is ignored).", CM_PATH_ARGS);
+  def_options<PR>(
+      p, "two_step_path",
       [](const Robot& robot, const Joints& start, const std::vector<Pose>& poses, double max_value_deg,
-         const std::optional<Pose>& tool,
-         const py::kwargs& kw) { return plan_robot_path(robot, path_request(start, poses, tool, kw), max_value_deg); },
-      py::arg("robot"), py::arg("start"), py::arg("coil_poses"), py::arg("max_value_deg"), py::arg("tool") = py::none(),
-      "Sec. 3.4.3.6: tangential first, relaxed by pitch only if infeasible or above max_value_deg (options as "
-      "optimal_path).");
+         const Pose& tool, PathRequest r) {
+        r.start_deg = start, r.coil_poses = poses, r.flange_to_coil = tool;
+        return plan_robot_path(robot, r, max_value_deg);
+      },
+      "Sec. 3.4.3.6: tangential first, relaxed by pitch only if infeasible or above max_value_deg.", "robot"_a,
+      "start"_a, "coil_poses"_a, "max_value_deg"_a, tool_arg);
   p.def(
       "layered_minmax_path",
       [](const std::vector<Eigen::MatrixXd>& weights, const std::string& solver) {
@@ -184,7 +144,7 @@ void bind_planning(py::module_& m) {
                                                         : minmax_path_lazy(sizes, w, w);
         return std::make_pair(r.value, r.vertex);
       },
-      py::arg("weights"), py::arg("solver") = solver_name(PathRequest{}.solver),
+      "weights"_a, "solver"_a = solver_name(PathRequest{}.solver),
       "Min-max path through explicit layer-to-layer weight matrices; (value, vertex per layer).");
   p.def(
       "thesis_like_example",
@@ -197,7 +157,7 @@ void bind_planning(py::module_& m) {
                                             {"head_distance", r.head_distance_mm},
                                             {"configurations", std::vector<int>{0, 4}}};
       },
-      py::arg("viper"),
+      "viper"_a,
       "The left-to-right temporal example (Sec. 3.4.3.5) on the Viper s850, as keyword arguments of optimal_path.");
   // motion compensation
   p.def(
@@ -205,22 +165,16 @@ void bind_planning(py::module_& m) {
       [](const Pose& RT, const Pose& TH, const Pose& HC, const Pose& CE) {
         return compensation_flange_pose({RT, HC, CE}, TH);
       },
-      py::arg("robot_from_tracker"), py::arg("tracker_from_head"), py::arg("head_from_coil"),
-      py::arg("coil_from_flange"), "Eq. (3.29): ^R T_E = ^R T_T ^T T_H ^H T_C ^C T_E.");
-  p.def("adjust_coil_target", &adjust_coil_target, py::arg("head_from_coil"), py::arg("dz_mm") = 0.0,
-        py::arg("rotate_z_deg") = 0.0);
-  p.def(
-      "compensation_step",
-      [](const Robot& r, const Joints& q, const Pose& flange_pose, const Joints& max_step, const OptJoints& alpha) {
-        return compensation_step(r, q, flange_pose, max_step, alpha.value_or(Joints::Ones()));
-      },
-      py::arg("robot"), py::arg("q"), py::arg("flange_pose"), py::arg("max_step_deg"), py::arg("alpha") = py::none());
+      "robot_from_tracker"_a, "tracker_from_head"_a, "head_from_coil"_a, "coil_from_flange"_a,
+      "Eq. (3.29): ^R T_E = ^R T_T ^T T_H ^H T_C ^C T_E.");
+  p.def("adjust_coil_target", &adjust_coil_target, "head_from_coil"_a, "dz_mm"_a = 0.0, "rotate_z_deg"_a = 0.0);
+  p.def("compensation_step", &compensation_step, "robot"_a, "q"_a, "flange_pose"_a, "max_step_deg"_a, alpha);
   p.def(
       "average_rotation", [](const std::vector<Eigen::Matrix3d>& R) { return Eigen::Matrix3d(average_rotation(R)); },
-      py::arg("rotations"), "Markley et al. 2007 (k, 3, 3): eigenvector of sum q q^T.");
+      "rotations"_a, "Markley et al. 2007 (k, 3, 3): eigenvector of sum q q^T.");
   p.def(
-      "average_pose", [](const std::vector<Pose>& poses) { return Pose(average_pose(poses, "poses")); },
-      py::arg("poses"), "Mean translation and Markley rotation average of (k, 4, 4) poses.");
+      "average_pose", [](const std::vector<Pose>& poses) { return Pose(average_pose(poses, "poses")); }, "poses"_a,
+      "Mean translation and Markley rotation average of (k, 4, 4) poses.");
   p.def(
       "simulate_compensation",
       [](const Robot& viper, double rate_hz, double jitter_mm, double jitter_deg, size_t window, double duration_s,
@@ -230,27 +184,24 @@ void bind_planning(py::module_& m) {
         return simulate_compensation(viper, sc.frames, sc.start_deg, sc.head, tracker, std::max<size_t>(1, window),
                                      duration_s, Joints::Constant(max_step_deg), Joints::Ones());
       },
-      py::arg("viper"), py::arg("rate_hz") = 60.0, py::arg("jitter_mm") = 0.1, py::arg("jitter_deg") = 0.1,
-      py::arg("window") = 5, py::arg("duration_s") = 3.0, py::arg("max_step_deg") = 5.0, py::arg("seed") = 1,
+      "viper"_a, "rate_hz"_a = 60.0, "jitter_mm"_a = 0.1, "jitter_deg"_a = 0.1, "window"_a = 5, "duration_s"_a = 3.0,
+      "max_step_deg"_a = 5.0, "seed"_a = 1,
       "Closed-loop motion compensation on the example head motion (10 mm, 5 deg), ideal robot.");
   // speed monitors
-  p.def("simple_stop_distance", &simple_stop_distance_mm, py::arg("f_hz"), py::arg("s_j_mm"), py::arg("v_crit"),
-        py::arg("v_max"), "Eq. (3.32), mm.");
-  p.def("required_accuracy", &required_accuracy_mm, py::arg("d_max_mm"), py::arg("v_crit"), py::arg("v_max"),
-        "Eq. (3.30), mm.");
-  p.def("required_frequency", &required_frequency_hz, py::arg("d_max_mm"), py::arg("v_max"), "Eq. (3.31), Hz.");
-  p.def("moving_average_length", &moving_average_length, py::arg("f_hz"), py::arg("sigma_mm"), py::arg("v_crit"));
-  p.def("moving_average_stop_distance", &moving_average_stop_distance_mm, py::arg("n"), py::arg("f_hz"),
-        py::arg("v_crit"), py::arg("v_max"), "Eq. (3.34), mm.");
-  using PB = bench::PlanBenchmark;
-  CM_MEMBERS(
-      result_class<PB>(p, "PlanBenchmark",
-                       "path-optimisation timings (bench/plan_benchmark.h; ms, median of the repeats) for n poses, "
-                       "A pitches, M configurations; to_dict() adds [Matthaeus2008]'s figures"),
-      def_readonly, PB, n, A, M, mean_layer_size, edges, coc_optimal_path_ms, rjm_optimal_path_ms, greedy_path_ms,
-      coc_dp_eager_ms, coc_graph_algorithm_ms, coc_edges_evaluated, coc_value_deg, rjm_value_deg, greedy_rjm_value_deg,
-      ik_solves_per_s, compensation_updates_per_s);
-  p.def("bench_plan", &bench::run_plan_benchmark, py::arg("repeats") = 5, py::arg("include_eager") = true,
+  p.def("simple_stop_distance", &simple_stop_distance_mm, "f_hz"_a, "s_j_mm"_a, "v_crit"_a, "v_max"_a,
+        "Eq. (3.32), mm.");
+  p.def("required_accuracy", &required_accuracy_mm, "d_max_mm"_a, "v_crit"_a, "v_max"_a, "Eq. (3.30), mm.");
+  p.def("required_frequency", &required_frequency_hz, "d_max_mm"_a, "v_max"_a, "Eq. (3.31), Hz.");
+  p.def("moving_average_length", &moving_average_length, "f_hz"_a, "sigma_mm"_a, "v_crit"_a);
+  p.def("moving_average_stop_distance", &moving_average_stop_distance_mm, "n"_a, "f_hz"_a, "v_crit"_a, "v_max"_a,
+        "Eq. (3.34), mm.");
+  CM_CLASS(p, bench::PlanBenchmark,
+           "path-optimisation timings (bench/plan_benchmark.h; ms, median of the repeats) for n poses, A pitches, M "
+           "configurations; to_dict() adds [Matthaeus2008]'s figures",
+           n, A, M, mean_layer_size, edges, coc_optimal_path_ms, rjm_optimal_path_ms, greedy_path_ms, coc_dp_eager_ms,
+           coc_graph_algorithm_ms, coc_edges_evaluated, coc_value_deg, rjm_value_deg, greedy_rjm_value_deg,
+           ik_solves_per_s, compensation_updates_per_s);
+  p.def("bench_plan", &bench::run_plan_benchmark, "repeats"_a = 5, "include_eager"_a = true,
         py::call_guard<py::gil_scoped_release>(), "Timings of bench/plan_benchmark.h (ms) as a PlanBenchmark.");
 }
 

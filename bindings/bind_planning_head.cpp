@@ -36,10 +36,10 @@ void bind_planning_head(py::module_& m) {
       .def(py::init([](const PointMatrix& vertices, const MeshFaces& faces) {
              return std::make_unique<HeadSurface>(mesh_from_numpy(vertices, faces, "mesh arrays"), "mesh arrays");
            }),
-           py::arg("vertices"), py::arg("faces"))
+           "vertices"_a, "faces"_a)
       .def_static(
           "load", [](const std::string& path) { return std::make_unique<HeadSurface>(io::read_mesh(path), path); },
-          py::arg("path"), "any mesh read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer)")
+          "path"_a, "any mesh read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer)")
       .def_property_readonly("vertices", [](const HeadSurface& s) { return s.mesh().vertices; })
       .def(
           "ray_cast",
@@ -47,102 +47,79 @@ void bind_planning_head(py::module_& m) {
             if (origins.rows() != directions.rows()) throw py::value_error("origins and directions differ in number");
             return RayHits{s.ray_cast(origins, directions)};
           },
-          py::arg("origins"), py::arg("directions"), "first hits (rtcIntersect16) as RayHits")
+          "origins"_a, "directions"_a, "first hits (rtcIntersect16) as RayHits")
       .def(
           "closest_point",
           [](const HeadSurface& s, const PointMatrix& points) {
-            ClosestPoints c;
-            for (Eigen::Index i = 0; i < points.rows(); ++i)
-              c.points.push_back(s.closest_point(points.row(i).transpose()));
-            return c;
+            return ClosestPoints{per_row(points, [&s](const V3& p) { return s.closest_point(p); })};
           },
-          py::arg("points"), "closest surface points as ClosestPoints")
-      .def("normal", &HeadSurface::normal, py::arg("point"), py::arg("radius") = 10.0,
+          "points"_a, "closest surface points as ClosestPoints")
+      .def("normal", &HeadSurface::normal, "point"_a, "radius"_a = 10.0,
            "unit outward normal from the faces within radius (mm)")
       .def(
           "signed_distance",
           [](const HeadSurface& s, const PointMatrix& points) {
-            Eigen::VectorXd d(points.rows());
-            for (Eigen::Index i = 0; i < points.rows(); ++i) d[i] = s.signed_distance(points.row(i).transpose());
-            return d;
+            return per_row(points, [&s](const V3& p) { return s.signed_distance(p); });
           },
-          py::arg("points"), "mm, + outside, - inside (ray parity: the mesh must be closed)")
+          "points"_a, "mm, + outside, - inside (ray parity: the mesh must be closed)")
       .def("centroid", &HeadSurface::centroid);
 
   const V3 nan = V3::Constant(std::nan(""));
-  auto hits = [](auto f) { return [f](const RayHits& h) { return column(h.hits, f); }; };
-  py::class_<RayHits>(hs, "RayHits",
-                      "first hits of rays: hit (N,) bool, distance (N,) mm, point (N, 3), face (N,); "
-                      "NaN distance and point, face -1 where a ray misses")
-      .def_property_readonly(
-          "hit", [](const RayHits& h) { return to_numpy(column(h.hits, [](const RayHit& x) { return x.hit; })); })
-      .def_property_readonly("distance", hits([](const RayHit& h) { return h.hit ? h.distance_mm : std::nan(""); }))
-      .def_property_readonly("point", hits([nan](const RayHit& h) { return h.hit ? h.point : nan; }))
-      .def_property_readonly(
-          "face", [](const RayHits& h) { return to_numpy(column(h.hits, [](const RayHit& x) { return x.face; })); });
-  auto closest = [](auto f) { return [f](const ClosestPoints& c) { return column(c.points, f); }; };
-  py::class_<ClosestPoints>(hs, "ClosestPoints", "closest surface points: point (N, 3), distance (N,) mm, face (N,)")
-      .def_property_readonly("point", closest([](const ClosestPoint& c) { return c.point; }))
-      .def_property_readonly("distance", closest([](const ClosestPoint& c) { return c.distance_mm; }))
-      .def_property_readonly("face", [](const ClosestPoints& c) {
-        return to_numpy(column(c.points, [](const ClosestPoint& x) { return x.face; }));
-      });
+  via(
+      py::class_<RayHits>(hs, "RayHits",
+                          "first hits of rays: hit (N,) bool, distance (N,) mm, point (N, 3), face (N,); NaN distance "
+                          "and point, face -1 where a ray misses"),
+      &RayHits::hits, "hit", as_array(&RayHit::hit), "distance",
+      [](const RayHit& h) { return h.hit ? h.distance_mm : std::nan(""); }, "point",
+      [nan](const RayHit& h) { return h.hit ? h.point : nan; }, "face", as_array(&RayHit::face));
+  via(py::class_<ClosestPoints>(hs, "ClosestPoints",
+                                "closest surface points: point (N, 3), distance (N,) mm, face (N,)"),
+      &ClosestPoints::points, "point", &ClosestPoint::point, "distance", &ClosestPoint::distance_mm, "face",
+      as_array(&ClosestPoint::face));
 
   auto pl = m.def_submodule("planning");
-  CM_MEMBERS(
-      result_class<CoilTarget>(pl, "CoilTarget",
-                               "a tangential coil pose on the head (Sec. 3.4.1): pose ^I T_C, surface_point p (mm), "
-                               "outward normal n, yaw_reference N_par (the handle direction at yaw 0)"),
-      def_readonly, CoilTarget, pose, surface_point, normal, yaw_reference);
-  CM_MEMBERS(
-      result_class<GridTarget>(pl, "GridTarget", "grid indices i (x), j (y), grid point g_ij (mm) and its target"),
-      def_readonly, GridTarget, i, j, grid_point, target);
-  auto targets = [](auto f) { return [f](const TargetGrid& g) { return column(g.targets, f); }; };
-  CM_MEMBERS(
-      result_class<TargetGrid>(pl, "TargetGrid",
-                               "targets projected from the base pose's x-y plane (Sec. 5.1.1), row-major (j from -y- "
-                               "to y+, then i from -x- to x+), also as arrays: poses (n, 4, 4), indices (i, j), "
-                               "grid_points, surface_points, normals (n, 3)"),
-      def_readonly, TargetGrid, base, targets)
-      .def_property_readonly("poses", targets([](const GridTarget& t) { return t.target.pose; }))
-      .def_property_readonly("indices", targets([](const GridTarget& t) {
-                               return std::array{t.i, t.j};
-                             }))
-      .def_property_readonly("grid_points", targets([](const GridTarget& t) { return t.grid_point; }))
-      .def_property_readonly("surface_points", targets([](const GridTarget& t) { return t.target.surface_point; }))
-      .def_property_readonly("normals", targets([](const GridTarget& t) { return t.target.normal; }));
-  using HT = HeuristicTrajectory;
-  CM_MEMBERS(
-      result_class<HT>(pl, "HeuristicTrajectory",
-                       "lift-arc-lower coil trajectory (Sec. 3.4.2): poses (n+1, 4, 4) ^I T_C^i with pose 0 the "
-                       "start, segments ('start', 'lift', 'arc', 'lower'), arc_t (t on the arc, -1 elsewhere) and "
-                       "yaw_deg (gamma(t), 0 elsewhere), head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, "
-                       "start_yaw_deg, end_yaw_deg, n_a, n_t, lower_turn_deg (from the last arc pose to the first "
-                       "lowering pose)"),
-      def_readonly, HT, poses, arc_t, yaw_deg, head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, start_yaw_deg,
-      end_yaw_deg, n_a, n_t, lower_turn_deg)
-      .def_property_readonly("segments", [](const HT& t) { return column(t.segments, segment_name); });
-  CM_MEMBERS(result_class<PathCollision>(pl, "PathCollision",
-                                         "casing check along coil poses: first_colliding_pose (-1: none), its "
-                                         "penetration_mm, clearance_mm per pose (smallest sample signed distance)"),
-             def_readonly, PathCollision, first_colliding_pose, penetration_mm, clearance_mm);
+  CM_CLASS(pl, CoilTarget,
+           "a tangential coil pose on the head (Sec. 3.4.1): pose ^I T_C, surface_point p (mm), outward normal n, "
+           "yaw_reference N_par (the handle direction at yaw 0)",
+           pose, surface_point, normal, yaw_reference);
+  CM_CLASS(pl, GridTarget, "grid indices i (x), j (y), grid point g_ij (mm) and its target", i, j, grid_point, target);
+  via(
+      CM_CLASS(pl, TargetGrid,
+               "targets projected from the base pose's x-y plane (Sec. 5.1.1), row-major (j from -y- to y+, then i "
+               "from -x- to x+), also as arrays: poses (n, 4, 4), indices (i, j), grid_points, surface_points, "
+               "normals (n, 3)",
+               base, targets),
+      &TargetGrid::targets, "poses", [](const GridTarget& t) { return t.target.pose; }, "indices",
+      [](const GridTarget& t) {
+        return std::array{t.i, t.j};
+      },
+      "grid_points", &GridTarget::grid_point, "surface_points",
+      [](const GridTarget& t) { return t.target.surface_point; }, "normals",
+      [](const GridTarget& t) { return t.target.normal; });
+  fields(CM_CLASS(pl, HeuristicTrajectory,
+                  "lift-arc-lower coil trajectory (Sec. 3.4.2): poses (n+1, 4, 4) ^I T_C^i with pose 0 the start, "
+                  "segments ('start', 'lift', 'arc', 'lower'), arc_t (t on the arc, -1 elsewhere) and yaw_deg "
+                  "(gamma(t), 0 elsewhere), head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, start_yaw_deg, "
+                  "end_yaw_deg, n_a, n_t, lower_turn_deg (from the last arc pose to the first lowering pose)",
+                  poses, arc_t, yaw_deg, head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, start_yaw_deg,
+                  end_yaw_deg, n_a, n_t, lower_turn_deg),
+         "segments", [](const HeuristicTrajectory& t) { return column(t.segments, segment_name); });
+  CM_CLASS(pl, PathCollision,
+           "casing check along coil poses: first_colliding_pose (-1: none), its penetration_mm, clearance_mm per pose "
+           "(smallest sample signed distance)",
+           first_colliding_pose, penetration_mm, clearance_mm);
   using TP = TrajectoryPlan;
-  auto pose_column = [](auto f) { return [f](const TP& p) { return column(p.poses, f); }; };
-  fields(CM_MEMBERS(result_class<TP>(
-                        pl, "TrajectoryPlan",
-                        "CLI `plan trajectory`: the trajectory (HeuristicTrajectory, image coordinates), per pose "
-                        "head_distance_mm (signed, coil centre) and casing_clearance_mm (casing + handle; NaN for "
-                        "the start and unchecked poses); with a robot its name, the objective, the path "
-                        "(PlannedPath: one pose per move), joints_deg (n+1, 6; the start first) and robot_coil_poses "
-                        "(n, 4, 4) ^R T_C by FK"),
-                    def_readonly, TP, path, objective),
-         "trajectory", &TP::heuristic, "robot", &TP::robot_name)
-      .def_property_readonly("poses", pose_column([](const TrajectoryPose& p) { return p.pose; }))
-      .def_property_readonly("head_distance_mm",
-                             pose_column([](const TrajectoryPose& p) { return p.head_distance_mm; }))
-      .def_property_readonly("casing_clearance_mm", pose_column([](const TrajectoryPose& p) {
-                               return p.casing_clearance_mm.value_or(std::nan(""));
-                             }))
+  fields(
+      via(CM_CLASS(pl, TrajectoryPlan,
+                   "CLI `plan trajectory`: the trajectory (HeuristicTrajectory, image coordinates), per pose "
+                   "head_distance_mm (signed, coil centre) and casing_clearance_mm (casing + handle; NaN for the "
+                   "start and unchecked poses); with a robot its name, the objective, the path (PlannedPath: one "
+                   "pose per move), joints_deg (n+1, 6; the start first) and robot_coil_poses (n, 4, 4) ^R T_C by "
+                   "FK",
+                   path, objective),
+          &TP::poses, "poses", &TrajectoryPose::pose, "head_distance_mm", &TrajectoryPose::head_distance_mm,
+          "casing_clearance_mm", [](const TrajectoryPose& p) { return p.casing_clearance_mm.value_or(std::nan("")); }),
+      "trajectory", &TP::heuristic, "robot", &TP::robot_name)
       .def_property_readonly("joints_deg",
                              [](const TP& p) {
                                return p.path ? column(p.poses, [](const TrajectoryPose& q) { return *q.joints_deg; })
@@ -190,89 +167,71 @@ void bind_planning_head(py::module_& m) {
       .rw("spacing", &CC::sample_spacing_mm, "contact_tolerance", &CC::contact_tolerance_mm);
   Options<CollisionModel>(pl, "CollisionModel", "max_step = (mm, deg) between checked poses; check_links (robot)")
       .tuple("max_step", &CollisionModel::max_step_mm, &CollisionModel::max_step_deg)
-      .rw("check_links", &CollisionModel::check_links);
+      .rw("check_links", &CollisionModel::check_links)
+      .nest(&CollisionModel::casing);
   using TR = TrajectoryRequest;
   Options<TR>(pl, "TrajectoryRequest", "plan_trajectory's centre, collision checks, objective, solver, two_step")
       .rw("centre", &TR::centre, "check_collisions", &TR::check_collisions)
       .choice("objective", &TR::objective, parse_objective, objective_name)
       .choice("solver", &TR::solver, parse_solver, solver_name)
-      .rw("relax", &TR::relax, "two_step", &TR::two_step_deg);
+      .rw("relax", &TR::relax, "two_step", &TR::two_step_deg)
+      .nest(&TR::heuristic)
+      .nest(&TR::collision);
 
-  pl.def(
-      "target",
-      [](const HeadSurface& head, const V3& point, const py::kwargs& kw) {
-        TargetSpec s{point};
-        TargetFrame f;
-        set_options(kw, s, f);
+  def_options<TargetSpec, TargetFrame>(
+      pl, "target",
+      [](const HeadSurface& head, const V3& point, TargetSpec s, const TargetFrame& f) {
+        s.point = point;
         return coil_target(head, s, f);
       },
-      py::arg("head"), py::arg("point"),
-      options_doc<TargetSpec, TargetFrame>(
-          "Tangential coil pose ^I T_C at the head point closest to `point` (Sec. 3.4.1), shifted along the coil "
-          "x/y axes. Returns a CoilTarget.")
-          .c_str());
-  pl.def(
-      "grid",
-      [](const HeadSurface& head, const V3& point, const py::kwargs& kw) {
-        TargetSpec s{point};
-        GridSpec g;
-        TargetFrame f;
-        set_options(kw, s, g, f);
+      "Tangential coil pose ^I T_C at the head point closest to `point` (Sec. 3.4.1), shifted along the coil x/y axes. "
+      "Returns a CoilTarget.",
+      "head"_a, "point"_a);
+  def_options<TargetSpec, GridSpec, TargetFrame>(
+      pl, "grid",
+      [](const HeadSurface& head, const V3& point, TargetSpec s, const GridSpec& g, const TargetFrame& f) {
+        s.point = point;
         return target_grid(head, s, g, f);
       },
-      py::arg("head"), py::arg("point"),
-      options_doc<TargetSpec, GridSpec, TargetFrame>(
-          "Grid of targets (Sec. 5.1.1 method 3, Fig. 5.2) in the x-y plane of the base target at `point`, each "
-          "grid point projected along the base z axis ('ray') or to its closest head point ('closest'), each a "
-          "target with the base distance and yaw. Returns a TargetGrid.")
-          .c_str());
-  pl.def(
-      "trajectory",
-      [](const HeadSurface& head, const Pose& start, const Pose& target, const std::optional<V3>& centre,
-         const py::kwargs& kw) {
-        return heuristic_trajectory(head, start, target, centre.value_or(head.centroid()), options<TH>(kw));
+      "Grid of targets (Sec. 5.1.1 method 3, Fig. 5.2) in the x-y plane of the base target at `point`, each grid "
+      "point projected along the base z axis ('ray') or to its closest head point ('closest'), each a target with the "
+      "base distance and yaw. Returns a TargetGrid.",
+      "head"_a, "point"_a);
+  def_options<TH>(
+      pl, "trajectory",
+      [](const HeadSurface& head, const Pose& start, const Pose& target, const std::optional<V3>& centre, const TH& h) {
+        return heuristic_trajectory(head, start, target, centre.value_or(head.centroid()), h);
       },
-      py::arg("head"), py::arg("start"), py::arg("target"), py::arg("centre") = py::none(),
-      options_doc<TH>("Lift-arc-lower coil trajectory (Sec. 3.4.2) from the start to the target coil pose (4x4, image "
-                      "coordinates) about the head centre (default: the surface's area centroid).")
-          .c_str());
-  pl.def(
-      "check_collision",
-      [](const HeadSurface& head, const std::vector<Pose>& poses, const py::kwargs& kw) {
-        return check_path_collision(head, poses, options<CC>(kw));
-      },
-      py::arg("head"), py::arg("poses"),
-      options_doc<CC>("The coil casing and handle against the head along coil poses (n, 4, 4).").c_str());
-  pl.def(
-      "plan_trajectory",
+      "Lift-arc-lower coil trajectory (Sec. 3.4.2) from the start to the target coil pose (4x4, image coordinates) "
+      "about the head centre (default: the surface's area centroid).",
+      "head"_a, "start"_a, "target"_a, "centre"_a = py::none());
+  def_options<CC>(pl, "check_collision", &check_path_collision,
+                  "The coil casing and handle against the head along coil poses (n, 4, 4).", "head"_a, "poses"_a);
+  const auto identity = Pose(Pose::Identity());
+  def_options<TR>(
+      pl, "plan_trajectory",
       [](const HeadSurface& head, const Pose& target, const std::optional<Pose>& start,
          const std::optional<std::variant<robot::Robot, std::string>>& robot,
-         const std::optional<robot::Joints>& start_joints, const std::optional<Pose>& image_to_robot,
-         const std::optional<Pose>& tool, const py::kwargs& kw) {
+         const std::optional<robot::Joints>& start_joints, const Pose& image_to_robot, const Pose& tool, TR r) {
         if (robot.has_value() == start.has_value() || robot.has_value() != start_joints.has_value())
           throw py::value_error("give start (a coil pose) or robot and start_joints (the start follows by FK)");
-        TR r;
         r.start = start.value_or(Pose::Identity()), r.target = target;
         r.start_joints = start_joints.value_or(robot::Joints::Zero());
-        set_options(kw, r, r.heuristic, r.collision, r.collision.casing);
         std::optional<RobotPlacement> placement;
         if (robot)
           placement = RobotPlacement{std::holds_alternative<robot::Robot>(*robot)
                                          ? std::get<robot::Robot>(*robot)
                                          : robot::Robot::load(std::get<std::string>(*robot)),
-                                     image_to_robot.value_or(Pose::Identity()), tool.value_or(Pose::Identity())};
-        py::gil_scoped_release release;
+                                     image_to_robot, tool};
         return plan_trajectory(head, r, placement ? &*placement : nullptr);
       },
-      py::arg("head"), py::arg("target"), py::arg("start") = py::none(), py::arg("robot") = py::none(),
-      py::arg("start_joints") = py::none(), py::arg("image_to_robot") = py::none(), py::arg("tool") = py::none(),
-      options_doc<TR, TH, CollisionModel, CC>(
-          "The CLI's `plan trajectory` as one call (planning/plan_trajectory.h): lift-arc-lower trajectory from the "
-          "start (a coil pose, or the FK of start_joints of robot, a Robot or a shipped name) to the target; without "
-          "a robot every move's casing and handle are checked (InputError naming the first colliding pose), with a "
-          "robot the optimal joint path among collision-free paths (casing, handle and links checked at every "
-          "candidate and along every joint-interpolated move). Returns a TrajectoryPlan.")
-          .c_str());
+      "The CLI's `plan trajectory` as one call (planning/plan_trajectory.h): lift-arc-lower trajectory from the "
+      "start (a coil pose, or the FK of start_joints of robot, a Robot or a shipped name) to the target; without "
+      "a robot every move's casing and handle are checked (InputError naming the first colliding pose), with a "
+      "robot the optimal joint path among collision-free paths (casing, handle and links checked at every "
+      "candidate and along every joint-interpolated move). Returns a TrajectoryPlan.",
+      "head"_a, "target"_a, "start"_a = py::none(), "robot"_a = py::none(), "start_joints"_a = py::none(),
+      "image_to_robot"_a = identity, "tool"_a = identity);
 }
 
 }  // namespace cm::py_bindings

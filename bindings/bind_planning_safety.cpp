@@ -17,8 +17,7 @@ using Window = std::pair<double, double>;
 void bind_planning_safety(py::module_& m) {
   auto pl = m.def_submodule("planning");
   pl.def(
-      "relax_pitch", [](const Pose& pose, double deg) { return Pose(relax_pitch(pose, deg)); }, py::arg("pose"),
-      py::arg("deg"),
+      "relax_pitch", [](const Pose& pose, double deg) { return Pose(relax_pitch(pose, deg)); }, "pose"_a, "deg"_a,
       "Eq. (3.26): the coil pose (4x4) turned about its own x axis, the axis across the handle ([Matthaeus2008]'s "
       "y axis, footnote 10), by deg; deg > 0 brings the handle end towards the head and raises the front rim.");
 
@@ -29,7 +28,7 @@ void bind_planning_safety(py::module_& m) {
   CM_MEMBERS(loop, def_readonly, LoopResult, latency_s, compensation_time_s, loop_rate_hz, loops, moves, refused,
              rms_error_mm, max_error_mm, final_error_mm, rms_error_deg, stopped, stop_t_s)
       .def(
-          "to_dict", [](const LoopResult& r, bool samples) { return to_json(r, samples); }, py::arg("samples") = true,
+          "to_dict", [](const LoopResult& r, bool samples) { return to_json(r, samples); }, "samples"_a = true,
           "the JSON of `corticomap simulate compensation` (without its motion and robot keys)");
   using HM = HeadMotionScript;
   Options<HM>(pl, "HeadMotionScript",
@@ -63,7 +62,9 @@ void bind_planning_safety(py::module_& m) {
             s.fault_t_s = f ? std::optional(f->first) : std::nullopt;
             if (f) s.fault_speed_mm_s = f->second;
           })
-      .rw("sample_rate", &LS::sample_rate_hz, "seed", &LS::seed);
+      .rw("sample_rate", &LS::sample_rate_hz, "seed", &LS::seed)
+      .nest(&LS::predictor)
+      .nest(&LS::safety);
   Options<PredictorSettings>(pl, "PredictorSettings",
                              "predictor_acceleration: Kalman white-acceleration sigmas of "
                              "the head (mm/s^2, deg/s^2)")
@@ -75,29 +76,22 @@ void bind_planning_safety(py::module_& m) {
       .rw("max_joint_speed_fraction", &SL::joint_speed_fraction, "max_coil_speed", &SL::max_coil_speed_mm_s,
           "max_marker_loss", &SL::max_marker_loss_s, "max_head_speed", &SL::max_head_speed_mm_s, "v_crit",
           &SL::v_crit_mm_s, "velocity_average", &SL::velocity_average);
-  pl.def(
-      "simulate_compensation_loop",
-      [](const std::optional<Eigen::Vector3d>& direction, const py::kwargs& kw) {
-        HM h;
-        LS s;
-        set_options(kw, h, s, s.predictor, s.safety);
-        const robot::Robot viper = robot::Robot::load("adept-viper-s850");
-        py::gil_scoped_release release;
-        return simulate_example_loop(viper, h, direction, s);
+  def_options<HM, LS>(
+      pl, "simulate_compensation_loop",
+      [](const std::optional<Eigen::Vector3d>& direction, const HM& h, const LS& s) {
+        return simulate_example_loop(robot::Robot::load("adept-viper-s850"), h, direction, s);
       },
-      py::arg("direction") = py::none(),
-      options_doc<HM, LS, PredictorSettings, SL>(
-          "`corticomap simulate compensation`: the motion-compensation loop of the example set-up (Viper s850, head "
-          "marker 130 mm from the coil) against a head motion script (direction default: from the coil to the head "
-          "marker); same options and JSON keys as the CLI.")
-          .c_str());
+      "`corticomap simulate compensation`: the motion-compensation loop of the example set-up (Viper s850, head "
+      "marker 130 mm from the coil) against a head motion script (direction default: from the coil to the head "
+      "marker); same options and JSON keys as the CLI.",
+      "direction"_a = py::none());
 
-  CM_MEMBERS(result_class<ApproachResult>(pl, "ApproachResult",
-                                          "planning.simulate_contact: contact_time_s, detect_time_s (-1: none), "
-                                          "max_penetration_mm, penetration_bound_mm, final_distance_mm (> 0: clear), "
-                                          "stopped, emergency, backed_off, the trace t_s, distance_mm, force_N"),
-             def_readonly, ApproachResult, contact_time_s, detect_time_s, max_penetration_mm, penetration_bound_mm,
-             final_distance_mm, stopped, emergency, backed_off, t_s, distance_mm, force_N);
+  CM_CLASS(pl, ApproachResult,
+           "planning.simulate_contact: contact_time_s, detect_time_s (-1: none), max_penetration_mm, "
+           "penetration_bound_mm, final_distance_mm (> 0: clear), stopped, emergency, backed_off, the trace t_s, "
+           "distance_mm, force_N",
+           contact_time_s, detect_time_s, max_penetration_mm, penetration_bound_mm, final_distance_mm, stopped,
+           emergency, backed_off, t_s, distance_mm, force_N);
   using FS = ForceSensorModel;
   Options<FS>(pl, "ForceSensorModel",
               "the sensor: rate (Hz), noise (N per component), coil mass (kg), contact stiffness (N/mm), weak "
@@ -113,18 +107,10 @@ void bind_planning_safety(py::module_& m) {
       .rw("start_distance", &AS::start_distance_mm, "surface_error", &AS::surface_error_mm, "approach_speed",
           &AS::speed_mm_s, "deceleration", &AS::deceleration_mm_s2, "tilt", &AS::tilt_deg, "baseline",
           &AS::use_baseline, "duration", &AS::duration_s, "seed", &AS::seed);
-  pl.def(
-      "simulate_contact",
-      [](const py::kwargs& kw) {
-        FS s;
-        AS a;
-        set_options(kw, s, a);
-        return simulate_contact_approach(s, a);
-      },
-      options_doc<AS, FS>("`corticomap simulate contact`: the force-sensor approach ([Matthaeus2008] Sec. 3.5.1): "
-                          "contact -> normal stop and back off, strong force -> emergency stop; judged against the "
-                          "approach's baseline reading (the coil weight).")
-          .c_str());
+  def_options<FS, AS>(pl, "simulate_contact", &simulate_contact_approach,
+                      "`corticomap simulate contact`: the force-sensor approach ([Matthaeus2008] Sec. 3.5.1): contact "
+                      "-> normal stop and back off, strong force -> emergency stop; judged against the approach's "
+                      "baseline reading (the coil weight).");
 }
 
 }  // namespace cm::py_bindings

@@ -10,40 +10,33 @@ namespace cm::py_bindings {
 namespace {
 using namespace cm::registration;
 
-py::array flags(const std::vector<char>& v) {
-  return to_numpy(column(v, [](char c) { return c != 0; }));
-}
-
 }  // namespace
 
 void bind_registration(py::module_& m) {
   auto reg =
       m.def_submodule("registration", "head-to-image registration: Horn landmarks, ICP, 3 x RMS outlier deletion");
-  CM_MEMBERS(result_class<LandmarkTransform>(reg, "LandmarkTransform",
-                                             "^I T_H from landmark pairs (Horn): T, residuals |image_i - T head_i| per "
-                                             "landmark and fre_rms, their RMS (mm), names of the landmarks"),
-             def_readonly, LandmarkTransform, T, residuals, fre_rms, names);
-  CM_MEMBERS(
-      result_class<IcpResult>(reg, "IcpResult",
-                              "point-to-point ICP with 3 x RMS outlier deletion: T = ^I T_H, inlier (N,) bool, "
-                              "distance (N,) of T p to the surface after the last run, iterations (all runs), "
-                              "rounds (runs), outliers (deleted points), rms, mean, max of the kept points (mm)"),
-      def_readonly, IcpResult, T, distance, iterations, rounds, outliers, rms, mean, max)
-      .def_property_readonly("inlier", [](const IcpResult& r) { return flags(r.inlier); });
-  CM_MEMBERS(result_class<HeadRegistration>(reg, "HeadRegistration", "CLI `register`: landmark transform, then ICP"),
-             def_readonly, HeadRegistration, landmarks, icp);
-  CM_MEMBERS(py::class_<NamedPointPairs>(reg, "NamedPointPairs", "named points: image and head (N, 3) coordinates, mm"),
-             def_readonly, NamedPointPairs, names, image, head);
-  CM_MEMBERS(result_class<Digitization>(reg, "Digitization",
-                                        "a simulated digitisation: points (n, 3) head-marker mm, outlier (n,) bool "
-                                        "(planted), landmarks (image = fiducial, head = noisy digitised landmark), "
-                                        "targets (true positions in both frames), T_head_from_image"),
-             def_readonly, Digitization, points, landmarks, targets, T_head_from_image)
-      .def_property_readonly("outlier", [](const Digitization& d) { return flags(d.outlier); });
-  CM_MEMBERS(Options<IcpOptions>(reg, "IcpOptions",
-                                 "ICP: reject_outliers (3 x RMS deletion), outlier_factor, tolerance (relative RMS "
-                                 "change), max_iterations per run, max_rounds of deletion"),
-             rw, IcpOptions, reject_outliers, outlier_factor, tolerance, max_iterations, max_rounds);
+  CM_CLASS(reg, LandmarkTransform,
+           "^I T_H from landmark pairs (Horn): T, residuals |image_i - T head_i| per landmark and fre_rms, their RMS "
+           "(mm), names of the landmarks",
+           T, residuals, fre_rms, names);
+  fields(CM_CLASS(reg, IcpResult,
+                  "point-to-point ICP with 3 x RMS outlier deletion: T = ^I T_H, inlier (N,) bool, distance (N,) of T "
+                  "p to the surface after the last run, iterations (all runs), rounds (runs), outliers (deleted "
+                  "points), rms, mean, max of the kept points (mm)",
+                  T, distance, iterations, rounds, outliers, rms, mean, max),
+         "inlier", [](const IcpResult& r) { return flags(r.inlier); });
+  CM_CLASS(reg, HeadRegistration, "CLI `register`: landmark transform, then ICP", landmarks, icp);
+  CM_CLASS(reg, NamedPointPairs, "named points: image and head (N, 3) coordinates, mm", names, image, head);
+  fields(CM_CLASS(reg, Digitization,
+                  "a simulated digitisation: points (n, 3) head-marker mm, outlier (n,) bool (planted), landmarks "
+                  "(image = fiducial, head = noisy digitised landmark), targets (true positions in both frames), "
+                  "T_head_from_image",
+                  points, landmarks, targets, T_head_from_image),
+         "outlier", [](const Digitization& d) { return flags(d.outlier); });
+  CM_OPTIONS(reg, IcpOptions,
+             "ICP: reject_outliers (3 x RMS deletion), outlier_factor, tolerance (relative RMS change), max_iterations "
+             "per run, max_rounds of deletion",
+             reject_outliers, outlier_factor, tolerance, max_iterations, max_rounds);
 
   reg.def(
       "horn",
@@ -51,16 +44,16 @@ void bind_registration(py::module_& m) {
         require_finite(P, "P"), require_finite(Q, "Q");
         return horn_points(P, Q);
       },
-      py::arg("P"), py::arg("Q"), "Horn's closed form: rigid 4x4 T minimising sum |Q_i - T P_i|^2; (N, 3) arrays, mm.");
-  using Names = std::optional<std::vector<std::string>>;
+      "P"_a, "Q"_a, "Horn's closed form: rigid 4x4 T minimising sum |Q_i - T P_i|^2; (N, 3) arrays, mm.");
+  using Names = std::vector<std::string>;
   reg.def(
       "landmark_transform",
       [](const PointMatrix& head, const PointMatrix& image, const Names& names) {
         LandmarkTransform t = landmark_transform(head, image);
-        t.names = names.value_or(std::vector<std::string>{});
+        t.names = names;
         return t;
       },
-      py::arg("head"), py::arg("image"), py::arg("names") = py::none(),
+      "head"_a, "image"_a, "names"_a = Names{},
       "^I T_H from >= 3 non-collinear landmark pairs and its FRE (mm); names label the residuals in to_dict().");
   reg.def(
       "closest_points",
@@ -71,63 +64,48 @@ void bind_registration(py::module_& m) {
         SurfaceClosestPoint(s).closest(queries, out.first, out.second);
         return out;
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("queries"),
-      "Exact closest points on the triangles and their distances (mm).");
-  reg.def(
-      "icp",
+      "vertices"_a, "faces"_a, "queries"_a, "Exact closest points on the triangles and their distances (mm).");
+  def_options<IcpOptions>(
+      reg, "icp",
       [](const PointMatrix& vertices, const MeshFaces& faces, const PointMatrix& points, const Pose& start,
-         const py::kwargs& kw) {
-        const TriangleMesh s = mesh_from_numpy(vertices, faces);
-        const auto o = options<IcpOptions>(kw);
-        py::gil_scoped_release release;
-        return icp(SurfaceClosestPoint(s), points, start, o);
-      },
-      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("start"),
-      options_doc<IcpOptions>(
-          "Point-to-point ICP (Besl-McKay accelerated) from `start`, 3 x RMS outlier deletion until none is left.")
-          .c_str());
-  reg.def(
-      "register",
+         const IcpOptions& o) { return icp(SurfaceClosestPoint(mesh_from_numpy(vertices, faces)), points, start, o); },
+      "Point-to-point ICP (Besl-McKay accelerated) from `start`, 3 x RMS outlier deletion until none is left.",
+      "vertices"_a, "faces"_a, "points"_a, "start"_a);
+  def_options<IcpOptions>(
+      reg, "register",
       [](const PointMatrix& vertices, const MeshFaces& faces, const PointMatrix& points,
          const PointMatrix& head_landmarks, const PointMatrix& image_landmarks, const Names& names,
-         const py::kwargs& kw) {
-        const TriangleMesh s = mesh_from_numpy(vertices, faces);
-        const auto o = options<IcpOptions>(kw);
-        py::gil_scoped_release release;
-        HeadRegistration r = register_head(SurfaceClosestPoint(s), points, head_landmarks, image_landmarks, o);
-        r.landmarks.names = names.value_or(std::vector<std::string>{});
+         const IcpOptions& o) {
+        HeadRegistration r = register_head(SurfaceClosestPoint(mesh_from_numpy(vertices, faces)), points,
+                                           head_landmarks, image_landmarks, o);
+        r.landmarks.names = names;
         return r;
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("head_landmarks"), py::arg("image_landmarks"),
-      py::arg("landmark_names") = py::none(),
-      options_doc<IcpOptions>(
-          "[Matthaeus2008] §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).")
-          .c_str());
+      "[Matthaeus2008] §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).",
+      "vertices"_a, "faces"_a, "points"_a, "head_landmarks"_a, "image_landmarks"_a, "landmark_names"_a = Names{});
   reg.def(
       "target_errors",
       [](const Pose& T, const PointMatrix& head, const PointMatrix& image) {
         require_rigid(T, "T");
         return Eigen::VectorXd(target_errors(T, head, image));
       },
-      py::arg("T"), py::arg("head"), py::arg("image"), "|T head_i - image_i| (mm).");
-  reg.def("read_fiducials", &read_fiducials, py::arg("path"),
+      "T"_a, "head"_a, "image"_a, "|T head_i - image_i| (mm).");
+  reg.def("read_fiducials", &read_fiducials, "path"_a,
           "meshes/fsaverage_fiducials.json: {name: (3,) mm} with nasion, lpa, rpa and the 10-20 positions.");
-  CM_MEMBERS(Options<DigitizationOptions>(reg, "DigitizationOptions",
-                                          "n points, noise and landmark_noise (mm), the random head pose "
-                                          "(max_translation mm, max_rotation deg), face_fraction, the hat and face "
-                                          "regions (mm), outlier_fraction and its distances (mm), landmarks, targets, "
-                                          "seed (lib/registration/simulate_digitization.h)"),
-             rw, DigitizationOptions, n, noise, landmark_noise, max_translation, max_rotation, face_fraction,
-             hat_height, face_front, face_low, face_half_width, outlier_fraction, outlier_min, outlier_max, landmarks,
-             targets, seed);
-  reg.def(
-      "simulate_digitization",
-      [](const PointMatrix& vertices, const MeshFaces& faces, const Fiducials& fiducials, const py::kwargs& kw) {
-        return simulate_digitization(mesh_from_numpy(vertices, faces), fiducials, options<DigitizationOptions>(kw));
+  CM_OPTIONS(reg, DigitizationOptions,
+             "n points, noise and landmark_noise (mm), the random head pose (max_translation mm, max_rotation deg), "
+             "face_fraction, the hat and face regions (mm), outlier_fraction and its distances (mm), landmarks, "
+             "targets, seed (lib/registration/simulate_digitization.h)",
+             n, noise, landmark_noise, max_translation, max_rotation, face_fraction, hat_height, face_front, face_low,
+             face_half_width, outlier_fraction, outlier_min, outlier_max, landmarks, targets, seed);
+  def_options<DigitizationOptions>(
+      reg, "simulate_digitization",
+      [](const PointMatrix& vertices, const MeshFaces& faces, const Fiducials& fiducials,
+         const DigitizationOptions& o) {
+        return simulate_digitization(mesh_from_numpy(vertices, faces), fiducials, o);
       },
-      py::arg("vertices"), py::arg("faces"), py::arg("fiducials"),
-      options_doc<DigitizationOptions>("Synthetic digitisation (hat + face points, noisy landmarks, random head pose).")
-          .c_str());
+      "Synthetic digitisation (hat + face points, noisy landmarks, random head pose).", "vertices"_a, "faces"_a,
+      "fiducials"_a);
 }
 
 }  // namespace cm::py_bindings

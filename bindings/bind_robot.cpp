@@ -12,21 +12,20 @@ void bind_robot(py::module_& m) {
   using robot::OpwParameters;
   using robot::Robot;
   auto r = m.def_submodule("robot", "6R arms with ortho-parallel base and spherical wrist (OPW)");
-  CM_MEMBERS(py::class_<OpwParameters>(r, "OpwParameters",
-                                       "OPW link lengths a1, a2, b, c1..c4 (mm), offsets_deg (theta = sign * q - "
-                                       "offset) and signs"),
-             def_readonly, OpwParameters, a1, a2, b, c1, c2, c3, c4, offsets_deg, signs);
-  CM_MEMBERS(py::class_<Robot>(r, "Robot", "an OPW arm: name, source, joint limits lower_deg, upper_deg, opw"),
-             def_readonly, Robot, name, source, lower_deg, upper_deg, opw)
-      .def_static("load", &Robot::load, py::arg("name_or_path"),
+  CM_CLASS(r, OpwParameters,
+           "OPW link lengths a1, a2, b, c1..c4 (mm), offsets_deg (theta = sign * q - offset) and signs", a1, a2, b, c1,
+           c2, c3, c4, offsets_deg, signs);
+  CM_CLASS(r, Robot, "an OPW arm: name, source, joint limits lower_deg, upper_deg, opw", name, source, lower_deg,
+           upper_deg, opw)
+      .def_static("load", &Robot::load, "name_or_path"_a,
                   "A shipped robot by name (robots/*.json) or a robot JSON file.")
-      .def("forward", &robot::forward_kinematics, py::arg("q"), "Flange pose ^R T_E (4x4, mm) of joints q (degrees).")
+      .def("forward", &robot::forward_kinematics, "q"_a, "Flange pose ^R T_E (4x4, mm) of joints q (degrees).")
       .def(
           "inverse",
           [](const Robot& x, const Pose& T) {
             return column(robot::inverse_kinematics(x, T), [](const robot::IkSolution& s) { return s.q_deg; });
           },
-          py::arg("T"),
+          "T"_a,
           "All joint solutions within the limits, array (k, 6) in degrees; joints with range > 360 deg "
           "give one row per in-range value q + k*360.")
       .def(
@@ -34,15 +33,15 @@ void bind_robot(py::module_& m) {
           [](const Robot& x, const Pose& T) {
             return column(robot::inverse_kinematics(x, T), [](const robot::IkSolution& s) { return s.configuration; });
           },
-          py::arg("T"), "Configuration index (bit 0 arm back, bit 1 elbow, bit 2 hand flip) of each inverse() row.")
-      .def("unreachable_reason", &robot::unreachable_reason, py::arg("T"),
+          "T"_a, "Configuration index (bit 0 arm back, bit 1 elbow, bit 2 hand flip) of each inverse() row.")
+      .def("unreachable_reason", &robot::unreachable_reason, "T"_a,
            "'' when reachable, else 'workspace: ...' or 'joint limit: ...'.")
       .def(
           "jacobian", [](const Robot& x, const Joints& q) { return Eigen::MatrixXd(robot::geometric_jacobian(x, q)); },
-          py::arg("q"), "Geometric Jacobian (6, 6): rows v (mm/rad), omega (rad/rad) in the base frame.")
-      .def("configuration", &robot::configuration_of, py::arg("q"))
+          "q"_a, "Geometric Jacobian (6, 6): rows v (mm/rad), omega (rad/rad) in the base frame.")
+      .def("configuration", &robot::configuration_of, "q"_a)
       .def(
-          "within_limits", [](const Robot& x, const Joints& q) { return robot::within_limits(x, q); }, py::arg("q"))
+          "within_limits", [](const Robot& x, const Joints& q) { return robot::within_limits(x, q); }, "q"_a)
       .def("__repr__", [](const Robot& x) { return "<corticomap.robot.Robot " + x.name + ">"; });
   r.def("shipped_robots", &robot::shipped_robot_names, "Names of the robots in robots/.");
 }

@@ -69,8 +69,8 @@ void bind_stats(py::module_& m) {
         e.name,
         [s](const RowMatrix& X, const std::vector<double>& y, const std::string& device, const std::string& kind,
             const std::string& method) { return map_statistic(s, X, y, device, kind, method); },
-        py::arg("X"), py::arg("y"), py::arg("device") = field::device_name(field::Device::Auto),
-        py::arg("response_kind") = response_kind_name(d.kind), py::arg("method") = kendall_method_name(d.kendall),
+        "X"_a, "y"_a, "device"_a = field::device_name(field::Device::Auto),
+        "response_kind"_a = response_kind_name(d.kind), "method"_a = kendall_method_name(d.kendall),
         (e.doc + common).c_str());
   }
   st.def(
@@ -82,8 +82,8 @@ void bind_stats(py::module_& m) {
         warn_if(g.constant_responses);
         return g.map;
       },
-      py::arg("vertices"), py::arg("coil_centres"), py::arg("y"), py::arg("response_kind") = response_kind_name(d.kind),
-      py::arg("no_response_value") = kDefaultNoResponseValue,
+      "vertices"_a, "coil_centres"_a, "y"_a, "response_kind"_a = response_kind_name(d.kind),
+      "no_response_value"_a = kDefaultNoResponseValue,
       "Centre-of-gravity map ([Matthaeus2008] Eq. 4.15): normalised distance of each vertex (N, 3) mm to the "
       "response-weighted mean of the coil centres (n, 3) mm; nearest 0, farthest 1 (hotspot = minimum).");
   st.def(
@@ -95,22 +95,22 @@ void bind_stats(py::module_& m) {
         warn_if(g.constant_responses);
         return g.point;
       },
-      py::arg("coil_centres"), py::arg("y"), py::arg("response_kind") = response_kind_name(d.kind),
-      py::arg("no_response_value") = kDefaultNoResponseValue,
+      "coil_centres"_a, "y"_a, "response_kind"_a = response_kind_name(d.kind),
+      "no_response_value"_a = kDefaultNoResponseValue,
       "The weighted centre p_cog (3,) mm of Eq. 4.15 (threshold data, Eq. 4.18: sites with y >= "
       "no_response_value are non-responders and carry no weight; y_max is the largest responder threshold, "
       "weights y_max - y).");
-  st.def("sturges_bins", &sturges_bins, py::arg("n"), "NMI bin count for n pulses: ceil(log2 n) + 1.");
-  result_class<RegressionMap>(st, "RegressionMap",
-                              "per-vertex fits of one pyNIBS model (stats/regression.h): model (linear, exp, "
-                              "sigmoid4), r2 (n_vertices,) = 1 - SS_res / SS_tot in [0, 1], parameter_names, "
-                              "parameters {name: (n_vertices,)} in original units (x0: field at half-maximum)")
-      .def_property_readonly("model", [](const RegressionMap& r) { return regression_model_name(r.model); })
-      .def_property_readonly("r2", [](const RegressionMap& r) { return to_numpy(r.r2); })
-      .def_readonly("parameter_names", &RegressionMap::parameter_names)
-      .def_property_readonly("parameters", [](const RegressionMap& r) {
-        std::map<std::string, py::array> named;
-        for (size_t k = 0; k < r.parameter_names.size(); ++k) named[r.parameter_names[k]] = to_numpy(r.parameters[k]);
+  st.def("sturges_bins", &sturges_bins, "n"_a, "NMI bin count for n pulses: ceil(log2 n) + 1.");
+  fields(
+      CM_CLASS(st, RegressionMap,
+               "per-vertex fits of one pyNIBS model (stats/regression.h): model (linear, exp, sigmoid4), r2 "
+               "(n_vertices,) = 1 - SS_res / SS_tot in [0, 1], parameter_names, parameters {name: (n_vertices,)} "
+               "in original units (x0: field at half-maximum)",
+               r2, parameter_names),
+      "model", [](const RegressionMap& r) { return regression_model_name(r.model); }, "parameters",
+      [](const RegressionMap& r) {
+        std::map<std::string, std::vector<double>> named;
+        for (size_t k = 0; k < r.parameter_names.size(); ++k) named[r.parameter_names[k]] = r.parameters[k];
         return named;
       });
   st.def(
@@ -121,17 +121,15 @@ void bind_stats(py::module_& m) {
           return cl ? regression_map_opencl(kind, p, hm) : regression_map_cpu(kind, p, hm);
         });
       },
-      py::arg("X"), py::arg("y"), py::arg("model") = regression_model_name(RegressionModel::Sigmoid4),
-      py::arg("device") = field::device_name(field::Device::Auto),
+      "X"_a, "y"_a, "model"_a = regression_model_name(RegressionModel::Sigmoid4),
+      "device"_a = field::device_name(field::Device::Auto),
       "per-vertex least-squares fit of y on each row of X (n_vertices, n_pulses) with a pyNIBS model "
       "(linear, exp, sigmoid4; bounds and starts in kernels/stats_regression.h): a RegressionMap");
-  using SB = bench::StatsBenchmark;
-  CM_MEMBERS(
-      result_class<SB>(st, "StatsBenchmark",
-                       "statistic timings: opencl_device ('' without OpenCL), cpu_threads, timings (stat, device, "
-                       "method, n_vertices, n_pulses, seconds, checksum per case)"),
-      def_readonly, SB, opencl_device, cpu_threads)
-      .def_property_readonly("timings", [](const SB& b) { return nlohmann::json(b)["timings"]; });
+  fields(CM_CLASS(st, bench::StatsBenchmark,
+                  "statistic timings: opencl_device ('' without OpenCL), cpu_threads, timings (stat, device, method, "
+                  "n_vertices, n_pulses, seconds, checksum per case)",
+                  opencl_device, cpu_threads),
+         "timings", [](const bench::StatsBenchmark& b) { return nlohmann::json(b)["timings"]; });
   using SC = bench::StatsBenchmarkCase;
   Options<SC>(st, "StatsBenchmarkCase", "stat, Kendall method, the back ends timed")
       .choice("stat", &SC::stat, parse_statistic, statistic_name)
@@ -146,7 +144,7 @@ void bind_stats(py::module_& m) {
         py::gil_scoped_release release;
         return bench::run_stats_benchmark(cases, repeats);
       },
-      py::arg("sizes") = std::vector<std::pair<size_t, int>>{}, py::arg("repeats") = 3,
+      "sizes"_a = std::vector<std::pair<size_t, int>>{}, "repeats"_a = 3,
       options_doc<SC>("Statistic-only timings over synthetic field matrices; sizes [(n_vertices, n_pulses), ...], "
                       "default 327,684 x 34 and 100,000 x 1000. Not a test.")
           .c_str());

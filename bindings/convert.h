@@ -21,10 +21,15 @@
 #include <boost/preprocessor/stringize.hpp>
 #include <boost/preprocessor/variadic/to_seq.hpp>
 #include <cmath>
+#include <cstring>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/point_matrix.h"
@@ -32,6 +37,10 @@
 #include "core/triangle_mesh.h"
 #include "field/head_model.h"
 #include "robot/robot_model.h"
+
+namespace cm::mapping {
+struct StimulationRecords;
+}
 
 namespace cm::py_bindings {
 namespace py = pybind11;
@@ -82,68 +91,171 @@ py::array_t<typename T::Scalar, py::array::c_style | py::array::forcecast> load_
 }
 
 py::object json_to_python(const nlohmann::json& j);
+using namespace pybind11::literals;  // "name"_a for py::arg("name")
 
-// A result struct as a Python class: read-only attributes (def_readonly ...) are added by the
-// caller; to_dict() is the struct's to_json (lib), i.e. the CLI's JSON keys and units.
-// The lib's to_json is either nlohmann's `void to_json(json&, const T&)` or `json to_json(const T&)`.
+// A lib struct as a Python class (CM_CLASS): read-only attributes named as its members, and, where
+// lib has its to_json (nlohmann's `void to_json(json&, const T&)` or `json to_json(const T&)`),
+// to_dict(): that JSON as Python values, i.e. the CLI's keys and units. The class name is the C++
+// one without its namespace.
 template <class T, class = void>
 struct returns_json : std::false_type {};
 template <class T>
 struct returns_json<T, std::void_t<decltype(to_json(std::declval<const T&>()))>> : std::true_type {};
+template <class T, class = void>
+struct fills_json : std::false_type {};
+template <class T>
+struct fills_json<T, std::void_t<decltype(to_json(std::declval<nlohmann::json&>(), std::declval<const T&>()))>>
+    : std::true_type {};
+
+inline const char* python_name(const char* cpp) {
+  const char* colon = std::strrchr(cpp, ':');
+  return colon ? colon + 1 : cpp;
+}
 
 template <class T>
 py::class_<T> result_class(py::handle scope, const char* name, const char* doc) {
-  py::class_<T> c(scope, name, doc);
-  c.def(
-      "to_dict",
-      [](const T& r) {
-        if constexpr (returns_json<T>::value)
-          return nlohmann::json(to_json(r));
-        else
-          return nlohmann::json(r);
-      },
-      "the result as plain Python values: the keys and units of the CLI's JSON");
+  py::class_<T> c(scope, python_name(name), doc);
+  if constexpr (returns_json<T>::value)
+    c.def(
+        "to_dict", [](const T& r) { return nlohmann::json(to_json(r)); }, "the CLI's JSON (keys, units) as Python");
+  else if constexpr (fills_json<T>::value)
+    c.def(
+        "to_dict", [](const T& r) { return nlohmann::json(r); }, "the CLI's JSON (keys, units) as Python");
   return c;
 }
 
-// Read-only attributes from (name, member) pairs: fields(cls, "X", &T::X, "rms", &T::rms, ...); the
-// class docstring documents them (units, frames). CM_MEMBERS(cls, def_readonly, T, a, b) is
-// cls.def_readonly("a", &T::a).def_readonly("b", &T::b), for attributes named as their members.
+// f(x) for every x of v (a column of a vector of structs).
+template <class T, class F>
+auto column(const std::vector<T>& v, F f) {
+  std::vector<std::decay_t<decltype(f(v[0]))>> out;
+  for (const auto& x : v) out.push_back(f(x));
+  return out;
+}
+
+// f(p) for each row p (3,) of points (N, 3).
+template <class F>
+auto per_row(const PointMatrix& points, F f) {
+  std::vector<std::decay_t<decltype(f(Eigen::Vector3d()))>> out;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) out.push_back(f(points.row(i).transpose()));
+  return out;
+}
+
+// A 1-D numpy array of a vector of numbers or bools (std::vector<double> converts by itself).
+template <class T>
+py::array to_numpy(const std::vector<T>& v) {
+  py::array_t<T> a(py::ssize_t(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+// Attributes from (name, getter) pairs, a getter being a member pointer or a function of const T&:
+// fields(cls, "X", &T::X, "rms", [](const T& t) { ... }, ...); the class docstring documents them.
 template <class C>
 C fields(C c) {
   return c;
 }
-template <class C, class M, class... Rest>
-C fields(C c, const char* name, M member, Rest... rest) {
-  c.def_readonly(name, member);
+template <class C, class G, class... Rest>
+C fields(C c, const char* name, G get, Rest... rest) {
+  if constexpr (std::is_member_object_pointer_v<G>)
+    c.def_readonly(name, get);
+  else
+    c.def_property_readonly(name, get);
   return fields(c, rest...);
 }
+// Attributes of a part of T: via(cls, &T::part, "a", &Part::a, ...) is t.part.a; with a vector part
+// (std::vector<E> T::*) each attribute is the column [e.a for e in t.part] (a list, an array of
+// float64 or of shapes; as_array(get): an array of any numbers). A getter is a member pointer or a
+// function of the element.
+template <class G>
+struct AsArray {
+  G get;
+};
+template <class G>
+AsArray<G> as_array(G get) {
+  return {get};
+}
+template <class G>
+struct is_as_array : std::false_type {};
+template <class G>
+struct is_as_array<AsArray<G>> : std::true_type {};
+template <class C, class P>
+C via(C c, P) {
+  return c;
+}
+template <class C, class P, class G, class... Rest>
+C via(C c, P part, const char* name, G get, Rest... rest) {
+  c.def_property_readonly(name, [part, get](const typename C::type& t) {
+    const auto& p = t.*part;
+    constexpr bool vector = py::detail::is_template_base_of<std::vector, std::decay_t<decltype(p)>>::value;
+    if constexpr (is_as_array<G>::value && vector)
+      return to_numpy(column(p, [&](const auto& e) { return std::invoke(get.get, e); }));
+    else if constexpr (is_as_array<G>::value)
+      return to_numpy(std::invoke(get.get, p));
+    else if constexpr (vector)
+      return column(p, [&](const auto& e) { return std::invoke(get, e); });
+    else
+      return std::invoke(get, p);
+  });
+  return via(c, part, rest...);
+}
+
+// CM_CLASS(scope, T, doc, a, b) binds T (result_class) with the read-only attributes a and b.
 #define CM_MEMBER_(r, method_type, m) \
   .BOOST_PP_SEQ_ELEM(0, method_type)(BOOST_PP_STRINGIZE(m), &BOOST_PP_SEQ_ELEM(1, method_type)::m)
 #define CM_MEMBERS(cls, method, T, ...) \
   cls BOOST_PP_SEQ_FOR_EACH(CM_MEMBER_, (method)(T), BOOST_PP_VARIADIC_TO_SEQ(__VA_ARGS__))
+#define CM_CLASS(scope, T, doc, ...) CM_MEMBERS(result_class<T>(scope, #T, doc), def_readonly, T, __VA_ARGS__)
 
 // Option structs as keyword arguments. An option struct T is bound once as a Python class
 // (Options<T>) whose read-write attributes are its options by their Python names (the CLI's, '-'
-// as '_'); a function takes them as **options and sets them on T's defaults with set_options, so
-// every default is the struct's own. options_doc<T...>() lists them with those defaults.
+// as '_'), and whose nested option structs (nest) add theirs; a function takes them as **options
+// (def_options) set on T's defaults, so every default is the struct's own, and its docstring lists
+// them with those defaults. CM_OPTIONS(scope, T, doc, a, b) binds T with the options a and b.
 template <class T>
-std::vector<std::string>& option_names() {
-  static std::vector<std::string> names;
-  return names;
+struct OptionTable {
+  std::vector<std::string> names;
+  std::vector<std::function<bool(T&, const std::string&, py::handle)>> set_nested;
+  std::vector<std::function<std::string(const T&)>> doc_nested;
+  static OptionTable& get() {
+    static OptionTable table;
+    return table;
+  }
+};
+
+// Sets the keyword option `key` on target (or on a nested struct); false when T has no such option.
+template <class T>
+bool set_option(T& target, const std::string& key, py::handle value) {
+  const auto& t = OptionTable<T>::get();
+  if (std::find(t.names.begin(), t.names.end(), key) != t.names.end()) {
+    py::cast(&target, py::return_value_policy::reference).attr(key.c_str()) = value;
+    return true;
+  }
+  for (const auto& set : t.set_nested)
+    if (set(target, key, value)) return true;
+  return false;
+}
+
+// " a=1, b='x'," for the options of `values`.
+template <class T>
+std::string option_list(const T& values) {
+  std::string s;
+  const py::object o = py::cast(&values, py::return_value_policy::reference);
+  for (const auto& n : OptionTable<T>::get().names) s += " " + n + "=" + std::string(py::repr(o.attr(n.c_str()))) + ",";
+  for (const auto& doc : OptionTable<T>::get().doc_nested) s += doc(values);
+  return s;
 }
 
 template <class T>
 class Options : public py::class_<T> {
  public:
-  Options(py::handle scope, const char* name, const char* doc) : py::class_<T>(scope, name, doc) {
+  Options(py::handle scope, const char* name, const char* doc) : py::class_<T>(scope, python_name(name), doc) {
     this->def(py::init<>());
   }
   // Members stored as they are: rw("name", &T::member, ...).
   Options& rw() { return *this; }
   template <class M, class... Rest>
   Options& rw(const char* name, M T::*member, Rest... rest) {
-    option_names<T>().push_back(name);
+    OptionTable<T>::get().names.push_back(name);
     this->def_readwrite(name, member);
     return rw(rest...);
   }
@@ -170,21 +282,23 @@ class Options : public py::class_<T> {
   // Anything else (a unit, a nested member): get(t) and set(t, value).
   template <class G, class S>
   Options& prop(const char* name, G get, S set) {
-    option_names<T>().push_back(name);
+    OptionTable<T>::get().names.push_back(name);
     this->def_property(name, get, set);
     return *this;
   }
+  // The options of a member struct (bound as Options<S> before) as T's own keywords.
+  template <class S>
+  Options& nest(S T::*sub) {
+    OptionTable<T>::get().set_nested.push_back(
+        [sub](T& t, const std::string& k, py::handle v) { return set_option(t.*sub, k, v); });
+    OptionTable<T>::get().doc_nested.push_back([sub](const T& t) { return option_list(t.*sub); });
+    return *this;
+  }
 };
+#define CM_OPTIONS(scope, T, doc, ...) CM_MEMBERS(Options<T>(scope, #T, doc), rw, T, __VA_ARGS__)
 
-// Sets the keyword options on the first of targets... that has each (all that have it); an
-// unknown keyword is a TypeError as for any Python function.
-template <class T>
-bool set_option(T& target, const std::string& key, py::handle value) {
-  const auto& names = option_names<T>();
-  if (std::find(names.begin(), names.end(), key) == names.end()) return false;
-  py::cast(&target, py::return_value_policy::reference).attr(key.c_str()) = value;
-  return true;
-}
+// Sets the keyword options on every target that has each; an unknown keyword is a TypeError as for
+// any Python function.
 template <class... T>
 void set_options(const py::kwargs& options, T&... targets) {
   for (const auto& [key, value] : options) {
@@ -192,23 +306,47 @@ void set_options(const py::kwargs& options, T&... targets) {
     if (!(set_option(targets, k, value) | ...)) throw py::type_error("unexpected keyword argument '" + k + "'");
   }
 }
-template <class T>
-T options(const py::kwargs& kw) {
-  T t;
-  set_options(kw, t);
-  return t;
-}
 
-// "\n\nOptions (keyword = default): a=1, b='x', ..." for the docstring of a function taking **options.
+// "<doc>\n\nOptions (keyword = default): a=1, b='x', ..." for a function taking **options.
 template <class... T>
 std::string options_doc(const std::string& doc) {
   std::string s = doc + "\n\nOptions (keyword = default):";
-  auto add = [&s](py::object defaults, const std::vector<std::string>& names) {
-    for (const auto& n : names) s += " " + n + "=" + std::string(py::repr(defaults.attr(n.c_str()))) + ",";
-  };
-  (add(py::cast(T{}), option_names<T>()), ...);
+  ((s += option_list(T{})), ...);
   s.back() = '.';
   return s;
+}
+
+// def_options<O...>(scope, name, f, doc, "a"_a, ...) binds f(a, ..., const O&...) as
+// name(a, ..., **options): the options O... from the keywords, f called without the GIL.
+template <class... T>
+struct types {};
+template <class A, size_t... I>
+types<std::tuple_element_t<I, A>...> first_types(std::index_sequence<I...>) {
+  return {};
+}
+template <class F>
+struct signature : signature<decltype(&F::operator())> {};
+template <class R, class... A>
+struct signature<R (*)(A...)> {
+  using args = std::tuple<A...>;
+};
+template <class R, class C, class... A>
+struct signature<R (C::*)(A...) const> : signature<R (*)(A...)> {};
+
+template <class... O, class F, class... L>
+auto with_options(F f, types<L...>) {
+  return [f](L... lead, const py::kwargs& kw) {
+    std::tuple<O...> o;
+    std::apply([&kw](O&... x) { set_options(kw, x...); }, o);
+    py::gil_scoped_release release;
+    return std::apply([&](const O&... x) { return f(std::forward<L>(lead)..., x...); }, o);
+  };
+}
+template <class... O, class S, class F, class... Args>
+void def_options(S& scope, const char* name, F f, const std::string& doc, const Args&... args) {
+  using A = typename signature<std::decay_t<F>>::args;
+  const auto lead = first_types<A>(std::make_index_sequence<std::tuple_size_v<A> - sizeof...(O)>{});
+  scope.def(name, with_options<O...>(f, lead), args..., options_doc<O...>(doc).c_str());
 }
 
 // The head-model keywords of field.efield and mapping.map (bound in bind_field.cpp): head_model
@@ -232,25 +370,19 @@ void require_field_matrix(const RowMatrix& X, size_t n_responses);
 // A rigid transform T with target ~ T source (Horn), from (N, 3) point arrays.
 Pose horn_points(const PointMatrix& source, const PointMatrix& target);
 
-// f(x) for every x of v (a column of a vector of structs).
-template <class T, class F>
-auto column(const std::vector<T>& v, F f) {
-  std::vector<std::decay_t<decltype(f(v[0]))>> out;
-  for (const auto& x : v) out.push_back(f(x));
-  return out;
-}
-
-// A 1-D numpy array of a vector of numbers or bools (std::vector<double> converts by itself).
-template <class T>
-py::array to_numpy(const std::vector<T>& v) {
-  py::array_t<T> a(py::ssize_t(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
+// A vector of 0/1 chars as a bool array.
+inline py::array flags(const std::vector<char>& v) {
+  return to_numpy(column(v, [](char c) { return c != 0; }));
 }
 
 // A mesh from numpy vertices (N, 3) mm and faces (F, 3), validated (cm::InputError naming `what`),
 // with area-weighted vertex normals.
 TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces, const char* what = "surface");
+// Stimulation records from arrays (bind_mapping.cpp): poses (n, 4, 4), responses (n,) or (n, m);
+// None muscles or didt: make_stimulation_records' defaults.
+mapping::StimulationRecords stimulation_records(const std::vector<Pose>& poses, const Eigen::MatrixXd& responses,
+                                                const std::optional<std::vector<std::string>>& muscles,
+                                                const std::optional<std::vector<double>>& didt);
 
 void bind_core(py::module_& m);
 void bind_io(py::module_& m);

@@ -37,12 +37,12 @@ Pose horn_points(const PointMatrix& source, const PointMatrix& target) {
 
 void bind_core(py::module_& m) {
   auto core = m.def_submodule("core", "frames and transforms");
-  core.def("read_pose_file", &read_pose_file, py::arg("path"), py::arg("tolerance") = 1e-3,
+  core.def("read_pose_file", &read_pose_file, "path"_a, "tolerance"_a = 1e-3,
            "4x4 pose from a file of 4 rows of 4 numbers (^A T_B, row-major).");
-  core.def("rigid_inverse", &rigid_inverse, py::arg("T"));
+  core.def("rigid_inverse", &rigid_inverse, "T"_a);
   core.def("data_directory", &data_directory,
            "The folder of the shipped data (coils/, robots/): $CORTICOMAP_DATA_DIR, else the installed one.");
-  core.def("set_data_directory", &set_data_directory, py::arg("path"),
+  core.def("set_data_directory", &set_data_directory, "path"_a,
            "Data folder used when CORTICOMAP_DATA_DIR is unset (the package sets the installed one).");
 }
 
