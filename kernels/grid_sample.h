@@ -78,8 +78,9 @@ static inline int cm_grid_sample(cm_grid g, CM_GLOBAL const float* values, cm_ve
 }
 
 #else
-/* cm_grid_sample_clamped for CM_LANES points in float16 lanes: the cell positions and weights are
-   computed across lanes, the 8 nodes of each lane loaded and mixed as float4; inside: -1 / 0 per lane. */
+/* cm_grid_sample_clamped for CM_LANES points in float16 lanes: the cell positions and the 8 trilinear
+   weights are computed across lanes, then each lane sums its 8 nodes (float4) with its weights (the
+   same trilinear interpolation as the nested mixes, in 8 multiply-adds); inside: -1 / 0 per lane. */
 static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* values, cm_vec3 p, CM_MASK* inside) {
   const float inv_h = 1.0f / g.h.s0;
   CM_REAL fx = (p.x - g.ox) * inv_h, fy = (p.y - g.oy) * inv_h, fz = (p.z - g.oz) * inv_h;
@@ -91,20 +92,30 @@ static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* valu
   CM_INT ix = min(convert_int16(fx), g.nx - 2), iy = min(convert_int16(fy), g.ny - 2),
          iz = min(convert_int16(fz), g.nz - 2);
   const int sx = CM_GRID_NODE_STRIDE, sy = sx * g.nx, sz = sy * g.ny;
+  CM_REAL tx = fx - convert_float16(ix), ty = fy - convert_float16(iy), tz = fz - convert_float16(iz);
+  CM_REAL ux = 1.0f - tx, uy = 1.0f - ty, uz = 1.0f - tz;
+  CM_REAL w00 = uy * uz, w10 = ty * uz, w01 = uy * tz, w11 = ty * tz;
   int base[CM_LANES];
-  float t[3][CM_LANES], r[3][CM_LANES];
+  float w[8][CM_LANES], r[3][CM_LANES];
   vstore16(ix * sx + iy * sy + iz * sz, 0, base);
-  vstore16(fx - convert_float16(ix), 0, t[0]);
-  vstore16(fy - convert_float16(iy), 0, t[1]);
-  vstore16(fz - convert_float16(iz), 0, t[2]);
+  vstore16(ux * w00, 0, w[0]); /* node (0,0,0) */
+  vstore16(tx * w00, 0, w[1]); /* (1,0,0) */
+  vstore16(ux * w10, 0, w[2]); /* (0,1,0) */
+  vstore16(tx * w10, 0, w[3]); /* (1,1,0) */
+  vstore16(ux * w01, 0, w[4]); /* (0,0,1) */
+  vstore16(tx * w01, 0, w[5]); /* (1,0,1) */
+  vstore16(ux * w11, 0, w[6]); /* (0,1,1) */
+  vstore16(tx * w11, 0, w[7]); /* (1,1,1) */
   for (int k = 0; k < CM_LANES; ++k) {
     __global const float* v = values + base[k];
-    const float tx = t[0][k], ty = t[1][k], tz = t[2][k];
-    float4 c00 = mix(vload4(0, v), vload4(0, v + sx), tx);
-    float4 c10 = mix(vload4(0, v + sy), vload4(0, v + sy + sx), tx);
-    float4 c01 = mix(vload4(0, v + sz), vload4(0, v + sz + sx), tx);
-    float4 c11 = mix(vload4(0, v + sz + sy), vload4(0, v + sz + sy + sx), tx);
-    float4 c = mix(mix(c00, c10, ty), mix(c01, c11, ty), tz);
+    float4 c = w[0][k] * vload4(0, v);
+    c += w[1][k] * vload4(0, v + sx);
+    c += w[2][k] * vload4(0, v + sy);
+    c += w[3][k] * vload4(0, v + sy + sx);
+    c += w[4][k] * vload4(0, v + sz);
+    c += w[5][k] * vload4(0, v + sz + sx);
+    c += w[6][k] * vload4(0, v + sz + sy);
+    c += w[7][k] * vload4(0, v + sz + sy + sx);
     r[0][k] = c.x;
     r[1][k] = c.y;
     r[2][k] = c.z;
