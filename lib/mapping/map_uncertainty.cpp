@@ -5,8 +5,21 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <string>
+
+#include "core/input_error.h"
 
 namespace cm::mapping {
+namespace {
+
+// Both FWE functions read the null maxima as MotorMap's layers hold them: sorted, at least one.
+void check_null_maxima(const std::vector<double>& null_maxima) {
+  if (null_maxima.empty()) throw InputError("null_maxima: expected at least one permutation maximum");
+  if (!std::is_sorted(null_maxima.begin(), null_maxima.end()))
+    throw InputError("null_maxima: expected ascending order (MapResult.null_maxima is sorted)");
+}
+
+}  // namespace
 
 std::vector<std::vector<int>> permutation_samples(int n, int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -28,6 +41,7 @@ std::vector<std::vector<int>> bootstrap_samples(int n, int count, std::uint64_t 
 }
 
 std::vector<double> fwe_p_values(const std::vector<double>& values, const std::vector<double>& null_maxima) {
+  check_null_maxima(null_maxima);
   const double N = static_cast<double>(null_maxima.size());
   std::vector<double> p(values.size());
   for (size_t v = 0; v < values.size(); ++v) {
@@ -38,7 +52,8 @@ std::vector<double> fwe_p_values(const std::vector<double>& values, const std::v
 }
 
 double fwe_threshold(const std::vector<double>& null_maxima, double alpha) {
-  if (null_maxima.empty()) return 0;
+  check_null_maxima(null_maxima);
+  if (!(alpha > 0 && alpha < 1)) throw InputError("alpha: expected a value in (0, 1), got " + std::to_string(alpha));
   const size_t N = null_maxima.size();
   const size_t k = static_cast<size_t>(std::ceil((1.0 - alpha) * static_cast<double>(N + 1) - 1e-9));
   return null_maxima[std::min(N, std::max<size_t>(k, 1)) - 1];
@@ -61,8 +76,17 @@ HotspotRegion hotspot_region(const TriangleMesh& mesh, int h, const std::vector<
   r.n_bootstrap = static_cast<int>(hotspots.size());
   r.hotspot_vertex = h;
   const Eigen::Index V = mesh.vertices.rows();
+  if (h < 0 || h >= V)
+    throw InputError("hotspot_vertex: " + std::to_string(h) + " is outside the mesh (" + std::to_string(V) +
+                     " vertices)");
+  if (hotspots.empty()) throw InputError("bootstrap_hotspots: expected at least one replicate");
+  for (size_t k = 0; k < hotspots.size(); ++k)
+    if (hotspots[k] < 0 || hotspots[k] >= V)
+      throw InputError("bootstrap_hotspots[" + std::to_string(k) + "]: vertex " + std::to_string(hotspots[k]) +
+                       " is outside the mesh (" + std::to_string(V) + " vertices)");
+  if (!(confidence > 0 && confidence < 1))
+    throw InputError("confidence: expected a value in (0, 1), got " + std::to_string(confidence));
   r.mask.assign(V, 0.0);
-  if (h < 0 || h >= V || hotspots.empty()) return r;
   std::map<int, int> counts;
   for (int b : hotspots) ++counts[b];
   r.hotspot_frequency = static_cast<double>(std::count(hotspots.begin(), hotspots.end(), h)) / hotspots.size();

@@ -23,10 +23,12 @@ namespace cm::mapping {
 std::vector<std::vector<int>> permutation_samples(int n, int count, std::uint64_t seed);
 std::vector<std::vector<int>> bootstrap_samples(int n, int count, std::uint64_t seed);
 
-// (1 + #{null_maxima >= value}) / (N + 1) per value; null_maxima sorted ascending.
+// (1 + #{null_maxima >= value}) / (N + 1) per value; null_maxima sorted ascending, at least one
+// (cm::InputError otherwise, as MapResult.null_maxima holds them).
 std::vector<double> fwe_p_values(const std::vector<double>& values, const std::vector<double>& null_maxima);
 // The smallest null maximum m with p_fwe(m') <= alpha for every m' > m: the ceil((1 - alpha)(N + 1))-th
-// smallest (the largest when that exceeds N). Values above it are significant at alpha.
+// smallest (the largest when that exceeds N). Values above it are significant at alpha. InputError for
+// null maxima as fwe_p_values refuses them and alpha outside (0, 1).
 double fwe_threshold(const std::vector<double>& null_maxima, double alpha = 0.05);
 
 struct HotspotRegion {
@@ -46,6 +48,8 @@ struct HotspotRegion {
 nlohmann::json to_json(const HotspotRegion& r);
 
 constexpr size_t kExactExtentVertices = 20000;
+// InputError when hotspot_vertex or a replicate hotspot lies outside the mesh, there is no replicate,
+// or confidence is outside (0, 1).
 HotspotRegion hotspot_region(const TriangleMesh& mesh, int hotspot_vertex, const std::vector<int>& bootstrap_hotspots,
                              double confidence);
 

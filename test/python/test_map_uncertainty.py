@@ -118,3 +118,25 @@ def test_cli_summary_and_bad_counts(anatomy, tmp_path):
         assert "expected" in p.stderr
     with pytest.raises(ValueError, match="bootstrap: expected 0"):
         corticomap.map(pv, pf, s.poses, s.responses, coil, bootstrap=-5)
+
+
+def test_joining_functions_refuse_bad_input_with_the_librarys_messages():
+    v = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    f = np.array([[0, 1, 2]])
+    m = corticomap.mapping
+    with pytest.raises(ValueError, match="null_maxima: expected at least one"):
+        m.fwe_p_values([0.5], [])
+    with pytest.raises(ValueError, match="null_maxima: expected ascending order"):
+        m.fwe_threshold([2.0, 1.0])
+    with pytest.raises(ValueError, match="alpha: expected a value in"):
+        m.fwe_threshold([1.0, 2.0], alpha=1.0)
+    with pytest.raises(ValueError, match="hotspot_vertex: 3 is outside the mesh"):
+        m.hotspot_region(v, f, 3, [0])
+    with pytest.raises(ValueError, match=r"bootstrap_hotspots\[1\]: vertex 7"):
+        m.hotspot_region(v, f, 0, [0, 7])
+    with pytest.raises(ValueError, match="bootstrap_hotspots: expected at least one"):
+        m.hotspot_region(v, f, 0, [])
+    with pytest.raises(ValueError, match="confidence: expected a value in"):
+        m.hotspot_region(v, f, 0, [0], confidence=0.0)
+    assert m.fwe_p_values([0.5, 3.0], [1.0, 2.0]) == pytest.approx([1.0, 1 / 3])
+    assert list(m.hotspot_region(v, f, 0, [0, 0, 2], confidence=0.5).mask) == [1, 0, 0]

@@ -369,6 +369,30 @@ TEST(MapUncertainty, RegionAndMetricsOnAHandMadeMap) {
   EXPECT_EQ(p, (std::vector<double>{1.0, 0.75, 0.25}));
 }
 
+// The joining functions check their inputs themselves (Python's mapping.fwe_* / hotspot_region call them directly).
+TEST(MapUncertainty, JoiningFunctionsRefuseBadInput) {
+  TriangleMesh mesh;
+  mesh.vertices.resize(3, 3);
+  mesh.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  mesh.faces.resize(1, 3);
+  mesh.faces << 0, 1, 2;
+  EXPECT_THROW(fwe_p_values({0.5}, {}), InputError);
+  EXPECT_THROW(fwe_p_values({0.5}, {2, 1}), InputError);
+  EXPECT_THROW(fwe_threshold({}, 0.05), InputError);
+  EXPECT_THROW(fwe_threshold({1, 2}, 0.0), InputError);
+  EXPECT_THROW(fwe_threshold({1, 2}, 1.0), InputError);
+  EXPECT_THROW(fwe_threshold({1, 2}, std::nan("")), InputError);
+  EXPECT_DOUBLE_EQ(fwe_threshold({1, 2}, 0.5), 2);
+  EXPECT_THROW(hotspot_region(mesh, 3, {0}, 0.95), InputError);
+  EXPECT_THROW(hotspot_region(mesh, -1, {0}, 0.95), InputError);
+  EXPECT_THROW(hotspot_region(mesh, 0, {}, 0.95), InputError);
+  EXPECT_THROW(hotspot_region(mesh, 0, {0, 3}, 0.95), InputError);
+  EXPECT_THROW(hotspot_region(mesh, 0, {0, -2}, 0.95), InputError);
+  EXPECT_THROW(hotspot_region(mesh, 0, {0}, 1.0), InputError);
+  EXPECT_THROW(hotspot_region(mesh, 0, {0}, 0.0), InputError);
+  EXPECT_EQ(hotspot_region(mesh, 0, {0, 0, 2}, 0.5).mask, (std::vector<double>{1, 0, 0}));
+}
+
 TEST(MapUncertainty, BadCountsAreInputErrors) {
   Session s = make_session(10, 11);
   MapOptions o = options(field::Device::Cpu, FieldMode::Exact);
