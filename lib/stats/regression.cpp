@@ -44,11 +44,11 @@ struct RegressionArgs {
   cl_int V;
   cl::Buffer yc;
   cl_float syy, ymean, yscale, tmin, tmax;
-  cl_int n, model;
+  cl_int n;
   cl::Buffer out;
   cl_int out_offset;
   cl::Buffer params;
-  auto fields() const { return std::tie(X, V, yc, syy, ymean, yscale, tmin, tmax, n, model, out, out_offset, params); }
+  auto fields() const { return std::tie(X, V, yc, syy, ymean, yscale, tmin, tmax, n, out, out_offset, params); }
 };
 struct LinearArgs {
   cl::Buffer X;
@@ -173,10 +173,10 @@ void regression_map_opencl(RegressionModel m, const DeviceResponses& y, const cl
                 LinearArgs{X, V, y.centred, y.syy, y.ymean, y.yscale, y.n, out, off, params}, n_vertices);
     return;
   }
-  opencl::run(
-      "stats_regression.cl", "stats_regression_lanes",
-      RegressionArgs{X, V, y.centred, y.syy, y.ymean, y.yscale, y.tmin, y.tmax, y.n, model_code(m), out, off, params},
-      (n_vertices + 15) / 16);
+  opencl::run("stats_regression.cl",
+              m == RegressionModel::Exponential ? "stats_regression_exp" : "stats_regression_sigmoid4",
+              RegressionArgs{X, V, y.centred, y.syy, y.ymean, y.yscale, y.tmin, y.tmax, y.n, out, off, params},
+              (n_vertices + 15) / 16);
 }
 
 RegressionMap regression_map_opencl(RegressionModel m, const PreparedResponses& y, const HostMatrix& X) {

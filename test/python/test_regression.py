@@ -1,6 +1,7 @@
 """Regression maps (corticomap.stats.regression, `map --stat r2-*`) against an independent
-reference: SciPy's least_squares (trust-region reflective, bounded) from the same starts and with
-the same bounds, in the normalised coordinates of kernels/stats_regression.h, on a 2,000-vertex
+reference: SciPy's least_squares (trust-region reflective, bounded) from three fixed starts (for
+sigmoid4 the kernel uses two of them, u0 = 0.5 and 0.25, and two computed ones: docs/mapping.md) and
+with the same bounds, in the normalised coordinates of kernels/stats_regression.h, on a 2,000-vertex
 sample of a simulated session on fsaverage5. Also the fitted x0 at the planted hotspot."""
 from pathlib import Path
 
@@ -24,7 +25,8 @@ def normalised(x, y):
 
 
 def scipy_r2(x, y, model):
-    """Best R^2 over the starts of kernels/stats_regression.h, SciPy trf with the same bounds."""
+    """Best R^2 over three fixed starts (sigmoid4 u0 = 0.5, 0.25, 0.75; exp c = 1, 4, 10), SciPy trf with the
+    bounds of kernels/stats_regression.h."""
     u, t = normalised(x, y)
     syy = float((t * t).sum())
     if model == "sigmoid4":
@@ -91,7 +93,7 @@ def test_sigmoid_r2_matches_scipy_on_a_2000_vertex_sample(session, device):
     d = r.r2 - ref
     print(f"{device}: R^2 - SciPy: min {d.min():.2e}, max {d.max():.2e}, {np.sum(d > 1e-3)} vertices better by > 1e-3")
     assert np.all(np.isfinite(r.r2))
-    # Measured: min -3e-4 on both devices (docs/mapping.md), better than SciPy by > 1e-3 at 136 vertices.
+    # Measured: min -2.8e-4 on both devices (docs/mapping.md), better than SciPy by > 1e-3 at 135 vertices.
     assert d.min() >= -1e-3, f"vertex {int(np.argmin(d))}"
     assert int(np.argmax(r.r2)) == int(np.argmax(ref)) == h
     # The planted sigmoid's half-maximum field is the median field at the hotspot (simulate_mapping.h).

@@ -32,7 +32,8 @@ def numpy_tau_b(X, y, chunk=32768):
 
 def scipy_sigmoid_fit(x, y):
     """R^2 of sigmoid4 by scipy.optimize.least_squares (trf, 2-point Jacobian, as a per-element loop
-    like pyNIBS' regress_data would run it) from the three fixed starts of kernels/stats_regression.h."""
+    like pyNIBS' regress_data would run it) from the three fixed starts of the SciPy reference in
+    test/python/test_regression.py (kernels/stats_regression.h uses two of them and two computed ones)."""
     from scipy.optimize import least_squares
     lo, hi = x.min(), x.max()
     u = (x - lo) / (hi - lo)
