@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "bench/stats_benchmark.h"
 #include "coil/load_coil.h"
 #include "io/read_mesh.h"
 #include "mapping/motor_map.h"
@@ -89,6 +90,14 @@ std::map<std::string, double> run_map_benchmark(const MapBenchmarkOptions& o) {
     StimulationRecords rec1000 = simulate_mapping(region, head, coil, big);
     r["n1000_vertices"] = static_cast<double>(region.vertices.rows());
     for (auto& [name, d] : devices) r["tau_n1000_s_" + name] = time_map(region, rec1000, coil, d, FieldMode::Grid, r);
+    // The statistic alone at the same size (issue 14: <= 2 s), on a resident synthetic field matrix:
+    // the tau kernels' work does not depend on the values, and the field of tau_n1000_s_* is not in it.
+    StatsBenchmarkCase large;
+    large.n_vertices = static_cast<size_t>(region.vertices.rows());
+    large.n_pulses = 1000;
+    large.cpu = o.cpu;
+    for (const StatsTiming& t : run_stats_benchmark({large}, 1).timings)
+      r["tau_n1000_statistic_s_" + t.device] = t.seconds;
   }
   if (o.uncertainty && opencl::available()) {
     MappingSimulation s100 = sim;

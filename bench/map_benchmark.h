@@ -12,15 +12,17 @@ struct MapBenchmarkOptions {
   std::string cortex = "meshes/cortex_327684.vtp";
   std::string head = "meshes/fsaverage_head.vtp";
   std::string coil = "coils/MagStim-70.json";
-  bool cpu = true;         // also time the CPU reference (double): slow for exact fields
-  bool large_n = true;     // the n = 1000 case
-  bool uncertainty = true; // r2-sigmoid over 327,684 x 100 and 1000 permutations of tau (327,684 x 34), OpenCL
+  bool cpu = true;          // also time the CPU reference (double): slow for exact fields
+  bool large_n = true;      // the n = 1000 case
+  bool uncertainty = true;  // r2-sigmoid over 327,684 x 100 and 1000 permutations of tau (327,684 x 34), OpenCL
 };
 
 // Keys (seconds unless named otherwise): tau_full_cortex_s_{opencl,cpu}_{grid,exact} (field +
-// statistic; the one-off grid tabulation is grid_tabulation_s), tau_n1000_s_{opencl,cpu},
-// n_vertices, n_pulses, peak_rss_mb; with uncertainty (OpenCL only) r2_sigmoid_full_cortex_s (field +
-// fit, 100 pulses, grid) and permutations_1000_full_cortex_s (the resampling time of --permutations 1000).
+// statistic; the one-off grid tabulation is grid_tabulation_s), tau_n1000_s_{opencl,cpu} (field +
+// statistic) and tau_n1000_statistic_s_{opencl,cpu} (the statistic alone, bench/stats_benchmark.h, on
+// a resident synthetic field of the same size), n_vertices, n_pulses, peak_rss_mb; with uncertainty (OpenCL only)
+// r2_sigmoid_full_cortex_s (field + fit, 100 pulses, grid) and permutations_1000_full_cortex_s (the resampling time of
+// --permutations 1000).
 std::map<std::string, double> run_map_benchmark(const MapBenchmarkOptions& options);
 
 }  // namespace cm::bench
