@@ -109,7 +109,7 @@ def test_exp_and_linear_r2_against_scipy_and_numpy(session):
     d = r.r2 - ref
     print(f"exp: R^2 - SciPy: min {d.min():.2e}, max {d.max():.2e}")
     assert d[ref >= 0.2].min() >= -1e-3
-    assert d.min() >= -0.02  # measured -0.0098 (a noise vertex)
+    assert d.min() >= -0.02  # measured -0.0063 (a noise vertex; -0.0098 with the kernel before session 4)
     lin = corticomap.stats.regression(X, y, "linear", device="cpu")
     rho = np.array([np.corrcoef(x, y)[0, 1] for x in X])
     np.testing.assert_allclose(lin.r2, rho ** 2, atol=1e-12)
