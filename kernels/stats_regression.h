@@ -191,7 +191,7 @@ CM_INLINE void cm_reg_solve(CM_REAL* M, const CM_REAL* rhs, int np, CM_REAL* d) 
    stopped.
    Lanes in `done` (constant field) never move. Returns the cost at p. */
 CM_INLINE CM_REAL cm_reg_lm(int model, CM_GLOBAL const CM_SCALAR* x, CM_LONG stride, CM_REAL lo, CM_REAL inv_range,
-                            CM_GLOBAL const CM_SCALAR* t, int n, CM_SCALAR syy, CM_MASK done, const CM_SCALAR* blo,
+                            CM_GLOBAL const CM_SCALAR* t, int n, CM_MASK done, const CM_SCALAR* blo,
                             const CM_SCALAR* bhi, CM_REAL* p) {
   const int np = cm_reg_n_params(model);
   CM_REAL pt[CM_REG_MAX_PARAMS], A[CM_REG_MAX_PARAMS * CM_REG_MAX_PARAMS], g[CM_REG_MAX_PARAMS],
@@ -351,7 +351,7 @@ static inline CM_REAL cm_regression_nonlinear(int model, CM_GLOBAL const CM_SCAL
       p[2] = fmin(fmax(split ? split_b1 : grid_b1, CM_C(-2)), CM_C(2));
       p[3] = fmin(fmax(split ? split_b0 : grid_b0, CM_C(-2)), CM_C(2));
     }
-    const CM_REAL cost = cm_reg_lm(model, x, stride, lo, inv_range, t, n, syy, !ok, blo, bhi, p);
+    const CM_REAL cost = cm_reg_lm(model, x, stride, lo, inv_range, t, n, !ok, blo, bhi, p);
     const CM_MASK better = cost < best_cost;
     best_cost = better ? cost : best_cost;
     CM_UNROLL for (int i = 0; i < np; ++i) best[i] = better ? p[i] : best[i];
