@@ -1,10 +1,11 @@
 /* exp for the statistics kernels, in the common subset of C++17 and OpenCL C like cm_real.h.
    On the device cm_exp(x) = 2^(x log2 e) by range reduction to n + f, |f| <= 1/2, and the Cephes
-   exp2f polynomial on f (S. L. Moshier, Cephes Math Library, exp2f.c: relative error ~2 ulp), the
-   power 2^n added to the exponent bits; the argument is clamped to [-87, 87] (|x| log2 e <= 125.6,
-   so 2^n stays a normal float and no overflow, NaN or denormal path is needed). It exists because
-   PoCL's library exp spends more than twice the instructions on vectors (special-value handling).
-   On the host: exp. */
+   exp2f polynomial on f ([Moshier1989], Cephes exp2f.c: ~2 ulp), the power 2^n added to the
+   exponent bits; n = round(x log2 e) by the 1.5 * 2^23 shifter. The argument is clamped to
+   [-87, 87] (|x| log2 e <= 125.6, so 2^n stays a normal float and no overflow, NaN or denormal path
+   is needed); the float product x log2 e adds a relative error of up to ~6e-7 for |x| <= 10 and
+   ~5e-6 at |x| = 87. It exists because PoCL emulates exp, rint and rounding conversions on vectors
+   with compares and blends (read off perf annotate of the regression kernel). On the host: exp. */
 #ifndef CM_EXP_H
 #define CM_EXP_H
 
