@@ -84,7 +84,8 @@ void bind_mapping(py::module_& m) {
   using MO = MapOptions;
   CM_MEMBERS(Options<MO>(mp, "MapOptions",
                          "map's options, named and defaulted as `corticomap map`'s: stat (a name, 'all' or a list), "
-                         "quantity, field, response_kind, device, grid_spacing (mm), field_summary, "
+                         "quantity, field, far_field (multipole|direct), response_kind, device, grid_spacing (mm), "
+                         "field_summary, "
                          "no_response_value, artificial_zeros and artificial_radius (mm), permutations, bootstrap, "
                          "seed, confidence, metric_fraction, permutation_slice / bootstrap_slice (begin, end: one "
                          "shard of the seeded resamples, end -1: to the last; corticomap.study_map joins them)")
@@ -99,6 +100,7 @@ void bind_mapping(py::module_& m) {
                      })
                  .choice("quantity", &MO::quantity, parse_field_quantity, field_quantity_name)
                  .choice("field", &MO::field, parse_field_mode, field_mode_name)
+                 .choice("far_field", &MO::far_field, parse_far_field, far_field_name)
                  .choice("response_kind", &MO::kind, stats::parse_response_kind, stats::response_kind_name)
                  .choice("device", &MO::device, field::parse_device, field::device_name),
              rw, MO, grid_spacing, field_summary, no_response_value, artificial_zeros, artificial_radius, permutations,
@@ -121,10 +123,11 @@ void bind_mapping(py::module_& m) {
       "field_matrix",
       [](const PointMatrix& vertices, const PointMatrix& normals, const std::vector<Pose>& poses,
          const coil::Coil& coil, const Floats& didt, const std::string& quantity, const std::string& field,
-         double grid_spacing) {
+         double grid_spacing, const std::string& far_field) {
         if (normals.rows() != vertices.rows()) throw py::value_error("normals must match vertices");
         const std::vector<double> d1(poses.size(), field::FieldRequest{}.didt);  // 1 A/us
-        FieldMatrixInput in{&coil, nullptr, poses, didt.value_or(d1), parse_field_quantity(quantity), {}};
+        FieldMatrixInput in{
+            &coil, nullptr, poses, didt.value_or(d1), parse_field_quantity(quantity), {}, parse_far_field(far_field)};
         if (in.didt.size() != in.poses.size()) throw py::value_error("didt needs one value per pose");
         const bool grid = parse_field_mode(field) == FieldMode::Grid;
         py::gil_scoped_release release;
@@ -139,7 +142,7 @@ void bind_mapping(py::module_& m) {
       },
       "vertices"_a, "normals"_a, "poses"_a, "coil"_a, "didt"_a = py::none(),
       "quantity"_a = field_quantity_name(MO{}.quantity), "field"_a = field_mode_name(MO{}.field),
-      "grid_spacing"_a = MO{}.grid_spacing,
+      "grid_spacing"_a = MO{}.grid_spacing, "far_field"_a = far_field_name(MO{}.far_field),
       "x_i(p): the (n_vertices, n_pulses) field-quantity matrix of a session (CPU, double); same defaults as map");
   using MB = bench::MapBenchmarkOptions;
   CM_OPTIONS(mp, bench::MapBenchmarkOptions, "what bench map times", cpu, large_n, uncertainty);

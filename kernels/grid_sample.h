@@ -28,10 +28,13 @@ static inline cm_grid cm_grid_from(float4 origin_h, int4 dims) {
 }
 #endif
 
+#ifndef CM_LANES
 /* Branch-free (vectorises across work-items): the position is clamped into the box and always
    interpolated; the return value says whether it was inside. */
 static inline cm_vec3 cm_grid_sample_clamped(cm_grid g, CM_GLOBAL const float* values, cm_vec3 p, int* inside) {
-  CM_REAL fx = (p.x - g.ox) / g.h, fy = (p.y - g.oy) / g.h, fz = (p.z - g.oz) / g.h;
+  /* One reciprocal (hoisted out of the callers' pulse loops) instead of three divisions per lookup. */
+  const CM_REAL inv_h = CM_C(1) / g.h;
+  CM_REAL fx = (p.x - g.ox) * inv_h, fy = (p.y - g.oy) * inv_h, fz = (p.z - g.oz) * inv_h;
   const CM_REAL mx = (CM_REAL)(g.nx - 1), my = (CM_REAL)(g.ny - 1), mz = (CM_REAL)(g.nz - 1);
   *inside = fx >= CM_C(0) && fy >= CM_C(0) && fz >= CM_C(0) && fx <= mx && fy <= my && fz <= mz;
   fx = fmin(fmax(fx, CM_C(0)), mx);
@@ -73,5 +76,52 @@ static inline int cm_grid_sample(cm_grid g, CM_GLOBAL const float* values, cm_ve
   *out = cm_grid_sample_clamped(g, values, p, &inside);
   return inside;
 }
+
+#else
+/* cm_grid_sample_clamped for CM_LANES points in float16 lanes: the cell positions and the 8 trilinear
+   weights are computed across lanes, then each lane sums its 8 nodes (float4) with its weights (the
+   same trilinear interpolation as the nested mixes, in 8 multiply-adds); inside: -1 / 0 per lane. */
+static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* values, cm_vec3 p, CM_MASK* inside) {
+  const float inv_h = 1.0f / g.h.s0;
+  CM_REAL fx = (p.x - g.ox) * inv_h, fy = (p.y - g.oy) * inv_h, fz = (p.z - g.oz) * inv_h;
+  const float mx = (float)(g.nx - 1), my = (float)(g.ny - 1), mz = (float)(g.nz - 1);
+  *inside = fx >= 0.0f & fy >= 0.0f & fz >= 0.0f & fx <= mx & fy <= my & fz <= mz;
+  fx = fmin(fmax(fx, 0.0f), mx);
+  fy = fmin(fmax(fy, 0.0f), my);
+  fz = fmin(fmax(fz, 0.0f), mz);
+  CM_INT ix = min(convert_int16(fx), g.nx - 2), iy = min(convert_int16(fy), g.ny - 2),
+         iz = min(convert_int16(fz), g.nz - 2);
+  const int sx = CM_GRID_NODE_STRIDE, sy = sx * g.nx, sz = sy * g.ny;
+  CM_REAL tx = fx - convert_float16(ix), ty = fy - convert_float16(iy), tz = fz - convert_float16(iz);
+  CM_REAL ux = 1.0f - tx, uy = 1.0f - ty, uz = 1.0f - tz;
+  CM_REAL w00 = uy * uz, w10 = ty * uz, w01 = uy * tz, w11 = ty * tz;
+  int base[CM_LANES];
+  float w[8][CM_LANES], r[3][CM_LANES];
+  vstore16(ix * sx + iy * sy + iz * sz, 0, base);
+  vstore16(ux * w00, 0, w[0]); /* node (0,0,0) */
+  vstore16(tx * w00, 0, w[1]); /* (1,0,0) */
+  vstore16(ux * w10, 0, w[2]); /* (0,1,0) */
+  vstore16(tx * w10, 0, w[3]); /* (1,1,0) */
+  vstore16(ux * w01, 0, w[4]); /* (0,0,1) */
+  vstore16(tx * w01, 0, w[5]); /* (1,0,1) */
+  vstore16(ux * w11, 0, w[6]); /* (0,1,1) */
+  vstore16(tx * w11, 0, w[7]); /* (1,1,1) */
+  for (int k = 0; k < CM_LANES; ++k) {
+    __global const float* v = values + base[k];
+    float4 c = w[0][k] * vload4(0, v);
+    c += w[1][k] * vload4(0, v + sx);
+    c += w[2][k] * vload4(0, v + sy);
+    c += w[3][k] * vload4(0, v + sy + sx);
+    c += w[4][k] * vload4(0, v + sz);
+    c += w[5][k] * vload4(0, v + sz + sx);
+    c += w[6][k] * vload4(0, v + sz + sy);
+    c += w[7][k] * vload4(0, v + sz + sy + sx);
+    r[0][k] = c.x;
+    r[1][k] = c.y;
+    r[2][k] = c.z;
+  }
+  return cm_v(vload16(0, r[0]), vload16(0, r[1]), vload16(0, r[2]));
+}
+#endif
 
 #endif
