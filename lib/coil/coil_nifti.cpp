@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <regex>
 
@@ -97,11 +98,15 @@ Coil read_coil_nifti(const std::string& path) {
   const double h0 = grid_spacing_of_affine(M, path);
   const size_t n = size_t(nx) * size_t(ny) * size_t(nz);
   const size_t value_bytes = h.datatype == 16 ? 4 : 8;
-  const size_t start = size_t(h.vox_offset);
-  if (bytes.size() < start + 3 * n * value_bytes)
+  // Compared in double before any cast: a damaged vox_offset (a float) can lie far beyond size_t.
+  const double expected_bytes = h.vox_offset + 3.0 * double(n) * double(value_bytes);
+  if (double(bytes.size()) < expected_bytes) {
+    char expected[32];
+    std::snprintf(expected, sizeof expected, "%.0f", expected_bytes);
     throw_input_error(path, 0,
-                      "the image data is truncated: " + std::to_string(bytes.size()) + " bytes, expected " +
-                          std::to_string(start + 3 * n * value_bytes));
+                      "the image data is truncated: " + std::to_string(bytes.size()) + " bytes, expected " + expected);
+  }
+  const size_t start = size_t(h.vox_offset);
   double slope = get<float>(bytes, 112, h.byte_swapped), inter = get<float>(bytes, 116, h.byte_swapped);
   if (!(std::isfinite(slope) && slope != 0)) slope = 1, inter = 0;  // the NIfTI rule: 0 or NaN means unscaled
   if (!std::isfinite(inter)) inter = 0;
