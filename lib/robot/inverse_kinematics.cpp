@@ -8,7 +8,6 @@
 namespace cm::robot {
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 // acos arguments this far outside [-1, 1] are rounding at the workspace boundary, not misses.
 constexpr double kBoundaryTolerance = 1e-10;
 
