@@ -30,6 +30,8 @@ RATIOS = (
     ("tau_full_cortex_opencl_grid_vs_numpy", "tau_full_cortex_s_numpy_baseline", "tau_full_cortex_s_opencl_grid"),
     ("tau_full_cortex_opencl_exact_vs_direct", "tau_full_cortex_s_opencl_exact_direct",
      "tau_full_cortex_s_opencl_exact"),
+    # issue 14: the OpenCL R2 map against a SciPy least_squares loop, scaled from its vertex sample
+    ("r2_sigmoid_opencl_vs_scipy", "r2_sigmoid_scipy_full_cortex_s", "r2_sigmoid_full_cortex_s"),
 )
 
 
@@ -101,6 +103,10 @@ def run_suite(repeats=5, parts=("field", "map", "plan"), field_seconds=0.5, map_
         if "map" in parts:
             figures.update(dict(_mapping.benchmark(cortex, head, coil, cpu=map_cpu)))
             figures.update(bench_map.time_baseline(*baseline_inputs))
+            figures.update(bench_map.scipy_baseline(cortex, head, coil))
+            if "r2_sigmoid_scipy_per_vertex_ms" in figures and "n_vertices" in figures:
+                figures["r2_sigmoid_scipy_full_cortex_s"] = (figures["r2_sigmoid_scipy_per_vertex_ms"] * 1e-3
+                                                             * figures["n_vertices"])
         if "plan" in parts:
             figures.update({k: v for k, v in bench_plan.measure().items() if isinstance(v, (int, float))})
         for k, v in figures.items():
