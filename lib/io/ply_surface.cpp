@@ -69,37 +69,22 @@ class PlyData {
   }
 
  private:
+  // One scalar of type T from unaligned bytes (memcpy: no aliasing or alignment assumption).
+  template <class T>
+  static double load(const unsigned char* b) {
+    T x;
+    std::memcpy(&x, b, sizeof x);
+    return static_cast<double>(x);
+  }
   static double decode(const unsigned char* b, const std::string& t) {
     if (t == "char" || t == "int8") return static_cast<int8_t>(b[0]);
     if (t == "uchar" || t == "uint8") return b[0];
-    if (t == "short" || t == "int16") {
-      int16_t x;
-      std::memcpy(&x, b, 2);
-      return x;
-    }
-    if (t == "ushort" || t == "uint16") {
-      uint16_t x;
-      std::memcpy(&x, b, 2);
-      return x;
-    }
-    if (t == "int" || t == "int32") {
-      int32_t x;
-      std::memcpy(&x, b, 4);
-      return x;
-    }
-    if (t == "uint" || t == "uint32") {
-      uint32_t x;
-      std::memcpy(&x, b, 4);
-      return x;
-    }
-    if (t == "float" || t == "float32") {
-      float x;
-      std::memcpy(&x, b, 4);
-      return x;
-    }
-    double x;
-    std::memcpy(&x, b, 8);
-    return x;
+    if (t == "short" || t == "int16") return load<int16_t>(b);
+    if (t == "ushort" || t == "uint16") return load<uint16_t>(b);
+    if (t == "int" || t == "int32") return load<int32_t>(b);
+    if (t == "uint" || t == "uint32") return load<uint32_t>(b);
+    if (t == "float" || t == "float32") return load<float>(b);
+    return load<double>(b);
   }
   [[noreturn]] void truncated(const std::string& what) const {
     throw_input_error(path_, 0, "PLY file ends early (truncated?) while reading " + what);
