@@ -15,11 +15,11 @@
 namespace cm::bench {
 
 struct PathCost {
-  std::string name;       // the field benchmark's key stem: "dipole", "ring", "segment", "grid"
-  double flops = 0;       // per element * point
-  double sqrt_div = 0;    // square roots + divisions per element * point
-  double bytes = 0;       // memory traffic per element * point (0: elements and point stay in registers/cache)
-  std::string counted;    // how the counts were obtained, for the docs
+  std::string name;     // the field benchmark's key stem: "dipole", "ring", "segment", "grid"
+  double flops = 0;     // per element * point
+  double sqrt_div = 0;  // square roots + divisions per element * point
+  double bytes = 0;     // memory traffic per element * point (0: elements and point stay in registers/cache)
+  std::string counted;  // how the counts were obtained, for the docs
 };
 
 // The element loops of kernels/dipole_field.h, ring_field.h (+ loop_elliptic.h, both series and AGM

@@ -5,6 +5,7 @@
 // warm-up call that also builds the OpenCL program.
 #include <map>
 #include <string>
+#include "core/option_table.h"
 
 namespace cm::bench {
 
@@ -14,6 +15,13 @@ struct FieldBenchmarkOptions {
   bool opencl = true;        // measure the OpenCL back end (when a platform exists)
   bool cpu = true;           // measure the CPU reference
 };
+inline auto options(const FieldBenchmarkOptions*) {
+  using O = FieldBenchmarkOptions;
+  return option_table<O>("FieldBenchmarkOptions", option("points", &O::points, "field points per call"),
+                         option("seconds", &O::min_seconds, "minimum time per figure"),
+                         option("opencl", &O::opencl, "time the OpenCL back end (when a platform exists)").cli(""),
+                         option("cpu", &O::cpu, "time the CPU reference").cli(""));
+}
 
 // Keys: segment_points_per_s_{opencl,cpu}, ring_points_per_s_{opencl,cpu},
 // dipole_points_per_s_{opencl,cpu}, grid_points_per_s_{opencl,cpu}, plus n_segments, n_rings,

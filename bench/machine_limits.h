@@ -8,10 +8,10 @@
 namespace cm::bench {
 
 struct MachineLimits {
-  std::string device;            // "<platform>: <device>"
-  double triad_gb_s = 0;         // GB/s (1e9 bytes) of a = b + s c over 3 x 64 MB float arrays
-  double fma_gflop_s = 0;        // GFLOP/s of independent float FMAs (2 flops each)
-  double sqrt_div_per_s = 0;     // (sqrt, division) pairs per second, float
+  std::string device;         // "<platform>: <device>"
+  double triad_gb_s = 0;      // GB/s (1e9 bytes) of a = b + s c over 3 x 64 MB float arrays
+  double fma_gflop_s = 0;     // GFLOP/s of independent float FMAs (2 flops each)
+  double sqrt_div_per_s = 0;  // (sqrt, division) pairs per second, float
 };
 
 // Each figure is the best of `repeats` timed launches after a warm-up (a best, not a median: these

@@ -5,6 +5,7 @@
 // 100k vertices nearest the hotspot. Sessions are simulated on the sample anatomy (meshes/).
 #include <map>
 #include <string>
+#include "core/option_table.h"
 
 namespace cm::bench {
 
@@ -16,6 +17,15 @@ struct MapBenchmarkOptions {
   bool large_n = true;      // the n = 1000 case
   bool uncertainty = true;  // r2-sigmoid over 327,684 x 100 and 1000 permutations of tau (327,684 x 34), OpenCL
 };
+// Its switches (the meshes and coil are arguments).
+inline auto options(const MapBenchmarkOptions*) {
+  using O = MapBenchmarkOptions;
+  return option_table<O>("MapBenchmarkOptions", option("cpu", &O::cpu, "time the CPU reference").cli("no-cpu"),
+                         option("large_n", &O::large_n, "time the n = 1000 case").cli("no-n1000"),
+                         option("uncertainty", &O::uncertainty,
+                                "time the r2-sigmoid (327,684 x 100) and 1000-permutation (tau, 327,684 x 34) cases")
+                             .cli("no-uncertainty"));
+}
 
 // Keys (seconds unless named otherwise): tau_full_cortex_s_{opencl,cpu}_{grid,exact} (field +
 // statistic; the one-off grid tabulation is grid_tabulation_s), tau_full_cortex_s_opencl_exact_direct

@@ -12,11 +12,11 @@ namespace cm::bench {
 
 struct PlanBenchmark {
   int n = 25, A = 10, M = 8;
-  double mean_layer_size = 0;    // vertices per layer (A times the in-limit solutions incl. k*360)
-  long edges = 0;                // edges of the full graph
+  double mean_layer_size = 0;  // vertices per layer (A times the in-limit solutions incl. k*360)
+  long edges = 0;              // edges of the full graph
   double coc_optimal_path_ms = 0, rjm_optimal_path_ms = 0, greedy_path_ms = 0;
   double coc_dp_eager_ms = 0, coc_graph_algorithm_ms = 0;  // the same optimum, every edge evaluated
-  long coc_edges_evaluated = 0;  // by the lazy optimal solver
+  long coc_edges_evaluated = 0;                            // by the lazy optimal solver
   double coc_value_deg = 0, rjm_value_deg = 0, greedy_rjm_value_deg = 0;
   double ik_solves_per_s = 0;
   double compensation_updates_per_s = 0;  // average + Eq. (3.29) + IK + checks, 60 Hz jittery tracker

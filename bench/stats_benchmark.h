@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_table.h"
 #include "stats/statistic.h"
 
 namespace cm::bench {
@@ -17,6 +18,15 @@ struct StatsBenchmarkCase {
   stats::KendallMethod kendall = stats::KendallMethod::Auto;
   bool opencl = true, cpu = true;
 };
+// Its options but the sizes (run_benchmark's argument).
+inline auto options(const StatsBenchmarkCase*) {
+  using C = StatsBenchmarkCase;
+  return option_table<C>(
+      "StatsBenchmarkCase",
+      choice("stat", &C::stat, stats::parse_statistic, stats::statistic_name, "the statistic timed"),
+      choice("method", &C::kendall, stats::parse_kendall_method, stats::kendall_method_name, "Kendall method"),
+      option("opencl", &C::opencl, "time the OpenCL back end"), option("cpu", &C::cpu, "time the CPU reference"));
+}
 
 struct StatsTiming {
   StatsBenchmarkCase c;

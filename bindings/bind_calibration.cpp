@@ -91,8 +91,7 @@ void bind_calibration(py::module_& m) {
       },
       "A"_a, "B"_a, "C"_a, "X0"_a = py::none(), "Y0"_a = py::none(), "Z0"_a = py::none(), "max_iterations"_a = 100,
       "Levenberg-Marquardt over rigid X, Y, Z minimising the squared Eq. 7 residual; starts from QR36 by default.");
-  CM_OPTIONS(cal, RobustOptions, "Tukey's c, the length (mm) that weighs rotations", tukey_c, length_mm,
-             max_iterations);
+  bind_option_classes<RobustOptions, CalibrationSimulationOptions>(cal);
   def_options<RobustOptions>(cal, "robust", &solve_qr36_robust,
                              "IRLS-robust QR36 (Tukey weights per pose); outliers are 0-based pose indices.", "A"_a,
                              "B"_a, "C"_a);
@@ -114,9 +113,6 @@ void bind_calibration(py::module_& m) {
       "test_first"_a = cd.test.first, "test_last"_a = cd.test.last, "use_raw"_a = true,
       "The paper's convergence study: errors on rows test_first..test_last (1-based) after training on 1..n.");
   using SO = CalibrationSimulationOptions;
-  CM_OPTIONS(cal, CalibrationSimulationOptions,
-             "seed, point_sigma (mm), robot_sigma_deg, robot_sigma_mm, robot_range, marker_side, probe_side (mm)", seed,
-             point_sigma, robot_sigma_deg, robot_sigma_mm, robot_range, marker_side, probe_side);
   def_options<SO>(
       cal, "simulate",
       [](size_t n, SO o) {

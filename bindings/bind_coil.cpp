@@ -156,13 +156,7 @@ void bind_coil(py::module_& m) {
       });
 
   // Generators: the parameters and their defaults are the C++ structs', as for the CLI.
-  CM_OPTIONS(mod, ConcentricParams, "concentric rings (mm)", layers, turns, inner_radius, outer_radius, layer_spacing,
-             z);
-  CM_OPTIONS(mod, SpiralParams, "an Archimedean spiral (mm)", turns, inner_radius, outer_radius, points_per_turn,
-             layers, layer_spacing, z);
-  CM_OPTIONS(mod, Figure8Params, "a figure-of-eight (mm), wing 'rings' or 'spiral'", wing, layers, turns, inner_radius,
-             outer_radius, layer_spacing, separation, points_per_turn, z);
-  CM_OPTIONS(mod, AngledFigure8Params, "the wing inclination (deg)", inclination);
+  bind_option_classes<ConcentricParams, SpiralParams, Figure8Params, AngledFigure8Params>(mod);
   mod.def(
       "concentric", generator<ConcentricParams>(concentric_coil), CM_NAMING,
       options_doc<ConcentricParams>("layers x turns concentric rings (mm), layer k at z - k * layer_spacing").c_str());

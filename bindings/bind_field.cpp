@@ -5,6 +5,7 @@
 #include "convert.h"
 #include "field/coil_field.h"
 #include "field/head_model.h"
+#include "field/head_model_args.h"
 #include "field/sampled_grid.h"
 #include "mapping/field_matrix.h"
 
@@ -39,10 +40,8 @@ void bind_field(py::module_& m) {
   const auto nogil = py::call_guard<py::gil_scoped_release>();
 #define CM_FIELD_ARGS "coil"_a, "points"_a, "pose"_a = py::none()
 #define CM_FIELD_WHERE "device"_a = field::device_name(d.device), "field"_a = "exact"
-  CM_OPTIONS(f, HeadModelArgs,
-             "head_model 'sphere': the total E in a homogeneous sphere (sphere_centre (3,) and sphere_radius mm, or "
-             "scalp vertices (N, 3) for a local fit under the coil; exact field only; field/head_model.h)",
-             head_model, sphere_centre, sphere_radius, scalp);
+  using field::HeadModelArgs;
+  bind_option_classes<HeadModelArgs>(f);
   def_options<HeadModelArgs>(
       f, "efield",
       [](const coil::Coil& c, const PointMatrix& p, const std::optional<Pose>& pose, double didt,
@@ -55,8 +54,7 @@ void bind_field(py::module_& m) {
   f.def("afield", evaluate(field::Quantity::A), CM_FIELD_ARGS, "current"_a = d.current, CM_FIELD_WHERE, nogil,
         "A (T*m) at points for the coil current (A).");
   using FB = bench::FieldBenchmarkOptions;
-  Options<FB>(f, "FieldBenchmarkOptions", "points per call, seconds per figure, the back ends")
-      .rw("points", &FB::points, "seconds", &FB::min_seconds, "opencl", &FB::opencl, "cpu", &FB::cpu);
+  bind_option_classes<FB>(f);
   def_options<FB>(f, "benchmark", &bench::run_field_benchmark, "native field throughput figures (see bench field)");
   f.def("opencl_available", [] { return field::resolve_device(field::Device::Auto) == field::Device::OpenCL; });
 }

@@ -24,18 +24,11 @@ void bind_headmodel(py::module_& m) {
       &MriHead::mesh, "vertices", &TriangleMesh::vertices, "faces", &TriangleMesh::faces, "normals",
       &TriangleMesh::normals);
   CM_CLASS(hm, EdgeCounts, "boundary and non-manifold edge counts (0, 0: watertight)", boundary, non_manifold, total);
-  Options<MriHeadOptions>(hm, "MriHeadOptions", "threshold (None: Otsu), median kernel, smooth iterations, decimate")
-      .rw("threshold", &MriHeadOptions::threshold, "median", &MriHeadOptions::median_kernel, "smooth",
-          &MriHeadOptions::smooth_iterations, "decimate", &MriHeadOptions::decimate);
+  bind_option_classes<MriHeadOptions, PointsHeadOptions>(hm);
   def_options<MriHeadOptions>(
       hm, "from_mri", &head_from_mri,
       "NIfTI -> median -> threshold (Otsu when None) -> flying edges -> largest surface -> smoothing/decimation.",
       "path"_a);
-  Options<PointsHeadOptions>(hm, "PointsHeadOptions",
-                             "method (advancing-front, scale-space, poisson), smooth iterations, neighbours, max_edge")
-      .choice("method", &PointsHeadOptions::method, parse_reconstruction, reconstruction_name)
-      .rw("smooth", &PointsHeadOptions::smooth_iterations, "neighbours", &PointsHeadOptions::neighbours, "max_edge",
-          &PointsHeadOptions::max_edge);
   def_options<PointsHeadOptions>(
       hm, "from_points",
       [](const PointMatrix& points, const PointsHeadOptions& o) { return mesh_tuple(head_from_points(points, o)); },

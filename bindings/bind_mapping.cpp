@@ -1,11 +1,11 @@
 // corticomap.mapping: motor-cortex maps ([Matthaeus2008] ch. 4), field matrices, stimulation records and
 // simulated sessions. Poses (n, 4, 4) ^M T_C, responses (n,) or (n, m), mm, A/s.
-#include <variant>
-
 #include "bench/map_benchmark.h"
 #include "convert.h"
 #include "field/field_request.h"
 #include "field/head_model.h"
+#include "field/head_model_args.h"
+#include "mapping/map_options.h"
 #include "mapping/map_outputs.h"
 #include "mapping/simulate_mapping.h"
 #include "mapping/stimulation_records.h"
@@ -13,7 +13,6 @@
 namespace cm::py_bindings {
 namespace {
 using namespace cm::mapping;
-using Stats = std::variant<std::string, std::vector<std::string>>;
 using Floats = std::optional<std::vector<double>>;
 using Muscles = std::vector<std::string>;
 using Stack = std::vector<Pose>;
@@ -82,34 +81,12 @@ void bind_mapping(py::module_& m) {
       &MotorMap::artificial);
 
   using MO = MapOptions;
-  CM_MEMBERS(Options<MO>(mp, "MapOptions",
-                         "map's options, named and defaulted as `corticomap map`'s: stat (a name, 'all' or a list), "
-                         "quantity, field, far_field (multipole|direct), response_kind, device, grid_spacing (mm), "
-                         "field_summary, "
-                         "no_response_value, artificial_zeros and artificial_radius (mm), permutations, bootstrap, "
-                         "seed, confidence, metric_fraction, permutation_slice / bootstrap_slice (begin, end: one "
-                         "shard of the seeded resamples, end -1: to the last; corticomap.study_map joins them)")
-                 .prop(
-                     "stat", [](const MO& o) { return column(o.statistics, stats::statistic_name); },
-                     [](MO& o, const Stats& stat) {
-                       o.statistics.clear();
-                       for (const auto& s : std::holds_alternative<std::string>(stat)
-                                                ? std::vector<std::string>{std::get<std::string>(stat)}
-                                                : std::get<1>(stat))
-                         for (auto x : parse_statistics(s)) o.statistics.push_back(x);
-                     })
-                 .choice("quantity", &MO::quantity, parse_field_quantity, field_quantity_name)
-                 .choice("field", &MO::field, parse_field_mode, field_mode_name)
-                 .choice("far_field", &MO::far_field, parse_far_field, far_field_name)
-                 .choice("response_kind", &MO::kind, stats::parse_response_kind, stats::response_kind_name)
-                 .choice("device", &MO::device, field::parse_device, field::device_name),
-             rw, MO, grid_spacing, field_summary, no_response_value, artificial_zeros, artificial_radius, permutations,
-             bootstrap, seed, confidence, metric_fraction, permutation_slice, bootstrap_slice);
-  def_options<MO, HeadModelArgs>(
+  bind_option_classes<MO, MappingSimulation>(mp);
+  def_options<MO, field::HeadModelArgs>(
       mp, "map",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,
          const Eigen::MatrixXd& responses, const coil::Coil& coil, const std::optional<Muscles>& muscles,
-         const Floats& didt, const std::optional<PointMatrix>& normals, MO o, const HeadModelArgs& h) {
+         const Floats& didt, const std::optional<PointMatrix>& normals, MO o, const field::HeadModelArgs& h) {
         o.head_model = h.model();
         return run_map(cortex_mesh(vertices, faces, normals), stimulation_records(poses, responses, muscles, didt),
                        coil, o);
@@ -145,7 +122,7 @@ void bind_mapping(py::module_& m) {
       "grid_spacing"_a = MO{}.grid_spacing, "far_field"_a = far_field_name(MO{}.far_field),
       "x_i(p): the (n_vertices, n_pulses) field-quantity matrix of a session (CPU, double); same defaults as map");
   using MB = bench::MapBenchmarkOptions;
-  CM_OPTIONS(mp, bench::MapBenchmarkOptions, "what bench map times", cpu, large_n, uncertainty);
+  bind_option_classes<MB>(mp);
   def_options<MB>(
       mp, "benchmark",
       [](const std::string& cortex, const std::string& head, const std::string& coil, MB o) {
@@ -171,12 +148,6 @@ void bind_mapping(py::module_& m) {
   mp.def("read_stimuli", &read_stimulation_records, "path"_a, "tolerance"_a = 1e-3,
          "stimulation records CSV -> StimulationRecords (poses (n,4,4), didt (n,), muscles, responses (n,m))");
   using MS = MappingSimulation;
-  CM_MEMBERS(Options<MS>(mp, "MappingSimulation",
-                         "a synthetic session: n pulses, seed, noise, spread (mm), yaw_jitter and handle_angle (deg), "
-                         "mep_max, muscle, didt (A/s), quantity")
-                 .rw("n", &MS::n_pulses)
-                 .choice("quantity", &MS::quantity, parse_field_quantity, field_quantity_name),
-             rw, MS, seed, noise, spread, yaw_jitter, handle_angle, mep_max, muscle, didt);
   def_options<MS>(
       mp, "simulate",
       [](const PointMatrix& cv, const MeshFaces& cf, const PointMatrix& sv, const MeshFaces& sf, const coil::Coil& coil,

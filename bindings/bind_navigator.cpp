@@ -54,11 +54,7 @@ void bind_navigator(py::module_& m) {
           "writes the stimulation records CSV (the input of `corticomap map`)");
 
   using NO = NavigatorImportOptions;
-  Options<NO>(nv, "NavigatorImportOptions",
-              "localite_frame: auto, the file's coordinateSpace, or ras, lps, image; t1: the T1 NIfTI navigated on; "
-              "tolerance of the rigidity checks")
-      .choice("localite_frame", &NO::localite_frame, parse_localite_frame, localite_frame_name)
-      .rw("t1", &NO::t1, "tolerance", &NO::tolerance);
+  bind_option_classes<NO>(nv);
   nv.attr("DEFAULT_LOCALITE_FRAME") = localite_frame_name(NO{}.localite_frame);  // for the CLI's --localite-frame
   def_options<NO>(nv, "read", &read_navigator,
                   "reads a Localite TriggerMarkers/InstrumentMarkers XML or a Brainsight text export", "path"_a);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "convert.h"
+#include "mapping/map_options.h"
 #include "mapping/next_site.h"
 
 namespace cm::py_bindings {
@@ -29,13 +30,7 @@ void bind_next_site(py::module_& m) {
       &LeadingCandidates::weights, "leading_source", &LeadingCandidates::source);
 
   using NO = NextSiteOptions;
-  Options<NO>(mp, "NextSiteOptions",
-              "next_site's own options: muscle (response column; '' the first), count (poses returned), leading "
-              "(candidates: the map's best vertices), visited_mm / visited_deg (a candidate within these of a "
-              "pulse ranks last; visited_mm <= 0: off); the map of the pulses so far takes MapOptions (one stat)")
-      .rw("muscle", &NO::muscle, "count", &NO::count, "leading", &NO::leading, "visited_mm", &NO::visited_mm,
-          "visited_deg", &NO::visited_deg)
-      .nest(&NO::map);
+  bind_option_classes<NO>(mp);
   def_options<NO>(
       mp, "next_site",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,

@@ -82,34 +82,7 @@ void bind_planning(py::module_& m) {
       "robot"_a, "a"_a, "b"_a, tool_arg, "intervals"_a = PathRequest{}.coc_intervals,
       "S of Eq. (3.17) for the joint-interpolated move a -> b, degrees.");
   using PR = PathRequest;
-  Options<PR>(p, "PathRequest",
-              "path options: objective 'coc' (Eq. 3.18) or 'rjm' (Eq. 3.10), solver, relax (pitch relaxation, Eq. "
-              "3.26), head_distance (mm per pose, for the relaxation range), configurations (allowed indices 0..7), "
-              "alpha (joint weights of Eq. 3.6), intervals (of the coc integral)")
-      .choice("objective", &PR::objective, parse_objective, objective_name)
-      .choice("solver", &PR::solver, parse_solver, solver_name)
-      .rw("relax", &PR::relax, "head_distance", &PR::head_distance_mm)
-      .prop(
-          "configurations",
-          [](const PR& r) {
-            std::vector<int> c;
-            for (int i = 0; i < 8; ++i)
-              if (r.configuration_mask >> i & 1u) c.push_back(i);
-            return c;
-          },
-          [](PR& r, const std::vector<int>& c) {
-            r.configuration_mask = 0;
-            for (int i : c) {
-              if (i < 0 || i > 7) throw py::value_error("configurations must be indices 0..7");
-              r.configuration_mask |= 1u << i;
-            }
-          })
-      .rw("alpha", &PR::alpha, "intervals", &PR::coc_intervals)
-      .nest(&PR::relaxation);
-  Options<PitchRelaxation>(p, "PitchRelaxation",
-                           "pitch range (deg) and the head distance (mm) from which the full range is used")
-      .rw("pitch_min", &PitchRelaxation::min_deg, "pitch_max", &PitchRelaxation::max_deg, "pitch_step",
-          &PitchRelaxation::step_deg, "full_range_distance", &PitchRelaxation::full_range_distance_mm);
+  bind_option_classes<PR>(p);
   def_options<PR>(p, "optimal_path", planner(std::nullopt),
                   "Joint solutions along coil poses (n, 4, 4) ^R T_C minimising coc or rjm: a RobotPath (the CLI's "
                   "`plan path`).",

@@ -135,48 +135,7 @@ void bind_planning_head(py::module_& m) {
           "value_deg", [](const TP& p) { return p.path ? p.path->value : std::nan(""); },
           "objective value of the joint path (NaN without a robot)");
 
-  Options<TargetSpec>(pl, "TargetSpec", "a target's distance d_C outside the scalp (mm), yaw (deg), shifts (mm)")
-      .rw("distance", &TargetSpec::distance_mm, "yaw", &TargetSpec::yaw_deg, "shift_x", &TargetSpec::shift_x_mm,
-          "shift_y", &TargetSpec::shift_y_mm);
-  Options<TargetFrame>(pl, "TargetFrame",
-                       "anterior: the coronal-plane normal N (image coordinates); gamma = 0 puts the coil's +y "
-                       "(handle) along N projected onto the tangent plane, positive gamma turns about the coil's +z "
-                       "(into the head); superior: projected instead where N is normal to the surface; "
-                       "normal_radius: neighbourhood of the normal (mm)")
-      .rw("anterior", &TargetFrame::anterior, "superior", &TargetFrame::superior, "normal_radius",
-          &TargetFrame::normal_radius_mm);
-  Options<GridSpec>(pl, "GridSpec", "spacing (s_x, s_y) mm, extent (x+, x-, y+, y-), projection 'ray' or 'closest'")
-      .tuple("spacing", &GridSpec::spacing_x_mm, &GridSpec::spacing_y_mm)
-      .tuple("extent", &GridSpec::x_plus, &GridSpec::x_minus, &GridSpec::y_plus, &GridSpec::y_minus)
-      .choice("projection", &GridSpec::projection, parse_grid_projection, grid_projection_name);
-  using TH = TrajectoryHeuristic;
-  Options<TH>(pl, "TrajectoryHeuristic",
-              "lift = (min mm, mm per deg of arc, max mm), arc_poses = (deg per pose, max), lower_poses = (deg per "
-              "extra pose, max), skip_lift_beyond (mm)")
-      .tuple("lift", &TH::lift_min_mm, &TH::lift_per_deg, &TH::lift_max_mm)
-      .tuple("arc_poses", &TH::arc_deg_per_pose, &TH::arc_poses_max)
-      .tuple("lower_poses", &TH::lower_deg_per_pose, &TH::lower_poses_max)
-      .rw("skip_lift_beyond", &TH::skip_lift_beyond_mm);
-  using CC = CoilCasing;
-  Options<CC>(pl, "CoilCasing",
-              "casing box (x_min, x_max, y_min, y_max, z_min, z_max in the coil frame, mm), handle box (length, "
-              "x_min, x_max, z_min, z_max; length 0: none), sampled every `spacing` mm; contact_tolerance (mm)")
-      .tuple("casing", &CC::x_min, &CC::x_max, &CC::y_min, &CC::y_max, &CC::z_min, &CC::z_max)
-      .tuple("handle", &CC::handle_length_mm, &CC::handle_x_min, &CC::handle_x_max, &CC::handle_z_min,
-             &CC::handle_z_max)
-      .rw("spacing", &CC::sample_spacing_mm, "contact_tolerance", &CC::contact_tolerance_mm);
-  Options<CollisionModel>(pl, "CollisionModel", "max_step = (mm, deg) between checked poses; check_links (robot)")
-      .tuple("max_step", &CollisionModel::max_step_mm, &CollisionModel::max_step_deg)
-      .rw("check_links", &CollisionModel::check_links)
-      .nest(&CollisionModel::casing);
-  using TR = TrajectoryRequest;
-  Options<TR>(pl, "TrajectoryRequest", "plan_trajectory's centre, collision checks, objective, solver, two_step")
-      .rw("centre", &TR::centre, "check_collisions", &TR::check_collisions)
-      .choice("objective", &TR::objective, parse_objective, objective_name)
-      .choice("solver", &TR::solver, parse_solver, solver_name)
-      .rw("relax", &TR::relax, "two_step", &TR::two_step_deg)
-      .nest(&TR::heuristic)
-      .nest(&TR::collision);
+  bind_option_classes<TargetSpec, TargetFrame, GridSpec, TrajectoryRequest>(pl);
 
   def_options<TargetSpec, TargetFrame>(
       pl, "target",
@@ -197,22 +156,25 @@ void bind_planning_head(py::module_& m) {
       "point projected along the base z axis ('ray') or to its closest head point ('closest'), each a target with the "
       "base distance and yaw. Returns a TargetGrid.",
       "head"_a, "point"_a);
-  def_options<TH>(
+  def_options<TrajectoryHeuristic>(
       pl, "trajectory",
-      [](const HeadSurface& head, const Pose& start, const Pose& target, const std::optional<V3>& centre, const TH& h) {
+      [](const HeadSurface& head, const Pose& start, const Pose& target, const std::optional<V3>& centre,
+         const TrajectoryHeuristic& h) {
         return heuristic_trajectory(head, start, target, centre.value_or(head.centroid()), h);
       },
       "Lift-arc-lower coil trajectory (Sec. 3.4.2) from the start to the target coil pose (4x4, image coordinates) "
       "about the head centre (default: the surface's area centroid).",
       "head"_a, "start"_a, "target"_a, "centre"_a = py::none());
-  def_options<CC>(pl, "check_collision", &check_path_collision,
-                  "The coil casing and handle against the head along coil poses (n, 4, 4).", "head"_a, "poses"_a);
+  def_options<CoilCasing>(pl, "check_collision", &check_path_collision,
+                          "The coil casing and handle against the head along coil poses (n, 4, 4).", "head"_a,
+                          "poses"_a);
   const auto identity = Pose(Pose::Identity());
-  def_options<TR>(
+  def_options<TrajectoryRequest>(
       pl, "plan_trajectory",
       [](const HeadSurface& head, const Pose& target, const std::optional<Pose>& start,
          const std::optional<std::variant<robot::Robot, std::string>>& robot,
-         const std::optional<robot::Joints>& start_joints, const Pose& image_to_robot, const Pose& tool, TR r) {
+         const std::optional<robot::Joints>& start_joints, const Pose& image_to_robot, const Pose& tool,
+         TrajectoryRequest r) {
         if (robot.has_value() == start.has_value() || robot.has_value() != start_joints.has_value())
           throw py::value_error("give start (a coil pose) or robot and start_joints (the start follows by FK)");
         r.start = start.value_or(Pose::Identity()), r.target = target;

@@ -33,10 +33,7 @@ void bind_registration(py::module_& m) {
                   "T_head_from_image",
                   points, landmarks, targets, T_head_from_image),
          "outlier", [](const Digitization& d) { return flags(d.outlier); });
-  CM_OPTIONS(reg, IcpOptions,
-             "ICP: reject_outliers (3 x RMS deletion), outlier_factor, tolerance (relative RMS change), max_iterations "
-             "per run, max_rounds of deletion",
-             reject_outliers, outlier_factor, tolerance, max_iterations, max_rounds);
+  bind_option_classes<IcpOptions, DigitizationOptions>(reg);
 
   reg.def(
       "horn",
@@ -92,12 +89,6 @@ void bind_registration(py::module_& m) {
       "T"_a, "head"_a, "image"_a, "|T head_i - image_i| (mm).");
   reg.def("read_fiducials", &read_fiducials, "path"_a,
           "meshes/fsaverage_fiducials.json: {name: (3,) mm} with nasion, lpa, rpa and the 10-20 positions.");
-  CM_OPTIONS(reg, DigitizationOptions,
-             "n points, noise and landmark_noise (mm), the random head pose (max_translation mm, max_rotation deg), "
-             "face_fraction, the hat and face regions (mm), outlier_fraction and its distances (mm), landmarks, "
-             "targets, seed (lib/registration/simulate_digitization.h)",
-             n, noise, landmark_noise, max_translation, max_rotation, face_fraction, hat_height, face_front, face_low,
-             face_half_width, outlier_fraction, outlier_min, outlier_max, landmarks, targets, seed);
   def_options<DigitizationOptions>(
       reg, "simulate_digitization",
       [](const PointMatrix& vertices, const MeshFaces& faces, const Fiducials& fiducials,

@@ -131,10 +131,7 @@ void bind_stats(py::module_& m) {
                   opencl_device, cpu_threads),
          "timings", [](const bench::StatsBenchmark& b) { return nlohmann::json(b)["timings"]; });
   using SC = bench::StatsBenchmarkCase;
-  Options<SC>(st, "StatsBenchmarkCase", "stat, Kendall method, the back ends timed")
-      .choice("stat", &SC::stat, parse_statistic, statistic_name)
-      .choice("method", &SC::kendall, parse_kendall_method, kendall_method_name)
-      .rw("opencl", &SC::opencl, "cpu", &SC::cpu);
+  bind_option_classes<SC>(st);
   st.def(
       "run_benchmark",
       [](const std::vector<std::pair<size_t, int>>& sizes, int repeats, const py::kwargs& kw) {

@@ -32,10 +32,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/option_table.h"
 #include "core/point_matrix.h"
 #include "core/rigid_transform.h"
 #include "core/triangle_mesh.h"
-#include "field/head_model.h"
 #include "robot/robot_model.h"
 
 namespace cm::mapping {
@@ -206,96 +206,66 @@ C via(C c, P part, const char* name, G get, Rest... rest) {
   cls BOOST_PP_SEQ_FOR_EACH(CM_MEMBER_, (method)(T), BOOST_PP_VARIADIC_TO_SEQ(__VA_ARGS__))
 #define CM_CLASS(scope, T, doc, ...) CM_MEMBERS(result_class<T>(scope, #T, doc), def_readonly, T, __VA_ARGS__)
 
-// Option structs as keyword arguments. An option struct T is bound once as a Python class
-// (Options<T>) whose read-write attributes are its options by their Python names (the CLI's, '-'
-// as '_'), and whose nested option structs (nest) add theirs; a function takes them as **options
-// (def_options) set on T's defaults, so every default is the struct's own, and its docstring lists
-// them with those defaults. CM_OPTIONS(scope, T, doc, a, b) binds T with the options a and b.
+// Option structs as keyword arguments, from their lib tables (core/option_table.h). An option
+// struct T is bound once as a Python class (bind_options) whose read-write attributes are its
+// options, named and documented as the table says (the CLI's names, '-' as '_'); a function takes
+// them as **options (def_options) set on T's defaults, nested structs' options included, so every
+// default is the struct's own, and its docstring lists them with those defaults.
 template <class T>
-struct OptionTable {
-  std::vector<std::string> names;
-  std::vector<std::function<bool(T&, const std::string&, py::handle)>> set_nested;
-  std::vector<std::function<std::string(const T&)>> doc_nested;
-  static OptionTable& get() {
-    static OptionTable table;
-    return table;
-  }
-};
+void bind_options(py::handle scope) {
+  if (py::detail::get_type_info(typeid(T))) return;
+  std::string doc;
+  for_each_entry<T>([&doc](const auto& e) {
+    if constexpr (is_nest<std::decay_t<decltype(e)>>::value)
+      doc += std::string("the options of ") + option_table_of<std::decay_t<decltype(T{}.*e.member)>>().name + "; ";
+    else
+      doc += std::string(e.name) + ": " + e.help + "; ";
+  });
+  py::class_<T> c(scope, option_table_of<T>().name, doc.substr(0, doc.size() - 2).c_str());
+  c.def(py::init<>());
+  for_each_entry<T>([&](const auto& e) {
+    using E = std::decay_t<decltype(e)>;
+    if constexpr (is_nest<E>::value) {
+      bind_options<std::decay_t<decltype(std::declval<T&>().*e.member)>>(scope);
+    } else {
+      using V = typename decltype(e.access)::value_type;
+      c.def_property(
+          e.name, [a = e.access](const T& t) { return a.get(t); }, [a = e.access](T& t, const V& v) { a.set(t, v); },
+          e.help);
+    }
+  });
+}
+template <class... T>
+void bind_option_classes(py::handle scope) {
+  (bind_options<T>(scope), ...);
+}
 
 // Sets the keyword option `key` on target (or on a nested struct); false when T has no such option.
 template <class T>
 bool set_option(T& target, const std::string& key, py::handle value) {
-  const auto& t = OptionTable<T>::get();
-  if (std::find(t.names.begin(), t.names.end(), key) != t.names.end()) {
-    py::cast(&target, py::return_value_policy::reference).attr(key.c_str()) = value;
-    return true;
-  }
-  for (const auto& set : t.set_nested)
-    if (set(target, key, value)) return true;
-  return false;
+  return any_entry<T>([&](const auto& e) {
+    if constexpr (is_nest<std::decay_t<decltype(e)>>::value) {
+      return set_option(target.*e.member, key, value);
+    } else {
+      if (key != e.name) return false;
+      py::cast(&target, py::return_value_policy::reference).attr(e.name) = value;
+      return true;
+    }
+  });
 }
 
 // " a=1, b='x'," for the options of `values`.
 template <class T>
 std::string option_list(const T& values) {
   std::string s;
-  const py::object o = py::cast(&values, py::return_value_policy::reference);
-  for (const auto& n : OptionTable<T>::get().names) s += " " + n + "=" + std::string(py::repr(o.attr(n.c_str()))) + ",";
-  for (const auto& doc : OptionTable<T>::get().doc_nested) s += doc(values);
+  for_each_entry<T>([&](const auto& e) {
+    if constexpr (is_nest<std::decay_t<decltype(e)>>::value)
+      s += option_list(values.*e.member);
+    else
+      s += " " + std::string(e.name) + "=" + std::string(py::repr(py::cast(e.access.get(values)))) + ",";
+  });
   return s;
 }
-
-template <class T>
-class Options : public py::class_<T> {
- public:
-  Options(py::handle scope, const char* name, const char* doc) : py::class_<T>(scope, python_name(name), doc) {
-    this->def(py::init<>());
-  }
-  // Members stored as they are: rw("name", &T::member, ...).
-  Options& rw() { return *this; }
-  template <class M, class... Rest>
-  Options& rw(const char* name, M T::*member, Rest... rest) {
-    OptionTable<T>::get().names.push_back(name);
-    this->def_readwrite(name, member);
-    return rw(rest...);
-  }
-  // Several members as one tuple: tuple("lift", &T::lift_min_mm, &T::lift_per_deg, &T::lift_max_mm).
-  template <class... M>
-  Options& tuple(const char* name, M T::*... members) {
-    return prop(
-        name, [=](const T& t) { return std::tuple(t.*members...); },
-        [=](T& t, const std::tuple<M...>& v) { std::tie(t.*members...) = v; });
-  }
-  // An option string: the member's enum through its parse_* / *_name pair from lib.
-  template <class E, class P, class N>
-  Options& choice(const char* name, E T::*member, P parse, N to_name) {
-    return prop(
-        name, [=](const T& t) { return std::string(to_name(t.*member)); },
-        [=](T& t, const std::string& s) { t.*member = parse(s); });
-  }
-  // A member in other units: the attribute is factor * member (100: a fraction as %).
-  template <class M>
-  Options& scaled(const char* name, M T::*member, M factor) {
-    return prop(
-        name, [=](const T& t) { return t.*member * factor; }, [=](T& t, M v) { t.*member = v / factor; });
-  }
-  // Anything else (a unit, a nested member): get(t) and set(t, value).
-  template <class G, class S>
-  Options& prop(const char* name, G get, S set) {
-    OptionTable<T>::get().names.push_back(name);
-    this->def_property(name, get, set);
-    return *this;
-  }
-  // The options of a member struct (bound as Options<S> before) as T's own keywords.
-  template <class S>
-  Options& nest(S T::*sub) {
-    OptionTable<T>::get().set_nested.push_back(
-        [sub](T& t, const std::string& k, py::handle v) { return set_option(t.*sub, k, v); });
-    OptionTable<T>::get().doc_nested.push_back([sub](const T& t) { return option_list(t.*sub); });
-    return *this;
-  }
-};
-#define CM_OPTIONS(scope, T, doc, ...) CM_MEMBERS(Options<T>(scope, #T, doc), rw, T, __VA_ARGS__)
 
 // Sets the keyword options on every target that has each; an unknown keyword is a TypeError as for
 // any Python function.
@@ -348,19 +318,6 @@ void def_options(S& scope, const char* name, F f, const std::string& doc, const 
   const auto lead = first_types<A>(std::make_index_sequence<std::tuple_size_v<A> - sizeof...(O)>{});
   scope.def(name, with_options<O...>(f, lead), args..., options_doc<O...>(doc).c_str());
 }
-
-// The head-model keywords of field.efield and mapping.map (bound in bind_field.cpp): head_model
-// ('air' or 'sphere'), the sphere (sphere_centre (3,), sphere_radius mm) or scalp vertices (N, 3).
-struct HeadModelArgs {
-  std::string head_model = field::head_model_name(field::HeadModel{}.kind);
-  std::optional<Eigen::Vector3d> sphere_centre;
-  std::optional<double> sphere_radius;
-  std::optional<PointMatrix> scalp;
-  field::HeadModel model() const {
-    return field::make_head_model(field::parse_head_model(head_model), sphere_centre, sphere_radius,
-                                  scalp ? &*scalp : nullptr);
-  }
-};
 
 // Validators shared by the bindings: ValueError naming the arguments.
 void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what);

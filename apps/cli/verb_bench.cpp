@@ -18,6 +18,7 @@
 #include "core/data_dir.h"
 #include "core/input_error.h"
 #include "opencl/opencl_runtime.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -43,14 +44,12 @@ int bench_field(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
   const bench::FieldBenchmarkOptions d;
-  opts.add_options()("points", po::value<int>()->default_value(d.points), "field points per call")(
-      "seconds", po::value<double>()->default_value(d.min_seconds), "minimum time per figure")(
-      "json", po::bool_switch(), "print one JSON object instead of a table");
+  add_struct_options(opts, d);
+  opts.add_options()("json", po::bool_switch(), "print one JSON object instead of a table");
   po::variables_map vm;
   if (parse_options(args, "corticomap bench field [--points N] [--seconds S] [--json]", opts, vm)) return 0;
   bench::FieldBenchmarkOptions o;
-  o.points = vm["points"].as<int>();
-  o.min_seconds = vm["seconds"].as<double>();
+  read_struct_options(vm, o);
   if (o.points < 1) throw InputError("--points must be positive");
   if (!(o.min_seconds > 0) || !std::isfinite(o.min_seconds)) throw InputError("--seconds must be a positive time");
   print_figures(bench::run_field_benchmark(o), vm["json"].as<bool>(), "field");
@@ -64,10 +63,8 @@ int bench_map(const std::vector<std::string>& args) {
                      "full cortex (make build writes it)")(
       "head", po::value<std::string>()->default_value("meshes/fsaverage_head.vtp"), "scalp for the simulated sessions")(
       "coil", po::value<std::string>()->default_value(data_path("coils/MagStim-70.json")), "figure-of-eight coil")(
-      "no-cpu", po::bool_switch(), "skip the CPU reference")("no-n1000", po::bool_switch(), "skip the n = 1000 case")(
-      "no-uncertainty", po::bool_switch(),
-      "skip the r2-sigmoid (327,684 x 100) and 1000-permutation (tau, 327,684 x 34) cases")(
       "json", po::bool_switch(), "print one JSON object instead of a table");
+  add_struct_options<bench::MapBenchmarkOptions>(opts);
   po::variables_map vm;
   if (parse_options(
           args,
@@ -78,9 +75,7 @@ int bench_map(const std::vector<std::string>& args) {
   o.cortex = vm["cortex"].as<std::string>();
   o.head = vm["head"].as<std::string>();
   o.coil = vm["coil"].as<std::string>();
-  o.cpu = !vm["no-cpu"].as<bool>();
-  o.large_n = !vm["no-n1000"].as<bool>();
-  o.uncertainty = !vm["no-uncertainty"].as<bool>();
+  read_struct_options(vm, o);
   print_figures(bench::run_map_benchmark(o), vm["json"].as<bool>(), "map");
   return 0;
 }

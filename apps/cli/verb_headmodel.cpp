@@ -16,6 +16,7 @@
 #include "io/write_mesh.h"
 #include "registration/landmark_file.h"
 #include "registration/surface_closest_point.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -27,16 +28,12 @@ int run_headmodel(const std::vector<std::string>& args) {
       "points", po::value<std::string>(), "digitised scalp points CSV x,y,z (mm)")(
       "out", po::value<std::string>()->required(), "head surface: .vtp (with normals), .vtk, .stl, .ply or .obj")(
       "threshold", po::value<std::string>()->default_value("auto"), "--mri: tissue threshold, or auto (Otsu)")(
-      "median", po::value<int>()->default_value(3), "--mri: median filter kernel (voxels, odd; 1 = off)")(
       "smooth", po::value<int>(), "windowed-sinc smoothing iterations (default 0 for --mri, 10 for --points)")(
-      "decimate", po::value<double>()->default_value(0.0), "fraction of triangles to remove, [0, 1)")(
-      "method", po::value<std::string>()->default_value("advancing-front"),
-      "--points: advancing-front, scale-space or poisson")(
-      "max-edge", po::value<double>()->default_value(0.0),
-      "--points: longest triangle edge (mm) for advancing-front/scale-space; 0: 3 x mean point spacing")(
       "compare-to", po::value<std::string>(), "reference surface: print distances and edge counts as JSON")(
       "max-voxels", po::value<double>()->default_value(double(headmodel::MriHeadOptions{}.max_voxels)),
       "--mri: refuse images with more voxels than this (memory guard; docs/reliability.md)");
+  add_struct_options<headmodel::MriHeadOptions>(opts);
+  add_struct_options<headmodel::PointsHeadOptions>(opts);
   po::variables_map vm;
   if (parse_options(args,
                     "corticomap headmodel (--mri T1.nii[.gz] | --points scalp.csv) --out head.vtp "
@@ -62,9 +59,8 @@ int run_headmodel(const std::vector<std::string>& args) {
         throw InputError("--threshold: expected auto or a number, got '" + t + "'");
       }
     }
-    o.median_kernel = vm["median"].as<int>();
+    read_struct_options(vm, o);
     o.smooth_iterations = vm.count("smooth") ? vm["smooth"].as<int>() : 0;
-    o.decimate = vm["decimate"].as<double>();
     o.max_voxels = require_count(vm["max-voxels"].as<double>(), size_t(1) << 40, "--max-voxels", 8);
     const headmodel::MriHead h = headmodel::head_from_mri(vm["mri"].as<std::string>(), o);
     mesh = h.mesh;
@@ -72,9 +68,8 @@ int run_headmodel(const std::vector<std::string>& args) {
               << h.regions << " connected surfaces, kept the largest; coordinates from the " << h.frame << "\n";
   } else {
     headmodel::PointsHeadOptions o;
-    o.method = headmodel::parse_reconstruction(vm["method"].as<std::string>());
+    read_struct_options(vm, o);
     if (vm.count("smooth")) o.smooth_iterations = vm["smooth"].as<int>();
-    o.max_edge = vm["max-edge"].as<double>();
     mesh = headmodel::head_from_points(registration::read_xyz_points(vm["points"].as<std::string>()), o);
     mesh = headmodel::decimate_surface(mesh, decimate);
   }

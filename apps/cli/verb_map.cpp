@@ -11,10 +11,11 @@
 #include "head_model_options.h"
 #include "io/nifti_file.h"
 #include "io/read_mesh.h"
-#include "map_field_options.h"
+#include "mapping/map_options.h"
 #include "mapping/map_outputs.h"
 #include "mapping/motor_map.h"
 #include "mapping/regular_grid_cortex.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -22,7 +23,6 @@ namespace cm::cli {
 int run_map(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
   po::options_description opts("options");
-  const mapping::MapOptions d;
   opts.add_options()("cortex", po::value<std::string>(),
                      "cortex surface (.vtp .vtk .stl .ply .obj .gii[.gz], FreeSurfer lh.pial)")(
       "grid", po::value<std::string>(),
@@ -30,29 +30,9 @@ int run_map(const std::vector<std::string>& args) {
       "([Matthaeus2008] 4.5.2.1)")("stimuli", po::value<std::string>()->required(),
                                    "stimulation records CSV (pose columns, optional didt, one column per muscle)")(
       "coil", po::value<std::string>()->required(), "coil model (.json, .ccd, .tcd)")(
-      "stat", po::value<std::string>()->default_value(stats::statistic_name(d.statistics[0])),
-      "kendall|pearson|ratio|nmi|cog|r2-linear|r2-exp|r2-sigmoid, all (the first five) or a comma list; r2-*: R^2 of "
-      "per-vertex pyNIBS fits, with the fitted parameters as <muscle>_<stat>_<param> arrays")(
-      "no-response-value", po::value<double>()->default_value(d.no_response_value),
-      "threshold data: responses at or above this (%MSO) are non-responders (CoG Eq. 4.18, artificial zeros)")(
-      "artificial-zeros", po::value<int>()->default_value(d.artificial_zeros),
-      "add N artificial sites far from the stimulated region with response 0 (amplitude) or the no-response value "
-      "(threshold), [Matthaeus2008] 4.5.3.1-2")(
-      "artificial-radius", po::value<double>()->default_value(d.artificial_radius),
-      "geodesic distance (mm) of the artificial sites' ring from the centre of the stimulated region")(
-      "field-summary", po::bool_switch(), "also write field_mean and field_max arrays")(
-      "permutations", po::value<int>()->default_value(d.permutations),
-      "N > 0: permute the responses N times; max-statistic FWE-corrected p map <muscle>_<stat>_pfwe (typical 1000)")(
-      "bootstrap", po::value<int>()->default_value(d.bootstrap),
-      "B > 0: resample the pulses B times; hotspot confidence region <muscle>_<stat>_region95 and its area/extent in "
-      "the summary")("seed", po::value<std::uint64_t>()->default_value(d.seed),
-                     "seed of --permutations and --bootstrap")(
-      "confidence", po::value<double>()->default_value(d.confidence), "of the bootstrap hotspot region")(
-      "metric-fraction", po::value<double>()->default_value(d.metric_fraction),
-      "map metrics (summary): area, volume, CoG and regions of the part of the map >= this fraction of its maximum")(
       "out", po::value<std::string>()->required(), "output: MAP.vtp (surface) or MAP.nii[.gz] (grid)")(
       "summary", po::value<std::string>(), "summary JSON: hotspots, values, unique-maximum regions, timings");
-  add_map_field_options(opts);
+  add_struct_options<mapping::MapOptions>(opts);
   add_head_model_options(opts);
   po::variables_map vm;
   if (parse_options(args,
@@ -66,19 +46,10 @@ int run_map(const std::vector<std::string>& args) {
   if (vm.count("cortex") == vm.count("grid")) throw InputError("give exactly one of --cortex and --grid");
   OutputFiles outputs(option_paths(vm, {"cortex", "stimuli", "coil", "scalp"}), option_paths(vm, {"out", "summary"}));
   mapping::MapOptions o;
-  o.statistics = mapping::parse_statistics(vm["stat"].as<std::string>());
-  map_field_options(vm, o);
-  o.field_summary = vm["field-summary"].as<bool>();
-  o.no_response_value = vm["no-response-value"].as<double>();
+  read_struct_options(vm, o);
+  if (!(o.grid_spacing > 0)) throw InputError("--grid-spacing must be positive");
   if (!std::isfinite(o.no_response_value)) throw InputError("--no-response-value must be a finite number");
-  o.artificial_zeros = vm["artificial-zeros"].as<int>();
-  o.artificial_radius = vm["artificial-radius"].as<double>();
   o.head_model = head_model_from_options(vm);
-  o.permutations = vm["permutations"].as<int>();
-  o.bootstrap = vm["bootstrap"].as<int>();
-  o.seed = vm["seed"].as<std::uint64_t>();
-  o.confidence = vm["confidence"].as<double>();
-  o.metric_fraction = vm["metric-fraction"].as<double>();
   const std::string out_path = vm["out"].as<std::string>();
 
   TriangleMesh cortex;

@@ -7,12 +7,21 @@
 #include "core/input_error.h"
 #include "core/output_files.h"
 #include "io/read_mesh.h"
-#include "map_field_options.h"
+#include "mapping/map_options.h"
 #include "mapping/map_outputs.h"
 #include "mapping/next_site.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
+
+namespace {
+// next-site's own options and those of its map's field (the criterion's fields are exact); its --stat
+// (one name), --bootstrap and --seed have their own help.
+const std::vector<std::string> kOwnOptions = {"muscle",      "count",         "leading", "visited_mm",
+                                              "visited_deg", "quantity",      "field",   "grid_spacing",
+                                              "far_field",   "response_kind", "device"};
+}  // namespace
 
 int run_next_site(const std::vector<std::string>& args) {
   namespace po = boost::program_options;
@@ -23,21 +32,13 @@ int run_next_site(const std::vector<std::string>& args) {
       "stimuli", po::value<std::string>()->required(), "the pulses so far: stimulation records CSV (as for map)")(
       "candidates", po::value<std::vector<std::string>>()->multitoken()->required(),
       "candidate poses: one or more `corticomap plan grid` JSON outputs (e.g. one per yaw)")(
-      "muscle", po::value<std::string>()->default_value(d.muscle), "response column (default: the first)")(
       "stat", po::value<std::string>()->default_value(stats::statistic_name(d.map.statistics[0])),
       "statistic of the map whose leading vertices are separated (as map --stat, one name)")(
-      "count", po::value<int>()->default_value(d.count), "number of poses returned, best first")(
-      "leading", po::value<int>()->default_value(d.leading),
-      "leading candidates: the map's best N vertices and those tied with them (without --bootstrap)")(
       "bootstrap", po::value<int>()->default_value(d.map.bootstrap),
       "B > 0: the leading candidates are the distinct hotspots of B bootstrap maps, weighted by frequency")(
       "seed", po::value<std::uint64_t>()->default_value(d.map.seed), "seed of --bootstrap")(
-      "visited-mm", po::value<double>()->default_value(d.visited_mm),
-      "a candidate with a pulse so far within this distance (mm) of its centre ...")(
-      "visited-deg", po::value<double>()->default_value(d.visited_deg),
-      "... and its handle within this angle (deg) ranks after all others (0 mm: off)")(
       "out", po::value<std::string>(), "ranked poses JSON (default: standard output)");
-  add_map_field_options(opts);  // of the map; the criterion's fields are exact
+  add_struct_options(opts, d, kOwnOptions);
   po::variables_map vm;
   if (parse_options(
           args,
@@ -50,15 +51,11 @@ int run_next_site(const std::vector<std::string>& args) {
   for (const auto& c : vm["candidates"].as<std::vector<std::string>>()) inputs.push_back({"--candidates", c});
   OutputFiles outputs(inputs, option_paths(vm, {"out"}, true));
   mapping::NextSiteOptions o;
-  o.muscle = vm["muscle"].as<std::string>();
+  read_struct_options(vm, o, kOwnOptions);
+  if (!(o.map.grid_spacing > 0)) throw InputError("--grid-spacing must be positive");
   o.map.statistics = {stats::parse_statistic(vm["stat"].as<std::string>())};
-  o.count = vm["count"].as<int>();
-  o.leading = vm["leading"].as<int>();
   o.map.bootstrap = vm["bootstrap"].as<int>();
   o.map.seed = vm["seed"].as<std::uint64_t>();
-  o.visited_mm = vm["visited-mm"].as<double>();
-  o.visited_deg = vm["visited-deg"].as<double>();
-  map_field_options(vm, o.map);
 
   const mapping::CandidateSites candidates =
       mapping::read_candidate_sites(vm["candidates"].as<std::vector<std::string>>());

@@ -14,6 +14,7 @@
 #include "core/validate.h"
 #include "planning/coil_pose_csv.h"
 #include "planning/planning_json.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -110,23 +111,12 @@ int plan_ik(const std::vector<std::string>& args) {
 int plan_path(const std::vector<std::string>& args) {
   po::options_description o("options");
   add_common(o);
-  const planning::PathRequest d;
   o.add_options()("poses", po::value<std::string>()->required(),
                   "CSV of coil poses ^R T_C: columns m00..m03, m10..m13, m20..m23 (mm), optional head_distance")(
       "start", po::value<std::string>()->required(), "start joints q1,...,q6 (deg)")(
-      "objective", po::value<std::string>()->default_value(planning::objective_name(d.objective)),
-      "coc (Eq. 3.18) or rjm (Eq. 3.10)")(
-      "solver", po::value<std::string>()->default_value(planning::solver_name(d.solver)),
-      "optimal | dp | graph | greedy")("relax", "relax every pose by pitch (Eq. 3.26)")(
       "two-step", po::value<double>(), "tangential first, relax only if infeasible or value > this (deg)")(
-      "pitch-min", po::value<double>()->default_value(d.relaxation.min_deg), "deg")(
-      "pitch-max", po::value<double>()->default_value(d.relaxation.max_deg), "deg")(
-      "pitch-step", po::value<double>()->default_value(d.relaxation.step_deg), "deg")(
-      "full-range-distance", po::value<double>()->default_value(d.relaxation.full_range_distance_mm),
-      "head distance (mm) from which the whole pitch range is allowed")(
-      "configurations", po::value<std::string>(), "allowed configuration indices 0..7, comma separated (default all)")(
-      "alpha", po::value<std::string>()->default_value("1,1,1,1,1,1"), "joint weights of Eq. 3.6")(
-      "intervals", po::value<int>()->default_value(d.coc_intervals), "Simpson intervals for Eq. 3.12");
+      "configurations", po::value<std::string>(), "allowed configuration indices 0..7, comma separated (default all)");
+  add_struct_options<planning::PathRequest>(o);
   po::variables_map vm;
   if (parse_options(args, "corticomap plan path --robot NAME --poses FILE.csv --start q1,...,q6 [options]", o, vm))
     return 0;
@@ -138,11 +128,7 @@ int plan_path(const std::vector<std::string>& args) {
   const planning::CoilPoseRows rows = planning::read_coil_pose_csv(vm["poses"].as<std::string>());
   req.coil_poses = rows.poses;
   req.head_distance_mm = rows.head_distance_mm;
-  req.objective = planning::parse_objective(vm["objective"].as<std::string>());
-  req.solver = planning::parse_solver(vm["solver"].as<std::string>());
-  req.relax = vm.count("relax") > 0;
-  req.relaxation = {vm["pitch-min"].as<double>(), vm["pitch-max"].as<double>(), vm["pitch-step"].as<double>(),
-                    vm["full-range-distance"].as<double>()};
+  read_struct_options(vm, req);
   if (vm.count("configurations")) {
     req.configuration_mask = 0;
     std::string s = vm["configurations"].as<std::string>();
@@ -156,12 +142,7 @@ int plan_path(const std::vector<std::string>& args) {
     }
     if (!in.eof() || req.configuration_mask == 0) throw InputError("--configurations: expected indices 0..7");
   }
-  const auto a = option_numbers(vm, "alpha", 6);
-  for (int i = 0; i < 6; ++i) {
-    if (!(a[i] > 0)) throw InputError("--alpha: weights must be positive (Eq. 3.6)");
-    req.alpha[i] = a[i];
-  }
-  req.coc_intervals = vm["intervals"].as<int>();
+  if (!(req.alpha.array() > 0).all()) throw InputError("--alpha: weights must be positive (Eq. 3.6)");
   std::optional<double> two_step;
   if (vm.count("two-step")) two_step = vm["two-step"].as<double>();
   emit_plan(planning::plan_robot_path(robot, req, two_step), vm, outputs);

@@ -9,6 +9,7 @@
 #include "io/read_mesh.h"
 #include "registration/icp_registration.h"
 #include "registration/landmark_file.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -21,11 +22,8 @@ int run_register(const std::vector<std::string>& args) {
       "landmarks", po::value<std::string>()->required(),
       "landmarks CSV name,image_x,image_y,image_z,head_x,head_y,head_z (mm), at least 3")(
       "targets", po::value<std::string>(), "optional true target positions, same columns: target errors")(
-      "out", po::value<std::string>()->required(), "result JSON ('-': stdout)")(
-      "no-outlier-deletion", "run ICP once on all points (no 3 x RMS deletion)")(
-      "outlier-factor", po::value<double>()->default_value(3.0), "delete points farther than this x RMS")(
-      "tolerance", po::value<double>()->default_value(1e-4), "ICP stops when no point moves more (mm)")(
-      "max-iterations", po::value<int>()->default_value(500), "ICP iterations per run");
+      "out", po::value<std::string>()->required(), "result JSON ('-': stdout)");
+  add_struct_options<registration::IcpOptions>(opts);
   po::variables_map vm;
   if (parse_options(args,
                     "corticomap register --surface head.vtp --points digitized.csv --landmarks lm.csv "
@@ -38,10 +36,7 @@ int run_register(const std::vector<std::string>& args) {
   const std::string lm_path = vm["landmarks"].as<std::string>();
   const registration::NamedPointPairs lm = registration::read_named_point_pairs(lm_path);
   registration::IcpOptions o;
-  o.reject_outliers = !vm.count("no-outlier-deletion");
-  o.outlier_factor = vm["outlier-factor"].as<double>();
-  o.tolerance = vm["tolerance"].as<double>();
-  o.max_iterations = vm["max-iterations"].as<int>();
+  read_struct_options(vm, o);
   if (o.outlier_factor <= 0 || o.tolerance <= 0 || o.max_iterations < 1)
     throw InputError("--outlier-factor and --tolerance must be > 0, --max-iterations >= 1");
 

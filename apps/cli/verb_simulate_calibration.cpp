@@ -8,6 +8,7 @@
 #include "calibration/calibration_simulator.h"
 #include "core/input_error.h"
 #include "core/output_files.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -21,21 +22,14 @@ int run_simulate_calibration(const std::vector<std::string>& args) {
   std::string out, truth;
   po::options_description opts("simulate calibration options");
   opts.add_options()("n", po::value<long>(&n)->default_value(500), "number of robot poses")(
-      "seed", po::value<std::uint64_t>(&o.seed)->default_value(1), "random seed (same seed, same file)")(
       "out", po::value<std::string>(&out)->required(), "output CSV (A11..A34, B11..B34, C11..C34)")(
-      "truth", po::value<std::string>(&truth), "also write the true X, Y, Z as JSON")(
-      "point-sigma", po::value<double>(&o.point_sigma)->default_value(0.05), "marker/probe point noise, mm")(
-      "robot-sigma-deg", po::value<double>(&o.robot_sigma_deg)->default_value(0.05),
-      "robot rotation noise about a random axis, degrees")(
-      "robot-sigma-mm", po::value<double>(&o.robot_sigma_mm)->default_value(0.05), "robot translation noise, mm")(
-      "robot-range", po::value<double>(&o.robot_range)->default_value(500.0),
-      "robot translations uniform in [-range, range] mm per axis")(
-      "marker-side", po::value<double>(&o.marker_side)->default_value(50.0), "marker square side, mm")(
-      "probe-side", po::value<double>(&o.probe_side)->default_value(25.0), "probe square side, mm");
+      "truth", po::value<std::string>(&truth), "also write the true X, Y, Z as JSON");
+  add_struct_options(opts, o);
   po::variables_map vm;
   if (parse_options(args, "corticomap simulate calibration --n 500 --seed S --out cal.csv [--truth truth.json]", opts,
                     vm))
     return 0;
+  read_struct_options(vm, o);
   if (n < 1) throw InputError("--n must be at least 1, got " + std::to_string(n));
   o.n = static_cast<size_t>(n);
   OutputFiles outputs({}, option_paths(vm, {"out", "truth"}));

@@ -9,6 +9,7 @@
 #include "core/output_files.h"
 #include "io/read_mesh.h"
 #include "registration/simulate_digitization.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -20,17 +21,11 @@ int run_simulate_digitization(const std::vector<std::string>& args) {
   opts.add_options()("surface", po::value<std::string>()->required(), "virtual head surface, image coordinates (mm)")(
       "fiducials", po::value<std::string>()->required(),
       "fiducials JSON (nasion, lpa, rpa, landmarks_10_20) in the surface's frame "
-      "(scripts/setup-anatomy.py writes meshes/fsaverage_fiducials.json)")("n", po::value<int>()->default_value(d0.n),
-                                                                           "number of digitised points")(
-      "noise", po::value<double>()->default_value(d0.noise), "point noise sigma per axis (mm)")(
-      "landmark-noise", po::value<double>()->default_value(d0.landmark_noise), "landmark noise sigma per axis (mm)")(
-      "misplacement", po::value<std::string>()->default_value("20,20"), "max translation (mm),rotation (degrees)")(
-      "face-fraction", po::value<double>()->default_value(d0.face_fraction), "fraction of the points on the face")(
-      "outliers", po::value<double>()->default_value(d0.outlier_fraction),
-      "fraction of gross outliers (10-30 mm off the skin)")(
-      "landmark-names", po::value<std::string>()->default_value("nasion,lpa,rpa"), "fiducials used as landmarks")(
-      "seed", po::value<unsigned long long>()->default_value(d0.seed), "random seed")(
-      "out-points", po::value<std::string>()->required(), "points CSV x,y,z (head-marker mm)")(
+      "(scripts/setup-anatomy.py writes meshes/fsaverage_fiducials.json)")(
+      "misplacement", po::value<std::string>()->default_value(numbers_text({d0.max_translation, d0.max_rotation})),
+      "max translation (mm),rotation (degrees)");
+  add_struct_options(opts, d0);
+  opts.add_options()("out-points", po::value<std::string>()->required(), "points CSV x,y,z (head-marker mm)")(
       "out-landmarks", po::value<std::string>()->required(), "landmarks CSV name,image_*,head_*")(
       "out-targets", po::value<std::string>(), "true C3, C4, Cz positions in both frames (for --targets)")(
       "truth", po::value<std::string>()->required(), "JSON with the true T_image_from_head and outlier indices");
@@ -44,12 +39,7 @@ int run_simulate_digitization(const std::vector<std::string>& args) {
   OutputFiles outputs(option_paths(vm, {"surface", "fiducials"}),
                       option_paths(vm, {"out-points", "out-landmarks", "out-targets", "truth"}));
   registration::DigitizationOptions o;
-  o.n = vm["n"].as<int>();
-  o.noise = vm["noise"].as<double>();
-  o.landmark_noise = vm["landmark-noise"].as<double>();
-  o.face_fraction = vm["face-fraction"].as<double>();
-  o.outlier_fraction = vm["outliers"].as<double>();
-  o.seed = vm["seed"].as<unsigned long long>();
+  read_struct_options(vm, o);
   {
     std::stringstream in(vm["misplacement"].as<std::string>());
     char comma = 0;
@@ -60,9 +50,6 @@ int run_simulate_digitization(const std::vector<std::string>& args) {
   if (o.noise < 0 || o.landmark_noise < 0 || o.face_fraction < 0 || o.face_fraction > 1 || o.outlier_fraction < 0 ||
       o.outlier_fraction > 0.5)
     throw InputError("noise values must be >= 0, --face-fraction in [0, 1], --outliers in [0, 0.5]");
-  o.landmarks.clear();
-  std::stringstream names(vm["landmark-names"].as<std::string>());
-  for (std::string s; std::getline(names, s, ',');) o.landmarks.push_back(s);
   const TriangleMesh surface = io::read_mesh(vm["surface"].as<std::string>());
   const registration::Fiducials fid = registration::read_fiducials(vm["fiducials"].as<std::string>());
   const registration::Digitization d = registration::simulate_digitization(surface, fid, o);

@@ -6,7 +6,9 @@
 #include "core/input_error.h"
 #include "core/output_files.h"
 #include "io/read_mesh.h"
+#include "mapping/map_options.h"
 #include "mapping/simulate_mapping.h"
+#include "struct_options.h"
 #include "verbs.h"
 
 namespace cm::cli {
@@ -19,16 +21,9 @@ int run_simulate_mapping(const std::vector<std::string>& args) {
       "coil", po::value<std::string>()->required(), "coil model")("hotspot-vertex", po::value<int>(),
                                                                   "planted hotspot: a cortex vertex index")(
       "hotspot-mm", po::value<std::string>(), "planted hotspot: the cortex vertex nearest to x,y,z (mm)")(
-      "n", po::value<int>()->default_value(40), "number of pulses")(
-      "seed", po::value<unsigned long long>()->default_value(1), "random seed")(
-      "noise", po::value<double>()->default_value(0.2), "sigma of the multiplicative log-normal response noise")(
-      "spread", po::value<double>()->default_value(20.0), "radius (mm) of the stimulated scalp area")(
-      "yaw-jitter", po::value<double>()->default_value(10.0),
-      "uniform yaw jitter (degrees) about the 45-degree handle direction")(
-      "muscle", po::value<std::string>()->default_value("APB"), "name of the response column")(
-      "didt", po::value<double>()->default_value(1e6), "dI/dt (A/s) of every pulse")(
       "out", po::value<std::string>()->required(), "stimulation records CSV")(
       "truth", po::value<std::string>(), "also write the planted hotspot as JSON {hotspot_vertex, hotspot_mm}");
+  add_struct_options<mapping::MappingSimulation>(opts);
   po::variables_map vm;
   if (parse_options(args,
                     "corticomap simulate mapping --cortex M --scalp S --coil C (--hotspot-vertex V | "
@@ -52,13 +47,7 @@ int run_simulate_mapping(const std::vector<std::string>& args) {
       throw InputError("--hotspot-mm: expected x,y,z in mm");
     s.hotspot_vertex = mapping::nearest_vertex(cortex, p);
   }
-  s.n_pulses = vm["n"].as<int>();
-  s.seed = vm["seed"].as<unsigned long long>();
-  s.noise = vm["noise"].as<double>();
-  s.spread = vm["spread"].as<double>();
-  s.yaw_jitter = vm["yaw-jitter"].as<double>();
-  s.muscle = vm["muscle"].as<std::string>();
-  s.didt = vm["didt"].as<double>();
+  read_struct_options(vm, s);
   mapping::StimulationRecords r = mapping::simulate_mapping(cortex, scalp, coil, s);
   mapping::write_stimulation_records(vm["out"].as<std::string>(), r);
   if (vm.count("truth")) {

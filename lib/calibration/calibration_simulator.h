@@ -15,6 +15,7 @@
 #include <random>
 
 #include "calibration/calibration_data.h"
+#include "core/option_table.h"
 
 namespace cm::calibration {
 
@@ -28,6 +29,18 @@ struct CalibrationSimulationOptions {
   double marker_side = 50.0;      // mm, the marker's 4-point square
   double probe_side = 25.0;       // mm, the probe's 4-point square
 };
+// Its options but n (the CLI's --n, Python's n argument).
+inline auto options(const CalibrationSimulationOptions*) {
+  using O = CalibrationSimulationOptions;
+  return option_table<O>(
+      "CalibrationSimulationOptions", option("seed", &O::seed, "random seed (same seed, same file)"),
+      option("point_sigma", &O::point_sigma, "marker/probe point noise, mm"),
+      option("robot_sigma_deg", &O::robot_sigma_deg, "robot rotation noise about a random axis, degrees"),
+      option("robot_sigma_mm", &O::robot_sigma_mm, "robot translation noise, mm"),
+      option("robot_range", &O::robot_range, "robot translations uniform in [-range, range] mm per axis"),
+      option("marker_side", &O::marker_side, "marker square side, mm"),
+      option("probe_side", &O::probe_side, "probe square side, mm"));
+}
 
 struct SimulatedCalibration {
   CalibrationData data;  // disturbed A~, B~, C~

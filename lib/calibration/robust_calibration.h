@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calibration/linear_calibration.h"
+#include "core/option_table.h"
 
 namespace cm::calibration {
 
@@ -17,6 +18,13 @@ struct RobustOptions {
   double length_mm = 100.0;  // L: 1 degree of rotation error scores like 1.75 mm
   int max_iterations = 50;
 };
+inline auto options(const RobustOptions*) {
+  using O = RobustOptions;
+  return option_table<O>(
+      "RobustOptions", option("tukey_c", &O::tukey_c, "Tukey's cut-off in units of the median pose score"),
+      option("length_mm", &O::length_mm, "the length L (mm) that weighs rotations: 1 degree scores like L pi / 180 mm"),
+      option("max_iterations", &O::max_iterations, "reweighted solves at most"));
+}
 
 struct RobustSolution {
   LinearSolution solution;       // of the last weighted solve

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "coil/coil.h"
+#include "core/option_table.h"
 
 namespace cm::coil {
 
@@ -20,6 +21,14 @@ struct ConcentricParams {
   double layer_spacing = 2.0;
   double z = 0.0;
 };
+inline auto options(const ConcentricParams*) {
+  using P = ConcentricParams;
+  return option_table<P>("ConcentricParams", option("layers", &P::layers, "number of layers"),
+                         option("turns", &P::turns, "rings per layer"), option("inner_radius", &P::inner_radius, "mm"),
+                         option("outer_radius", &P::outer_radius, "mm"),
+                         option("layer_spacing", &P::layer_spacing, "mm between layers, layer k at z - k*spacing"),
+                         option("z", &P::z, "mm, plane of the first layer"));
+}
 Coil concentric_coil(const ConcentricParams& p);
 
 // Archimedean spiral r(t) = inner_radius + (outer_radius - inner_radius) * t / (2 pi turns),
@@ -34,6 +43,15 @@ struct SpiralParams {
   double layer_spacing = 2.0;
   double z = 0.0;
 };
+inline auto options(const SpiralParams*) {
+  using P = SpiralParams;
+  return option_table<P>("SpiralParams", option("turns", &P::turns, "spiral turns per layer"),
+                         option("inner_radius", &P::inner_radius, "mm"), option("outer_radius", &P::outer_radius, "mm"),
+                         option("points_per_turn", &P::points_per_turn, "polyline segments per turn"),
+                         option("layers", &P::layers, "number of layers"),
+                         option("layer_spacing", &P::layer_spacing, "mm between layers, layer k at z - k*spacing"),
+                         option("z", &P::z, "mm, plane of the first layer"));
+}
 Coil spiral_coil(const SpiralParams& p);
 
 // Planar figure-of-eight: two wings (wing = "rings": concentric rings as concentric_coil;
@@ -52,6 +70,17 @@ struct Figure8Params {
   int points_per_turn = 64;  // spiral wings only
   double z = 0.0;
 };
+inline auto options(const Figure8Params*) {
+  using P = Figure8Params;
+  return option_table<P>("Figure8Params", option("wing", &P::wing, "wings: rings | spiral"),
+                         option("layers", &P::layers, "number of layers"),
+                         option("turns", &P::turns, "rings / spiral turns per layer"),
+                         option("inner_radius", &P::inner_radius, "mm"), option("outer_radius", &P::outer_radius, "mm"),
+                         option("layer_spacing", &P::layer_spacing, "mm between layers, layer k at z - k*spacing"),
+                         option("separation", &P::separation, "mm between the wing centres"),
+                         option("points_per_turn", &P::points_per_turn, "spiral wings' polyline segments per turn"),
+                         option("z", &P::z, "mm, plane of the first layer"));
+}
 Coil figure8_coil(const Figure8Params& p);
 
 // Angled figure-of-eight ([Matthaeus2008] §4.4.2.3, Fig. 4.6A): the figure-of-eight above with every wing
@@ -63,6 +92,12 @@ Coil figure8_coil(const Figure8Params& p);
 struct AngledFigure8Params : Figure8Params {
   double inclination = 14.5;  // degrees
 };
+// Its own option (the figure-of-eight's are Figure8Params').
+inline auto options(const AngledFigure8Params*) {
+  using P = AngledFigure8Params;
+  return option_table<P>("AngledFigure8Params",
+                         option("inclination", &P::inclination, "degrees, the outer wing parts"));
+}
 Coil angled_figure8_coil(const AngledFigure8Params& p);
 
 // The mirror image x -> -x (positions reflected; ring normals and dipole moments, which are

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/limits.h"
+#include "core/option_table.h"
 #include "core/triangle_mesh.h"
 
 namespace cm::headmodel {
@@ -20,6 +21,14 @@ struct MriHeadOptions {
   double decimate = 0;                     // fraction of triangles to remove, [0, 1)
   size_t max_voxels = limits::kMaxVoxels;  // larger images are refused before any voxel is read
 };
+// Its options (the CLI's --threshold auto|VALUE, --smooth and --max-voxels are its own).
+inline auto options(const MriHeadOptions*) {
+  using O = MriHeadOptions;
+  return option_table<O>("MriHeadOptions", option("threshold", &O::threshold, "tissue threshold (None: Otsu)").cli(""),
+                         option("median", &O::median_kernel, "--mri: median filter kernel (voxels, odd; 1 = off)"),
+                         option("smooth", &O::smooth_iterations, "windowed-sinc smoothing iterations").cli(""),
+                         option("decimate", &O::decimate, "fraction of triangles to remove, [0, 1)"));
+}
 
 struct MriHead {
   TriangleMesh mesh;     // mm, outward normals

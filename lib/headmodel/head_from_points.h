@@ -11,6 +11,7 @@
 // Afterwards windowed-sinc smoothing (surface_cleanup.h) and outward normals. Points N x 3, mm.
 #include <string>
 
+#include "core/option_table.h"
 #include "core/point_matrix.h"
 #include "core/triangle_mesh.h"
 
@@ -29,6 +30,17 @@ struct PointsHeadOptions {
   double max_edge = 0;         // advancing front, scale space: longest triangle edge (mm); 0: 3 x the
                                // mean distance to the 6 nearest points
 };
+inline auto options(const PointsHeadOptions*) {
+  using O = PointsHeadOptions;
+  return option_table<O>(
+      "PointsHeadOptions",
+      choice("method", &O::method, parse_reconstruction, reconstruction_name,
+             "--points: advancing-front, scale-space or poisson"),
+      option("smooth", &O::smooth_iterations, "windowed-sinc smoothing iterations").cli(""),
+      option("neighbours", &O::neighbours, "k for jet normal estimation / smoothing (poisson, scale-space)").cli(""),
+      option("max_edge", &O::max_edge,
+             "--points: longest triangle edge (mm) for advancing-front/scale-space; 0: 3 x mean point spacing"));
+}
 
 // Throws InputError for fewer than 10 points, non-finite coordinates, or an empty reconstruction.
 TriangleMesh head_from_points(const PointsRef& points, const PointsHeadOptions& options = {});

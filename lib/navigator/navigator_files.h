@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_table.h"
 #include "navigator/brainsight_text.h"
 #include "navigator/localite_xml.h"
 
@@ -16,6 +17,15 @@ struct NavigatorImportOptions {
   std::string t1;           // T1 NIfTI the session was navigated on (for the image/Brainsight frames)
   double tolerance = 1e-3;  // orthonormality of the coil axes
 };
+inline auto options(const NavigatorImportOptions*) {
+  using O = NavigatorImportOptions;
+  return option_table<O>(
+      "NavigatorImportOptions",
+      choice("localite_frame", &O::localite_frame, parse_localite_frame, localite_frame_name,
+             "auto (the file's coordinateSpace), ras, lps or image"),
+      option("t1", &O::t1, "the T1 NIfTI navigated on (for the image and Brainsight frames)"),
+      option("tolerance", &O::tolerance, "of the rigidity checks (orthonormality of the coil axes)"));
+}
 
 // Throws InputError for an unreadable file or one that is neither format.
 NavigatorSession read_navigator(const std::string& path, const NavigatorImportOptions& options = {});

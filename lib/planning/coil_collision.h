@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 
@@ -29,6 +30,19 @@ struct CoilCasing {
   double handle_length_mm = 160;
   double handle_x_min = -20, handle_x_max = 20, handle_z_min = -35, handle_z_max = -5;
 };
+inline auto options(const CoilCasing*) {
+  using C = CoilCasing;
+  return option_table<C>(
+      "CoilCasing",
+      option("casing", "coil casing box x_min,x_max,y_min,y_max,z_min,z_max (coil frame, mm)", &C::x_min, &C::x_max,
+             &C::y_min, &C::y_max, &C::z_min, &C::z_max),
+      option("handle",
+             "coil handle box behind y_max: length,x_min,x_max,z_min,z_max (coil frame, mm; length 0: no handle)",
+             &C::handle_length_mm, &C::handle_x_min, &C::handle_x_max, &C::handle_z_min, &C::handle_z_max),
+      option("spacing", &C::sample_spacing_mm, "casing sample spacing (mm)").cli("casing-spacing"),
+      option("contact_tolerance", &C::contact_tolerance_mm,
+             "casing depth inside the head still counted as contact (mm)"));
+}
 
 // The casing's and handle's surface samples in the coil frame (rows, mm); part[i] = 0 casing, 1 handle.
 struct CasingSamples {

@@ -22,6 +22,7 @@
 // N_par = -S_par on the forehead (n.N > 0: the handle points up), +S_par on the occiput (handle down).
 #include <Eigen/Core>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 
@@ -33,12 +34,31 @@ struct TargetSpec {
   double yaw_deg = 0;              // gamma
   double shift_x_mm = 0, shift_y_mm = 0;
 };
+// Its options but the point (the CLI's --point / --target-point).
+inline auto options(const TargetSpec*) {
+  using S = TargetSpec;
+  return option_table<S>(
+      "TargetSpec", option("distance", &S::distance_mm, "coil distance d_C from the scalp (mm)"),
+      option("yaw", &S::yaw_deg, "yaw gamma (deg; 0: handle along the projected anterior direction)"),
+      option("shift_x", &S::shift_x_mm, "shift along the coil x axis (mm)"),
+      option("shift_y", &S::shift_y_mm, "shift along the coil y axis (mm)"));
+}
 
 struct TargetFrame {
   Eigen::Vector3d anterior{0, 1, 0};  // N, the coronal-plane normal in image coordinates
   Eigen::Vector3d superior{0, 0, 1};  // used where N is normal to the surface
   double normal_radius_mm = 10;       // neighbourhood for the surface normal
 };
+inline auto options(const TargetFrame*) {
+  using F = TargetFrame;
+  return option_table<F>(
+      "TargetFrame",
+      option("anterior", &F::anterior,
+             "coronal-plane normal N in image coordinates; gamma = 0 puts the coil's +y (handle) along N projected "
+             "onto the tangent plane, positive gamma turns about the coil's +z (into the head)"),
+      option("superior", &F::superior, "projected instead where N is normal to the surface"),
+      option("normal_radius", &F::normal_radius_mm, "neighbourhood radius of the surface normal (mm)"));
+}
 
 struct CoilTarget {
   Pose pose = Pose::Identity();            // ^I T_C

@@ -20,6 +20,7 @@
 // Units mm, degrees.
 #include <string>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 #include "planning/coil_collision.h"
@@ -35,6 +36,16 @@ struct CollisionModel {
   double max_step_mm = 1, max_step_deg = 1;  // motion sampling
   void validate() const;  // InputError for steps or sampling <= 0, a non-finite clearance, a bad casing
 };
+inline auto options(const CollisionModel*) {
+  using M = CollisionModel;
+  return option_table<M>(
+      "CollisionModel", nest(&M::casing),
+      option("max_step", "with a robot: motion sampling, most mm,deg any coil point moves between checked samples",
+             &M::max_step_mm, &M::max_step_deg),
+      option("check_links", &M::check_links,
+             "check the robot links (capsules of robots/*.json link_radii_mm; with a robot)")
+          .cli("no-link-check"));
+}
 
 struct Contact {
   bool collides = false;

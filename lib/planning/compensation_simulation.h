@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/option_table.h"
 #include "planning/collision_check.h"
 #include "planning/motion_compensation.h"
 #include "planning/pose_predictor.h"
@@ -89,6 +90,42 @@ struct LoopSettings {
   std::uint64_t seed = 1;
   void validate() const;
 };
+// Its options; dropout_windows is the CLI's repeatable --dropout-window t0,t1.
+inline auto options(const LoopSettings*) {
+  using S = LoopSettings;
+  using Window = std::pair<double, double>;
+  return option_table<S>(
+      "LoopSettings", option("duration", &S::duration_s, "simulated time (s)"),
+      option("rate", &S::tracker_rate_hz, "tracker rate (Hz)"),
+      option("jitter", "tracker jitter sigma mm,deg", &S::tracker_jitter_mm, &S::tracker_jitter_deg),
+      option("tracker_latency", &S::tracker_latency_s, "tracker latency (s)"),
+      option("dropout", &S::dropout_probability, "probability that a reading is lost"),
+      option("dropout_windows", &S::dropouts, "[(t0, t1)]: no readings in [t0, t1)").cli(""),
+      option("average", &S::average, "ring-buffer pose average (readings)"),
+      option("predict", &S::predict, "use the constant-velocity Kalman predictor instead of the ring-buffer mean"),
+      option("horizon", &S::prediction_horizon_s,
+             "prediction horizon (s; < 0: the reading's age + command latency + the last move's duration)"),
+      nest(&S::predictor), scaled("speed", &S::speed_fraction, 100.0, "robot speed (% of maximum)"),
+      scaled("acceleration", &S::acceleration_fraction, 100.0, "robot acceleration (% of maximum)"),
+      option("command_latency", &S::command_latency_s, "command to motion start (s)"),
+      custom<S, double>(
+          "max_step", [](const S& s) { return s.max_step_deg[0]; },
+          [](S& s, const double& deg) { s.max_step_deg = robot::Joints::Constant(deg); },
+          "per-update joint limit (deg)"),
+      nest(&S::safety),
+      custom<S, std::optional<Window>>(
+          "fault",
+          [](const S& s) {
+            return s.fault_t_s ? std::optional(Window(*s.fault_t_s, s.fault_speed_mm_s)) : std::nullopt;
+          },
+          [](S& s, const std::optional<Window>& f) {
+            s.fault_t_s = f ? std::optional(f->first) : std::nullopt;
+            if (f) s.fault_speed_mm_s = f->second;
+          },
+          "t,speed: the coil runs away at speed mm/s from time t (s)"),
+      option("sample_rate", &S::sample_rate_hz, "output time series rate (Hz)"),
+      option("seed", &S::seed, "random seed"));
+}
 
 struct LoopSample {
   double t_s = 0, error_mm = 0, error_deg = 0, head_offset_mm = 0, coil_offset_mm = 0;

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "core/option_table.h"
 #include "planning/safety_monitor.h"
 
 namespace cm::planning {
@@ -29,6 +30,16 @@ struct ForceSensorModel {
   double back_off_mm = 1;
   void validate() const;
 };
+inline auto options(const ForceSensorModel*) {
+  using M = ForceSensorModel;
+  return option_table<M>("ForceSensorModel", option("rate", &M::rate_hz, "force sensor rate (Hz)"),
+                         option("noise", &M::noise_N, "force noise per component (N)"),
+                         option("mass", &M::coil_mass_kg, "coil mass (kg)"),
+                         option("stiffness", &M::contact_stiffness_N_per_mm, "contact stiffness (N/mm)"),
+                         option("weak", &M::weak_contact_N, "normal-stop threshold (N)"),
+                         option("strong", &M::strong_contact_N, "emergency-stop threshold (N)"),
+                         option("back_off", &M::back_off_mm, "distance moved back after a stop (mm)"));
+}
 
 class SimulatedForceSensor {
  public:
@@ -54,6 +65,19 @@ struct ApproachSettings {
   double duration_s = 5;
   std::uint64_t seed = 1;
 };
+inline auto options(const ApproachSettings*) {
+  using A = ApproachSettings;
+  return option_table<A>(
+      "ApproachSettings", option("start_distance", &A::start_distance_mm, "start above the planned point (mm)"),
+      option("surface_error", &A::surface_error_mm, "true scalp nearer than planned by (mm)"),
+      option("approach_speed", &A::speed_mm_s, "approach speed (mm/s)"),
+      option("deceleration", &A::deceleration_mm_s2, "normal stop deceleration (mm/s^2)"),
+      option("tilt", &A::tilt_deg, "coil tilt from straight down (deg)"),
+      option("baseline", &A::use_baseline,
+             "judge contact against the approach's start reading (the coil weight; else an upright tare)")
+          .cli("no-baseline"),
+      option("duration", &A::duration_s, "simulated time (s)"), option("seed", &A::seed, "random seed"));
+}
 
 struct ApproachResult {
   std::vector<SafetyEvent> events;

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "core/input_error.h"
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 #include "planning/collision_check.h"
 #include "planning/joint_metric.h"
@@ -45,6 +47,37 @@ struct PathRequest {
   std::vector<double> head_distance_mm;         // per pose (empty: full range everywhere)
   const CollisionChecker* collision = nullptr;  // robot frame = the checker's robot frame; null: unchecked
 };
+// Its options but the start, poses and tool (arguments); head_distance is the poses CSV's column and
+// configurations the CLI's own --configurations (its messages).
+inline auto options(const PathRequest*) {
+  using R = PathRequest;
+  return option_table<R>(
+      "PathRequest",
+      choice("objective", &R::objective, parse_objective, objective_name, "coc (Eq. 3.18) or rjm (Eq. 3.10)"),
+      choice("solver", &R::solver, parse_solver, solver_name, "optimal | dp | graph | greedy"),
+      option("relax", &R::relax, "relax every pose by pitch (Eq. 3.26)"),
+      option("head_distance", &R::head_distance_mm, "mm per pose, for the relaxation range (empty: full range)")
+          .cli(""),
+      custom<R, std::vector<int>>(
+          "configurations",
+          [](const R& r) {
+            std::vector<int> c;
+            for (int i = 0; i < 8; ++i)
+              if (r.configuration_mask >> i & 1u) c.push_back(i);
+            return c;
+          },
+          [](R& r, const std::vector<int>& c) {
+            r.configuration_mask = 0;
+            for (int i : c) {
+              if (i < 0 || i > 7) throw InputError("configurations must be indices 0..7");
+              r.configuration_mask |= 1u << i;
+            }
+          },
+          "allowed configuration indices 0..7 (default all)")
+          .cli(""),
+      option("alpha", &R::alpha, "joint weights of Eq. 3.6"),
+      option("intervals", &R::coc_intervals, "Simpson intervals for Eq. 3.12"), nest(&R::relaxation));
+}
 
 struct PathPose {
   Joints q_deg;

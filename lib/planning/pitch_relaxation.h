@@ -8,6 +8,7 @@
 // full_range_distance_mm on, linear in between. Angles in degrees, distances in mm.
 #include <vector>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 
 namespace cm::planning {
@@ -16,6 +17,14 @@ struct PitchRelaxation {
   double min_deg = -60, max_deg = 30, step_deg = 10;  // [Matthaeus2008] example: -60..30 in 10 deg steps (A = 10)
   double full_range_distance_mm = 50;                 // distance from the head at which the whole range is allowed
 };
+inline auto options(const PitchRelaxation*) {
+  using R = PitchRelaxation;
+  return option_table<R>("PitchRelaxation", option("pitch_min", &R::min_deg, "least relaxation pitch (deg)"),
+                         option("pitch_max", &R::max_deg, "largest relaxation pitch (deg)"),
+                         option("pitch_step", &R::step_deg, "relaxation pitch step (deg)"),
+                         option("full_range_distance", &R::full_range_distance_mm,
+                                "head distance (mm) from which the whole pitch range is allowed"));
+}
 
 // Candidate pitch angles for a pose whose coil centre is head_distance_mm from the head surface:
 // the grid min, min + step, ..., max restricted to [min, max] * clamp(distance / full, 0, 1); always

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 #include "planning/collision_check.h"
@@ -50,6 +51,21 @@ struct TrajectoryRequest {
   unsigned configuration_mask = 0xFF;
   robot::Joints alpha = robot::Joints::Ones();
 };
+// plan_trajectory's options (the start, the target and the robot's are arguments).
+inline auto options(const TrajectoryRequest*) {
+  using R = TrajectoryRequest;
+  return option_table<R>(
+      "TrajectoryRequest",
+      option("centre", &R::centre, "head centre m (image, mm; default the surface's area centroid)"),
+      nest(&R::heuristic), nest(&R::collision),
+      option("check_collisions", &R::check_collisions, "check for collisions (casing, handle, links, moves)")
+          .cli("no-collision-check"),
+      choice("objective", &R::objective, parse_objective, objective_name, "with a robot: coc or rjm"),
+      choice("solver", &R::solver, parse_solver, solver_name, "with a robot: optimal, dp, graph or greedy"),
+      option("relax", &R::relax,
+             "with a robot: relax by pitch (Eq. 3.26, about the axis across the handle) in one step"),
+      option("two_step", &R::two_step_deg, "with a robot: relax by pitch only if infeasible or value > this (deg)"));
+}
 
 struct TrajectoryPose {
   int index = 0;

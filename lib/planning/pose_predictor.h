@@ -8,6 +8,7 @@
 // Units mm, degrees, seconds.
 #include <array>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 
 namespace cm::planning {
@@ -18,6 +19,12 @@ struct PredictorSettings {
   double measurement_sigma_mm = 0.1;  // tracker jitter
   double measurement_sigma_deg = 0.1;
 };
+inline auto options(const PredictorSettings*) {
+  using P = PredictorSettings;
+  return option_table<P>("PredictorSettings", option("predictor_acceleration",
+                                                     "Kalman white-acceleration sigmas of the head: mm/s^2,deg/s^2",
+                                                     &P::accel_sigma_mm_s2, &P::accel_sigma_deg_s2));
+}
 
 class PosePredictor {
  public:

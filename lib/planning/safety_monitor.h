@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Core>
+#include "core/option_table.h"
 
 namespace cm::planning {
 
@@ -33,6 +34,19 @@ struct SafetyLimits {
   int velocity_average = 0;          // n of Eq. 3.33; 0: from Sec. 3.5.2.2's rule
   void validate() const;             // InputError for limits <= 0 (or < 0 where 0 switches off)
 };
+inline auto options(const SafetyLimits*) {
+  using L = SafetyLimits;
+  return option_table<L>(
+      "SafetyLimits",
+      option("max_joint_speed_fraction", &L::joint_speed_fraction,
+             "safety cap on the joint speed fraction ([Matthaeus2008]: 0.03 near the head)"),
+      option("max_coil_speed", &L::max_coil_speed_mm_s, "safety: coil speed limit (mm/s)"),
+      option("max_marker_loss", &L::max_marker_loss_s, "safety: e-stop after this loss (s)"),
+      option("max_head_speed", &L::max_head_speed_mm_s, "safety: e-stop above (mm/s; 0 off)"),
+      option("v_crit", &L::v_crit_mm_s,
+             "safety: e-stop when tracked and commanded coil velocities differ by more (mm/s; 0 off)"),
+      option("velocity_average", &L::velocity_average, "n of Eq. 3.33 (0: Sec. 3.5.2.2 rule)"));
+}
 
 enum class SafetyEventKind {
   marker_lost,

@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 
 namespace cm::planning {
@@ -49,6 +50,18 @@ struct HeadMotionScript {
   double motion_end_s() const;
   void validate() const;  // InputError for non-finite values, speeds/periods <= 0, a zero direction
 };
+// Its options but the start pose, direction and axis.
+inline auto options(const HeadMotionScript*) {
+  using H = HeadMotionScript;
+  return option_table<H>("HeadMotionScript",
+                         choice("motion", &H::kind, parse_head_motion_kind, head_motion_kind_name,
+                                "head motion: still, drift, step, oscillation or wiggle"),
+                         option("amplitude", &H::amplitude_mm, "step length / oscillation or wiggle amplitude (mm)"),
+                         option("head_speed", &H::speed_mm_s, "step and drift speed of the head marker (mm/s)"),
+                         option("period", &H::period_s, "oscillation / wiggle period (s)"),
+                         option("rotation", &H::rotation_deg, "rotation with the motion (deg; drift: deg/s)"),
+                         option("t0", &H::t0_s, "motion start (s)"), option("seed", &H::seed, "random seed"));
+}
 
 class SimulatedTracker {
  public:

@@ -11,6 +11,7 @@
 // A ray that misses the head throws cm::InputError naming the grid point.
 #include <vector>
 
+#include "core/option_table.h"
 #include "planning/coil_target.h"
 
 namespace cm::planning {
@@ -25,6 +26,14 @@ struct GridSpec {
   int x_plus = 1, x_minus = 1, y_plus = 1, y_minus = 1;  // a 3 x 3 grid by default
   GridProjection projection = GridProjection::ray;
 };
+inline auto options(const GridSpec*) {
+  using G = GridSpec;
+  return option_table<G>(
+      "GridSpec", option("spacing", "grid spacing s_x,s_y (mm)", &G::spacing_x_mm, &G::spacing_y_mm),
+      option("extent", "numbers of columns/rows x+,x-,y+,y-", &G::x_plus, &G::x_minus, &G::y_plus, &G::y_minus),
+      choice("projection", &G::projection, parse_grid_projection, grid_projection_name,
+             "ray (along the base z axis) or closest"));
+}
 
 struct GridTarget {
   int i = 0, j = 0;                     // column (x) and row (y) index, 0 = base

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_table.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 
@@ -36,6 +37,17 @@ struct TrajectoryHeuristic {
   double lower_deg_per_pose = 30;
   int lower_poses_max = 5;
 };
+inline auto options(const TrajectoryHeuristic*) {
+  using H = TrajectoryHeuristic;
+  return option_table<H>(
+      "TrajectoryHeuristic",
+      option("lift", "d = min(max, min + per_deg * phi): min (mm),per_deg (mm/deg),max (mm)", &H::lift_min_mm,
+             &H::lift_per_deg, &H::lift_max_mm),
+      option("arc_poses", "n_a = clamp(ceil(phi / deg), 1, max): deg,max", &H::arc_deg_per_pose, &H::arc_poses_max),
+      option("lower_poses", "n_t = clamp(1 + floor(phi / deg), 1, max): deg,max", &H::lower_deg_per_pose,
+             &H::lower_poses_max),
+      option("skip_lift_beyond", &H::skip_lift_beyond_mm, "no lift when the start is farther from the head (mm)"));
+}
 
 enum class TrajectorySegment { start, lift, arc, lower };
 const char* segment_name(TrajectorySegment s);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_table.h"
 #include "core/point_matrix.h"
 #include "registration/surface_closest_point.h"
 
@@ -33,6 +34,17 @@ struct IcpOptions {
   double outlier_factor = 3.0;  // [Matthaeus2008]: three times the RMS distance
   int max_rounds = 100;         // ICP runs at most (1 + deletion rounds)
 };
+inline auto options(const IcpOptions*) {
+  using O = IcpOptions;
+  return option_table<O>("IcpOptions",
+                         option("reject_outliers", &O::reject_outliers,
+                                "delete outliers beyond outlier-factor x RMS and rerun ICP until none is left")
+                             .cli("no-outlier-deletion"),
+                         option("outlier_factor", &O::outlier_factor, "delete points farther than this x RMS"),
+                         option("tolerance", &O::tolerance, "ICP stops when no point moves more (mm)"),
+                         option("max_iterations", &O::max_iterations, "ICP iterations per run"),
+                         option("max_rounds", &O::max_rounds, "ICP runs at most (1 + deletion rounds)").cli(""));
+}
 
 struct IcpResult {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();  // ^I T_H

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_table.h"
 #include "core/triangle_mesh.h"
 #include "registration/landmark_file.h"
 
@@ -44,6 +45,29 @@ struct DigitizationOptions {
   std::vector<std::string> targets = {"C3", "C4", "Cz"};  // those present among the fiducials
   unsigned long long seed = 1;
 };
+// The CLI's --misplacement is max_translation,max_rotation.
+inline auto options(const DigitizationOptions*) {
+  using O = DigitizationOptions;
+  return option_table<O>(
+      "DigitizationOptions", option("n", &O::n, "number of digitised points"),
+      option("noise", &O::noise, "point noise sigma per axis (mm)"),
+      option("landmark_noise", &O::landmark_noise, "landmark noise sigma per axis (mm)"),
+      option("max_translation", &O::max_translation, "random head pose: max translation (mm)").cli(""),
+      option("max_rotation", &O::max_rotation, "random head pose: max rotation (degrees)").cli(""),
+      option("face_fraction", &O::face_fraction, "fraction of the points on the face"),
+      option("hat_height", &O::hat_height, "hat region: above this height (mm, anatomy frame)").cli(""),
+      option("face_front", &O::face_front, "face region: in front of this (mm)").cli(""),
+      option("face_low", &O::face_low, "face region: above this (mm)").cli(""),
+      option("face_half_width", &O::face_half_width, "face region: half width (mm)").cli(""),
+      option("outlier_fraction", &O::outlier_fraction,
+             "fraction of gross outliers (outlier_min to outlier_max, 10-30 mm, off the skin)")
+          .cli("outliers"),
+      option("outlier_min", &O::outlier_min, "gross outliers: least distance off the skin (mm)").cli(""),
+      option("outlier_max", &O::outlier_max, "gross outliers: largest distance off the skin (mm)").cli(""),
+      option("landmarks", &O::landmarks, "fiducials used as landmarks").cli("landmark-names"),
+      option("targets", &O::targets, "fiducials reported as targets (those present)").cli(""),
+      option("seed", &O::seed, "random seed"));
+}
 
 struct Digitization {
   PointMatrix points;         // n x 3, head-marker coordinates
