@@ -4,6 +4,7 @@
 #include <chrono>
 #include <random>
 
+#include "core/json_members.h"
 #include "planning/arc_trajectory.h"
 #include "planning/compensation_simulation.h"
 #include "robot/forward_kinematics.h"
@@ -91,24 +92,9 @@ PlanBenchmark run_plan_benchmark(int repeats, bool include_eager) {
 }
 
 nlohmann::json to_json(const PlanBenchmark& b) {
-  return {{"n", b.n},
-          {"A", b.A},
-          {"M", b.M},
-          {"mean_layer_size", b.mean_layer_size},
-          {"edges", b.edges},
-          {"coc_optimal_path_ms", b.coc_optimal_path_ms},
-          {"rjm_optimal_path_ms", b.rjm_optimal_path_ms},
-          {"greedy_path_ms", b.greedy_path_ms},
-          {"coc_dp_eager_ms", b.coc_dp_eager_ms},
-          {"coc_graph_algorithm_ms", b.coc_graph_algorithm_ms},
-          {"coc_edges_evaluated", b.coc_edges_evaluated},
-          {"coc_value_deg", b.coc_value_deg},
-          {"rjm_value_deg", b.rjm_value_deg},
-          {"greedy_rjm_value_deg", b.greedy_rjm_value_deg},
-          {"ik_solves_per_s", b.ik_solves_per_s},
-          {"compensation_updates_per_s", b.compensation_updates_per_s},
-          {"thesis_coc_ms", 950},
-          {"thesis_rjm_ms", 280}};
+  nlohmann::json j = {{"thesis_coc_ms", 950}, {"thesis_rjm_ms", 280}};
+  describe_json(j, b);
+  return j;
 }
 
 }  // namespace cm::bench

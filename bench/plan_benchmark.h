@@ -8,19 +8,29 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
+
 namespace cm::bench {
 
 struct PlanBenchmark {
   int n = 25, A = 10, M = 8;
-  double mean_layer_size = 0;    // vertices per layer (A times the in-limit solutions incl. k*360)
-  long edges = 0;                // edges of the full graph
+  double mean_layer_size = 0;
+  long edges = 0;
   double coc_optimal_path_ms = 0, rjm_optimal_path_ms = 0, greedy_path_ms = 0;
-  double coc_dp_eager_ms = 0, coc_graph_algorithm_ms = 0;  // the same optimum, every edge evaluated
-  long coc_edges_evaluated = 0;  // by the lazy optimal solver
+  double coc_dp_eager_ms = 0, coc_graph_algorithm_ms = 0;
+  long coc_edges_evaluated = 0;
   double coc_value_deg = 0, rjm_value_deg = 0, greedy_rjm_value_deg = 0;
   double ik_solves_per_s = 0;
-  double compensation_updates_per_s = 0;  // average + Eq. (3.29) + IK + checks, 60 Hz jittery tracker
+  double compensation_updates_per_s = 0;
 };
+CM_DESCRIBE(PlanBenchmark, "path-optimisation timings (ms, median of the repeats); to_dict() adds [Matthaeus2008]'s",
+            (n, "poses"), (A, "pitches"), (M, "configurations"),
+            (mean_layer_size, "vertices per layer (A times the in-limit solutions incl. k*360)"),
+            (edges, "of the full graph"), (coc_optimal_path_ms, ""), (rjm_optimal_path_ms, ""), (greedy_path_ms, ""),
+            (coc_dp_eager_ms, "the same optimum, every edge evaluated"), (coc_graph_algorithm_ms, "as coc_dp_eager_ms"),
+            (coc_edges_evaluated, "by the lazy optimal solver"), (coc_value_deg, ""), (rjm_value_deg, ""),
+            (greedy_rjm_value_deg, ""), (ik_solves_per_s, ""),
+            (compensation_updates_per_s, "average + Eq. (3.29) + IK + checks, 60 Hz jittery tracker"))
 
 PlanBenchmark run_plan_benchmark(int repeats = 5, bool include_eager = true);
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "stats/statistic.h"
 
 namespace cm::bench {
@@ -27,7 +28,7 @@ struct StatsTiming {
 };
 
 struct StatsBenchmark {
-  std::string opencl_device;  // empty when no OpenCL device
+  std::string opencl_device;
   int cpu_threads = 0;
   std::vector<StatsTiming> timings;
 };
@@ -40,6 +41,10 @@ std::vector<StatsBenchmarkCase> default_stats_benchmark_cases();
 // {"opencl_device", "cpu_threads", "timings": [{"stat", "device", "method", "n_vertices", "n_pulses",
 // "seconds", "checksum"}]}.
 void to_json(nlohmann::json& j, const StatsBenchmark& b);
+CM_DESCRIBE(StatsBenchmark, "statistic timings", (opencl_device, "'' without OpenCL"), (cpu_threads, ""),
+            (
+                timings, [](const StatsBenchmark& b) { return nlohmann::json(b)["timings"]; },
+                "stat, device, method, n_vertices, n_pulses, seconds, checksum per case"))
 
 StatsBenchmark run_stats_benchmark(const std::vector<StatsBenchmarkCase>& cases, int repeats = 3);
 

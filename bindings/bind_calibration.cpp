@@ -29,40 +29,8 @@ CalibrationData data_from(const Stack& A, const Stack& B, const OptStack& C) {
 
 void bind_calibration(py::module_& m) {
   auto cal = m.def_submodule("calibration", "one-step hand/eye + coil calibration (QR36, QR24, refined, robust)");
-  CM_CLASS(cal, LinearSolution,
-           "QR36/QR24 least squares: X = ^E T_M, Y = ^E T_P (identity for QR24), Z = ^R T_T (orthonormalised), X_raw, "
-           "Y_raw, Z_raw (the linear solution), rank of D, residual |D w - b|, condition (of D with unit-norm columns)",
-           X, Y, Z, X_raw, Y_raw, Z_raw, rank, residual, condition);
-  CM_CLASS(cal, RefinedSolution,
-           "Levenberg-Marquardt over rigid X, Y, Z: initial_cost, final_cost (the squared Eq. 7 objective), "
-           "iterations, converged",
-           X, Y, Z, initial_cost, final_cost, iterations, converged);
-  CM_CLASS(cal, RobustSolution,
-           "IRLS-robust QR36: solution (the LinearSolution of the last weighted solve), Tukey weights per pose in [0, "
-           "1], outliers (0-based poses with weight 0), iterations, median_score (mm)",
-           solution, weights, outliers, iterations, median_score);
-  CM_CLASS(cal, CalibrationResult,
-           "one method on a data set (CLI `calibrate`): X, Y, Z, Z_probe (the probe's own Z for qr24 with probe data, "
-           "else Z) and their *_raw, has_probe, two_z, outliers (robust: 0-based training rows), iterations, "
-           "initial_cost / final_cost (refined), condition",
-           method, X, Y, Z, Z_probe, X_raw, Y_raw, Z_raw, Z_probe_raw, has_probe, two_z, outliers, iterations,
-           initial_cost, final_cost, condition);
-  CM_CLASS(cal, CalibrationErrors,
-           "mean errors of Eqs 8-13 over `poses` test poses: e_M, e_P, e_z, e_t (mm), theta_M, theta_P, theta_z, "
-           "theta_t (degrees)",
-           e_M, e_P, e_z, e_t, theta_M, theta_P, theta_z, theta_t, poses);
-  CM_CLASS(cal, ConvergenceRow, "the errors after training on rows 1..n", n, errors);
-  fields(CM_CLASS(cal, CalibrationData,
-                  "a calibration set: A (n, 4, 4) ^R T_E, B ^T T_M, C ^T T_P (None without probe columns), the file "
-                  "line of each pose, path",
-                  A, B, lines, path),
-         "C", [](const CalibrationData& d) { return d.has_probe() ? OptStack(d.C) : std::nullopt; });
-  using SC = SimulatedCalibration;
-  via(CM_CLASS(cal, SimulatedCalibration,
-               "[Wang2018]'s simulated protocol: disturbed A, B, C (n, 4, 4), the truth X, Y, Z and the undisturbed "
-               "A_true, B_true, C_true",
-               X, Y, Z, A_true, B_true, C_true),
-      &SC::data, "A", &CalibrationData::A, "B", &CalibrationData::B, "C", &CalibrationData::C);
+  bind_results<LinearSolution, RefinedSolution, RobustSolution, CalibrationResult, CalibrationErrors, ConvergenceRow,
+               CalibrationData, SimulatedCalibration>(cal);
 
   auto nogil = py::call_guard<py::gil_scoped_release>();
   const auto weights = "weights"_a = std::vector<double>{};

@@ -106,12 +106,7 @@ auto generator(F make) {
 
 void bind_coil(py::module_& m) {
   auto mod = m.def_submodule("coil", "coil models: files (.json, .ccd, .tcd), parametric generators, summaries");
-  fields(CM_CLASS(mod, CoilInfo,
-                  "coil summary (CLI `coil info --json`): name, source, element counts segments, rings, dipoles, "
-                  "wire_length_mm (filaments), ampere_turn_length_mm (|weight| * length), bbox_min, bbox_max (mm), "
-                  "dipole_moment_sum (A*m^2 per A), didt_max (A/s, None when unknown), notes",
-                  name, source, segments, rings, dipoles, bbox_min, bbox_max, dipole_moment_sum, didt_max, notes),
-         "wire_length_mm", &CoilInfo::wire_length, "ampere_turn_length_mm", &CoilInfo::ampere_turn_length);
+  bind_result<CoilInfo>(mod);
   py::class_<Coil> cls(mod, "Coil",
                        "A TMS coil as current elements in the coil frame (mm; +z into the head). "
                        "Weights are ampere-turns per ampere; dipole moments A*m^2 per ampere.");

@@ -16,14 +16,7 @@ MeshTuple mesh_tuple(const TriangleMesh& m) { return {m.vertices, m.faces, m.nor
 
 void bind_headmodel(py::module_& m) {
   auto hm = m.def_submodule("headmodel", "virtual head surface from an MRI or from digitised scalp points");
-  via(CM_CLASS(hm, MriHead,
-               "a head surface from an MRI (scanner mm): vertices (N, 3) mm, faces (F, 3), normals (N, 3) outward "
-               "unit, threshold (the intensity threshold used), regions (connected surfaces before keeping the "
-               "largest), frame ('sform', 'qform' or 'voxel')",
-               threshold, regions, frame),
-      &MriHead::mesh, "vertices", &TriangleMesh::vertices, "faces", &TriangleMesh::faces, "normals",
-      &TriangleMesh::normals);
-  CM_CLASS(hm, EdgeCounts, "boundary and non-manifold edge counts (0, 0: watertight)", boundary, non_manifold, total);
+  bind_results<MriHead, EdgeCounts>(hm);
   Options<MriHeadOptions>(hm, "MriHeadOptions", "threshold (None: Otsu), median kernel, smooth iterations, decimate")
       .rw("threshold", &MriHeadOptions::threshold, "median", &MriHeadOptions::median_kernel, "smooth",
           &MriHeadOptions::smooth_iterations, "decimate", &MriHeadOptions::decimate);

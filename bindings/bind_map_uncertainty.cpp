@@ -11,12 +11,7 @@ namespace cm::py_bindings {
 void bind_map_uncertainty(py::module_& m) {
   auto mp = py::reinterpret_borrow<py::module_>(m.attr("mapping"));
   using mapping::HotspotRegion;
-  CM_CLASS(mp, HotspotRegion,
-           "the bootstrap confidence region of a hotspot (mapping/map_uncertainty.h): confidence, n_bootstrap, "
-           "hotspot_vertex, radius_mm, area_mm2, extent_mm (mm), hotspot_frequency, n_distinct_hotspots, "
-           "hotspot_counts [(vertex, replicates)], mask (1 inside, per vertex)",
-           confidence, n_bootstrap, hotspot_vertex, radius_mm, area_mm2, extent_mm, hotspot_frequency,
-           n_distinct_hotspots, hotspot_counts, mask);
+  bind_result<mapping::HotspotRegion>(mp);
   mp.def("fwe_p_values", &mapping::fwe_p_values, "values"_a, "null_maxima"_a,
          "(1 + #{null maxima >= value}) / (N + 1) per map value: the FWE-corrected p value ([Nichols2002]).");
   mp.def("fwe_threshold", &mapping::fwe_threshold, "null_maxima"_a, "alpha"_a = 0.05,

@@ -26,17 +26,6 @@ TriangleMesh cortex_mesh(const PointMatrix& vertices, const MeshFaces& faces,
   return m;
 }
 
-// {layer name: member} of the layers whose member is not empty.
-template <class T>
-auto per_layer(std::vector<T> MapLayer::*member) {
-  return [member](const MapResult& r) {
-    std::map<std::string, std::vector<T>> out;
-    for (const auto& l : r.map.layers)
-      if (!(l.*member).empty()) out[layer_name(l)] = l.*member;
-    return out;
-  };
-}
-
 }  // namespace
 
 StimulationRecords stimulation_records(const Stack& poses, const Eigen::MatrixXd& responses,
@@ -46,40 +35,7 @@ StimulationRecords stimulation_records(const Stack& poses, const Eigen::MatrixXd
 
 void bind_mapping(py::module_& m) {
   auto mp = m.def_submodule("mapping", "motor-cortex maps ([Matthaeus2008] ch. 4)");
-  CM_CLASS(mp, StimulationRecords,
-           "a mapping session: poses (n, 4, 4) ^M T_C (coil -> mesh, mm), didt (n,) A/s, muscles, responses (n, m) one "
-           "column per muscle, lines (file line of each pulse, 0: not from a file)",
-           poses, didt, muscles, responses, lines);
-  CM_CLASS(mp, Hotspot,
-           "the best vertex of one map (muscle, stat): vertex, position_mm, value and n_max_regions, the connected "
-           "regions within 5 % of it ([Matthaeus2008] §4.5.3)",
-           muscle, stat, vertex, position_mm, value, n_max_regions);
-  CM_CLASS(mp, ArtificialZeros,
-           "[Matthaeus2008] §4.5.3.1-2: the sites added far from the stimulated region: poses (n, 4, 4) ^M T_C, their "
-           "response value, radius_mm (the ring's geodesic distance), sphere_centre and sphere_radius (mm)",
-           poses, value, radius_mm, sphere_centre, sphere_radius);
-  via(fields(
-          CM_CLASS(mp, MapResult,
-                   "a mapping run; to_dict() is the CLI's summary JSON. maps: {'<muscle>_<stat>': (n_vertices,) "
-                   "array}, with '<muscle>_<stat>_<parameter>' (r2-*), '_pfwe' (permutations), '_region95' "
-                   "(bootstrap mask); hotspots (one per map); with permutations null_maxima {'<muscle>_<stat>': the "
-                   "map maximum under each permutation (sorted ascending)}; with bootstrap bootstrap_hotspots "
-                   "{'<muscle>_<stat>': the hotspot vertex of each resampled map}; field_mean, field_max (with "
-                   "field_summary)",
-                   hotspots, n_vertices, n_pulses),
-          "maps",
-          [](const MapResult& r) {
-            std::map<std::string, Eigen::VectorXd> maps;
-            for (const auto& l : r.map.layers)
-              for (const auto& [name, v] : layer_arrays(l))
-                maps[name] = Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
-            return maps;
-          },
-          "null_maxima", per_layer(&MapLayer::null_maxima), "bootstrap_hotspots",
-          per_layer(&MapLayer::bootstrap_hotspots)),
-      &MapResult::map, "timing_s", &MotorMap::timing_s, "warnings", &MotorMap::warnings, "device", &MotorMap::device,
-      "field_mean", &MotorMap::field_mean, "field_max", &MotorMap::field_max, "artificial_zeros",
-      &MotorMap::artificial);
+  bind_results<StimulationRecords, Hotspot, ArtificialZeros, MapResult>(mp);
 
   using MO = MapOptions;
   CM_MEMBERS(Options<MO>(mp, "MapOptions",
@@ -90,7 +46,7 @@ void bind_mapping(py::module_& m) {
                          "seed, confidence, metric_fraction, permutation_slice / bootstrap_slice (begin, end: one "
                          "shard of the seeded resamples, end -1: to the last; corticomap.study_map joins them)")
                  .prop(
-                     "stat", [](const MO& o) { return column(o.statistics, stats::statistic_name); },
+                     "stat", [](const MO& o) { return collect(o.statistics, stats::statistic_name); },
                      [](MO& o, const Stats& stat) {
                        o.statistics.clear();
                        for (const auto& s : std::holds_alternative<std::string>(stat)

@@ -20,38 +20,11 @@ void bind_navigator(py::module_& m) {
       "TriggerMarkers/InstrumentMarkers XML or Brainsight text to world RAS mm and SimNIBS coil axes (+z into the "
       "head, +y handle; untracked pulses stay, flagged), records() gives the mappable pulses, write_targets() "
       "writes poses for a navigator.");
-  using P = NavigatorPulse;
-  fields(
-      via(CM_CLASS(nv, NavigatorSession,
-                   "A navigator export in world RAS mm and SimNIBS coil axes: path, format "
-                   "(localite-trigger-markers, localite-instrument-markers, brainsight-samples, brainsight-targets), "
-                   "coordinate_space (as the file states it), frame (the conversion: ras, lps, image, nifti-world, "
-                   "brainsight), muscles (response names), warnings; per pulse poses (n, 4, 4) ^W T_C (identity "
-                   "where untracked), tracked, didt (A/s), stimulator_output (% MSO), time_ms (NaN where not "
-                   "recorded), names, lines (file line), responses (n, muscles; NaN where missing). to_dict() is "
-                   "`corticomap session import`'s 'navigator' object.",
-                   path, format, coordinate_space, frame, muscles, warnings),
-          &NS::pulses, "poses", &P::pose, "tracked", &P::tracked, "didt", &P::didt, "stimulator_output",
-          &P::stimulator_output, "time_ms", &P::time_ms, "names", &P::name, "lines", &P::line),
-      "responses",
-      [](const NS& s) {
-        Eigen::MatrixXd Y(s.pulses.size(), s.muscles.size());
-        for (size_t i = 0; i < s.pulses.size(); ++i)
-          for (size_t k = 0; k < s.muscles.size(); ++k) Y(i, k) = s.pulses[i].responses[k];
-        return Y;
-      })
-      .def("__len__", [](const NS& s) { return s.pulses.size(); });
-  using SR = mapping::StimulationRecords;
-  via(CM_CLASS(nv, TrackedRecords,
-               "The mappable pulses of a session (navigator_session.h): poses (n, 4, 4), didt (n,), muscles, "
-               "responses (n, m); kept (session pulse index of each record), dropped ((session pulse index, reason) "
-               "of each pulse not mapped), warnings",
-               kept, dropped, warnings),
-      &TR::records, "poses", &SR::poses, "didt", &SR::didt, "muscles", &SR::muscles, "responses", &SR::responses)
-      .def(
-          "write_stimuli",
-          [](const TR& t, const std::string& path) { mapping::write_stimulation_records(path, t.records); }, "path"_a,
-          "writes the stimulation records CSV (the input of `corticomap map`)");
+  bind_result<NavigatorSession>(nv).def("__len__", [](const NS& s) { return s.pulses.size(); });
+  bind_result<TrackedRecords>(nv).def(
+      "write_stimuli",
+      [](const TR& t, const std::string& path) { mapping::write_stimulation_records(path, t.records); }, "path"_a,
+      "writes the stimulation records CSV (the input of `corticomap map`)");
 
   using NO = NavigatorImportOptions;
   Options<NO>(nv, "NavigatorImportOptions",

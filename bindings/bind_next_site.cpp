@@ -13,20 +13,7 @@ using Floats = std::optional<std::vector<double>>;
 
 void bind_next_site(py::module_& m) {
   py::module_ mp = m.attr("mapping").cast<py::module_>();
-  CM_CLASS(mp, RankedSite,
-           "one ranked candidate: rank (1 = best), candidate (index over all candidates), file and index (its `plan "
-           "grid` file and target; '' and the array index from arrays), pose (4, 4) ^M T_C, concordance C(p) (lower "
-           "is better)",
-           rank, candidate, file, index, pose, concordance, visited);
-  via(fields(CM_CLASS(mp, NextSiteResult,
-                      "the ranked next coil sites (mapping/next_site.h): muscle, stat, n_pulses, n_candidates, hotspot "
-                      "(of the map so far), leading_vertices / leading_weights / leading_source (the candidates "
-                      "separated), ranked (RankedSite, best first), concordance (n_candidates,) C(p) of every "
-                      "candidate, warnings; to_dict() is the CLI's JSON",
-                      muscle, n_pulses, n_candidates, hotspot, ranked, warnings, concordance),
-             "stat", [](const NextSiteResult& r) { return stats::statistic_name(r.statistic); }),
-      &NextSiteResult::leading, "leading_vertices", as_array(&LeadingCandidates::vertices), "leading_weights",
-      &LeadingCandidates::weights, "leading_source", &LeadingCandidates::source);
+  bind_results<RankedSite, NextSiteResult>(mp);
 
   using NO = NextSiteOptions;
   Options<NO>(mp, "NextSiteOptions",
@@ -70,7 +57,7 @@ void bind_next_site(py::module_& m) {
   mp.def(
       "visited_sites",
       [](const std::vector<Pose>& candidates, const std::vector<Pose>& pulses, double mm, double deg) {
-        return flags(visited_sites(candidates, pulses, mm, deg));
+        return to_column(visited_sites(candidates, pulses, mm, deg));
       },
       "candidates"_a, "pulses"_a, "visited_mm"_a = NO{}.visited_mm, "visited_deg"_a = NO{}.visited_deg,
       "per candidate pose (n, 4, 4): True when a pulse (m, 4, 4) lies within visited_mm of its centre with its "

@@ -33,40 +33,9 @@ auto planner(std::optional<PathSolver> fixed_solver) {
 
 void bind_planning(py::module_& m) {
   auto p = m.def_submodule("planning", "trajectory optimisation, motion compensation, speed monitors");
-  via(CM_CLASS(p, PlannedPath,
-               "joint solutions along coil poses (Sec. 3.4.3): joints_deg (n, 6), configurations and pitch_deg (Eq. "
-               "3.26) per pose (the start excluded), value (the objective, deg), rjm_deg, coc_deg, layer_sizes (layer "
-               "0 = start), edges_evaluated, relaxed",
-               value, rjm_deg, coc_deg, layer_sizes, edges_evaluated, relaxed),
-      &PlannedPath::poses, "joints_deg", &PathPose::q_deg, "configurations", &PathPose::configuration, "pitch_deg",
-      &PathPose::pitch_deg);
-  fields(
-      CM_CLASS(p, RobotPath,
-               "CLI `plan path`: robot, objective, solver, start_joints_deg, the path and per pose flange_poses ^R "
-               "T_E and coil_poses ^R T_C (n, 4, 4)",
-               robot, start_joints_deg, path, flange_poses, coil_poses),
-      "objective", [](const RobotPath& x) { return objective_name(x.objective); }, "solver",
-      [](const RobotPath& x) { return solver_name(x.solver); });
-  fields(CM_CLASS(p, CompensationStep,
-                  "one motion-compensation command (Sec. 3.4.4): moved (False: refused, joints_deg = the current "
-                  "joints), joints_deg, refusal (why not moved)",
-                  moved, refusal),
-         "joints_deg", &CompensationStep::q_deg);
-  fields(CM_CLASS(p, CompensationRun,
-                  "closed-loop motion compensation on a simulated head motion: final coil error vs the target (mm, "
-                  "deg), updates, moved, refused, configuration_changed, max_joint_step_deg, final_joints_deg, the "
-                  "head motion (head_shift_mm, head_rotation_deg)",
-                  final_error_mm, final_error_deg, updates, moved, refused, configuration_changed, max_joint_step_deg,
-                  head_shift_mm, head_rotation_deg),
-         "final_joints_deg", &CompensationRun::final_q_deg);
-  CM_CLASS(p, ForwardReport,
-           "CLI `plan fk`: joints_deg, within_limits, configuration, flange_pose ^R T_E, coil_pose ^R T_C", robot,
-           joints_deg, within_limits, configuration, flange_pose, coil_pose);
-  fields(CM_CLASS(p, InverseReport,
-                  "CLI `plan ik`: target_pose, flange_pose, solutions (joints_deg, configuration), nearest (-1 without "
-                  "a start) and nearest_distance_deg, unreachable ('' when reachable)",
-                  robot, target_pose, flange_pose, nearest, nearest_distance_deg, unreachable),
-         "solutions", [](const InverseReport& r) { return nlohmann::json(r.solutions); });
+  bind_results<PlannedPath, RobotPath, CompensationStep, CompensationRun, ForwardReport, bench::PlanBenchmark>(p);
+  bind_result<InverseReport>(p).def_property_readonly(  // a list of {joints_deg, configuration}
+      "solutions", [](const InverseReport& r) { return nlohmann::json(r.solutions); });
   const auto tool_arg = "tool"_a = Pose(Pose::Identity()), alpha = "alpha"_a = Joints(Joints::Ones());
   p.def("fk", &forward_report, "robot"_a, "q"_a, tool_arg, "Forward kinematics with the coil (CLI `plan fk`).");
   p.def("ik", &inverse_report, "robot"_a, "T"_a, tool_arg, "start"_a = py::none(), alpha,
@@ -195,12 +164,6 @@ void bind_planning(py::module_& m) {
   p.def("moving_average_length", &moving_average_length, "f_hz"_a, "sigma_mm"_a, "v_crit"_a);
   p.def("moving_average_stop_distance", &moving_average_stop_distance_mm, "n"_a, "f_hz"_a, "v_crit"_a, "v_max"_a,
         "Eq. (3.34), mm.");
-  CM_CLASS(p, bench::PlanBenchmark,
-           "path-optimisation timings (bench/plan_benchmark.h; ms, median of the repeats) for n poses, A pitches, M "
-           "configurations; to_dict() adds [Matthaeus2008]'s figures",
-           n, A, M, mean_layer_size, edges, coc_optimal_path_ms, rjm_optimal_path_ms, greedy_path_ms, coc_dp_eager_ms,
-           coc_graph_algorithm_ms, coc_edges_evaluated, coc_value_deg, rjm_value_deg, greedy_rjm_value_deg,
-           ik_solves_per_s, compensation_updates_per_s);
   p.def("bench_plan", &bench::run_plan_benchmark, "repeats"_a = 5, "include_eager"_a = true,
         py::call_guard<py::gil_scoped_release>(), "Timings of bench/plan_benchmark.h (ms) as a PlanBenchmark.");
 }

@@ -16,15 +16,28 @@ using headsurface::HeadSurface;
 using namespace cm::planning;
 using V3 = Eigen::Vector3d;
 
-// Per-query results of HeadSurface queries, bound as classes of columns (arrays).
-struct RayHits {
-  std::vector<headsurface::RayHit> hits;
-};
-struct ClosestPoints {
-  std::vector<headsurface::ClosestPoint> points;
-};
 using headsurface::ClosestPoint;
 using headsurface::RayHit;
+
+// Per-query results of HeadSurface queries, bound as classes of columns (arrays).
+struct RayHits {
+  std::vector<RayHit> hits;
+};
+CM_DESCRIBE(RayHits, "first hits of rays; NaN distance and point, face -1 where a ray misses",
+            (hit, numbers(column(&RayHits::hits, &RayHit::hit)), "(N,) bool"),
+            (distance, column(&RayHits::hits, [](const RayHit& h) { return h.hit ? h.distance_mm : std::nan(""); }),
+             "(N,) mm"),
+            (point,
+             column(&RayHits::hits, [](const RayHit& h) { return h.hit ? h.point : V3(V3::Constant(std::nan(""))); }),
+             "(N, 3)"),
+            (face, numbers(column(&RayHits::hits, &RayHit::face)), "(N,)"))
+struct ClosestPoints {
+  std::vector<ClosestPoint> points;
+};
+CM_DESCRIBE(ClosestPoints, "closest surface points",
+            (point, column(&ClosestPoints::points, &ClosestPoint::point), "(N, 3)"),
+            (distance, column(&ClosestPoints::points, &ClosestPoint::distance_mm), "(N,) mm"),
+            (face, numbers(column(&ClosestPoints::points, &ClosestPoint::face)), "(N,)"))
 
 }  // namespace
 
@@ -64,76 +77,10 @@ void bind_planning_head(py::module_& m) {
           "points"_a, "mm, + outside, - inside (ray parity: the mesh must be closed)")
       .def("centroid", &HeadSurface::centroid);
 
-  const V3 nan = V3::Constant(std::nan(""));
-  via(
-      py::class_<RayHits>(hs, "RayHits",
-                          "first hits of rays: hit (N,) bool, distance (N,) mm, point (N, 3), face (N,); NaN distance "
-                          "and point, face -1 where a ray misses"),
-      &RayHits::hits, "hit", as_array(&RayHit::hit), "distance",
-      [](const RayHit& h) { return h.hit ? h.distance_mm : std::nan(""); }, "point",
-      [nan](const RayHit& h) { return h.hit ? h.point : nan; }, "face", as_array(&RayHit::face));
-  via(py::class_<ClosestPoints>(hs, "ClosestPoints",
-                                "closest surface points: point (N, 3), distance (N,) mm, face (N,)"),
-      &ClosestPoints::points, "point", &ClosestPoint::point, "distance", &ClosestPoint::distance_mm, "face",
-      as_array(&ClosestPoint::face));
+  bind_results<RayHits, ClosestPoints>(hs);
 
   auto pl = m.def_submodule("planning");
-  CM_CLASS(pl, CoilTarget,
-           "a tangential coil pose on the head (Sec. 3.4.1): pose ^I T_C, surface_point p (mm), outward normal n, "
-           "yaw_reference N_par (the handle direction at yaw 0)",
-           pose, surface_point, normal, yaw_reference);
-  CM_CLASS(pl, GridTarget, "grid indices i (x), j (y), grid point g_ij (mm) and its target", i, j, grid_point, target);
-  via(
-      CM_CLASS(pl, TargetGrid,
-               "targets projected from the base pose's x-y plane (Sec. 5.1.1), row-major (j from -y- to y+, then i "
-               "from -x- to x+), also as arrays: poses (n, 4, 4), indices (i, j), grid_points, surface_points, "
-               "normals (n, 3)",
-               base, targets),
-      &TargetGrid::targets, "poses", [](const GridTarget& t) { return t.target.pose; }, "indices",
-      [](const GridTarget& t) {
-        return std::array{t.i, t.j};
-      },
-      "grid_points", &GridTarget::grid_point, "surface_points",
-      [](const GridTarget& t) { return t.target.surface_point; }, "normals",
-      [](const GridTarget& t) { return t.target.normal; });
-  fields(CM_CLASS(pl, HeuristicTrajectory,
-                  "lift-arc-lower coil trajectory (Sec. 3.4.2): poses (n+1, 4, 4) ^I T_C^i with pose 0 the start, "
-                  "segments ('start', 'lift', 'arc', 'lower'), arc_t (t on the arc, -1 elsewhere) and yaw_deg "
-                  "(gamma(t), 0 elsewhere), head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, start_yaw_deg, "
-                  "end_yaw_deg, n_a, n_t, lower_turn_deg (from the last arc pose to the first lowering pose)",
-                  poses, arc_t, yaw_deg, head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, start_yaw_deg,
-                  end_yaw_deg, n_a, n_t, lower_turn_deg),
-         "segments", [](const HeuristicTrajectory& t) { return column(t.segments, segment_name); });
-  CM_CLASS(pl, PathCollision,
-           "casing check along coil poses: first_colliding_pose (-1: none), its penetration_mm, clearance_mm per pose "
-           "(smallest sample signed distance)",
-           first_colliding_pose, penetration_mm, clearance_mm);
-  using TP = TrajectoryPlan;
-  fields(
-      via(CM_CLASS(pl, TrajectoryPlan,
-                   "CLI `plan trajectory`: the trajectory (HeuristicTrajectory, image coordinates), per pose "
-                   "head_distance_mm (signed, coil centre) and casing_clearance_mm (casing + handle; NaN for the "
-                   "start and unchecked poses); with a robot its name, the objective, the path (PlannedPath: one "
-                   "pose per move), joints_deg (n+1, 6; the start first) and robot_coil_poses (n, 4, 4) ^R T_C by "
-                   "FK",
-                   path, objective),
-          &TP::poses, "poses", &TrajectoryPose::pose, "head_distance_mm", &TrajectoryPose::head_distance_mm,
-          "casing_clearance_mm", [](const TrajectoryPose& p) { return p.casing_clearance_mm.value_or(std::nan("")); }),
-      "trajectory", &TP::heuristic, "robot", &TP::robot_name)
-      .def_property_readonly("joints_deg",
-                             [](const TP& p) {
-                               return p.path ? column(p.poses, [](const TrajectoryPose& q) { return *q.joints_deg; })
-                                             : std::vector<robot::Joints>{};
-                             })
-      .def_property_readonly("robot_coil_poses",
-                             [](const TP& p) {
-                               return p.path ? column(std::vector<TrajectoryPose>(p.poses.begin() + 1, p.poses.end()),
-                                                      [](const TrajectoryPose& q) { return *q.robot_coil_pose; })
-                                             : std::vector<Pose>{};
-                             })
-      .def_property_readonly(
-          "value_deg", [](const TP& p) { return p.path ? p.path->value : std::nan(""); },
-          "objective value of the joint path (NaN without a robot)");
+  bind_results<CoilTarget, GridTarget, TargetGrid, HeuristicTrajectory, PathCollision, TrajectoryPlan>(pl);
 
   Options<TargetSpec>(pl, "TargetSpec", "a target's distance d_C outside the scalp (mm), yaw (deg), shifts (mm)")
       .rw("distance", &TargetSpec::distance_mm, "yaw", &TargetSpec::yaw_deg, "shift_x", &TargetSpec::shift_x_mm,

@@ -21,15 +21,9 @@ void bind_planning_safety(py::module_& m) {
       "Eq. (3.26): the coil pose (4x4) turned about its own x axis, the axis across the handle ([Matthaeus2008]'s "
       "y axis, footnote 10), by deg; deg > 0 brings the handle end towards the head and raises the front rim.");
 
-  py::class_<LoopResult> loop(pl, "LoopResult",
-                              "planning.simulate_compensation_loop: latency_s and compensation_time_s (-1: not "
-                              "reached), loop_rate_hz, loops, moves, refused, rms/max/final_error_mm, rms_error_deg, "
-                              "stopped (a safety monitor stopped the robot) at stop_t_s");
-  CM_MEMBERS(loop, def_readonly, LoopResult, latency_s, compensation_time_s, loop_rate_hz, loops, moves, refused,
-             rms_error_mm, max_error_mm, final_error_mm, rms_error_deg, stopped, stop_t_s)
-      .def(
-          "to_dict", [](const LoopResult& r, bool samples) { return to_json(r, samples); }, "samples"_a = true,
-          "the JSON of `corticomap simulate compensation` (without its motion and robot keys)");
+  bind_result<LoopResult>(pl).def(
+      "to_dict", [](const LoopResult& r, bool samples) { return to_json(r, samples); }, "samples"_a = true,
+      "the JSON of `corticomap simulate compensation` (without its motion and robot keys)");
   using HM = HeadMotionScript;
   Options<HM>(pl, "HeadMotionScript",
               "the head motion: motion (still, drift, step, oscillation, wiggle), amplitude (mm), head_speed (mm/s), "
@@ -86,12 +80,7 @@ void bind_planning_safety(py::module_& m) {
       "marker); same options and JSON keys as the CLI.",
       "direction"_a = py::none());
 
-  CM_CLASS(pl, ApproachResult,
-           "planning.simulate_contact: contact_time_s, detect_time_s (-1: none), max_penetration_mm, "
-           "penetration_bound_mm, final_distance_mm (> 0: clear), stopped, emergency, backed_off, the trace t_s, "
-           "distance_mm, force_N",
-           contact_time_s, detect_time_s, max_penetration_mm, penetration_bound_mm, final_distance_mm, stopped,
-           emergency, backed_off, t_s, distance_mm, force_N);
+  bind_result<ApproachResult>(pl);
   using FS = ForceSensorModel;
   Options<FS>(pl, "ForceSensorModel",
               "the sensor: rate (Hz), noise (N per component), coil mass (kg), contact stiffness (N/mm), weak "

@@ -15,24 +15,7 @@ using namespace cm::registration;
 void bind_registration(py::module_& m) {
   auto reg =
       m.def_submodule("registration", "head-to-image registration: Horn landmarks, ICP, 3 x RMS outlier deletion");
-  CM_CLASS(reg, LandmarkTransform,
-           "^I T_H from landmark pairs (Horn): T, residuals |image_i - T head_i| per landmark and fre_rms, their RMS "
-           "(mm), names of the landmarks",
-           T, residuals, fre_rms, names);
-  fields(CM_CLASS(reg, IcpResult,
-                  "point-to-point ICP with 3 x RMS outlier deletion: T = ^I T_H, inlier (N,) bool, distance (N,) of T "
-                  "p to the surface after the last run, iterations (all runs), rounds (runs), outliers (deleted "
-                  "points), rms, mean, max of the kept points (mm)",
-                  T, distance, iterations, rounds, outliers, rms, mean, max),
-         "inlier", [](const IcpResult& r) { return flags(r.inlier); });
-  CM_CLASS(reg, HeadRegistration, "CLI `register`: landmark transform, then ICP", landmarks, icp);
-  CM_CLASS(reg, NamedPointPairs, "named points: image and head (N, 3) coordinates, mm", names, image, head);
-  fields(CM_CLASS(reg, Digitization,
-                  "a simulated digitisation: points (n, 3) head-marker mm, outlier (n,) bool (planted), landmarks "
-                  "(image = fiducial, head = noisy digitised landmark), targets (true positions in both frames), "
-                  "T_head_from_image",
-                  points, landmarks, targets, T_head_from_image),
-         "outlier", [](const Digitization& d) { return flags(d.outlier); });
+  bind_results<LandmarkTransform, IcpResult, HeadRegistration, NamedPointPairs, Digitization>(reg);
   CM_OPTIONS(reg, IcpOptions,
              "ICP: reject_outliers (3 x RMS deletion), outlier_factor, tolerance (relative RMS change), max_iterations "
              "per run, max_rounds of deletion",

@@ -12,18 +12,15 @@ void bind_robot(py::module_& m) {
   using robot::OpwParameters;
   using robot::Robot;
   auto r = m.def_submodule("robot", "6R arms with ortho-parallel base and spherical wrist (OPW)");
-  CM_CLASS(r, OpwParameters,
-           "OPW link lengths a1, a2, b, c1..c4 (mm), offsets_deg (theta = sign * q - offset) and signs", a1, a2, b, c1,
-           c2, c3, c4, offsets_deg, signs);
-  CM_CLASS(r, Robot, "an OPW arm: name, source, joint limits lower_deg, upper_deg, opw", name, source, lower_deg,
-           upper_deg, opw)
+  bind_result<OpwParameters>(r);
+  bind_result<Robot>(r)
       .def_static("load", &Robot::load, "name_or_path"_a,
                   "A shipped robot by name (robots/*.json) or a robot JSON file.")
       .def("forward", &robot::forward_kinematics, "q"_a, "Flange pose ^R T_E (4x4, mm) of joints q (degrees).")
       .def(
           "inverse",
           [](const Robot& x, const Pose& T) {
-            return column(robot::inverse_kinematics(x, T), [](const robot::IkSolution& s) { return s.q_deg; });
+            return collect(robot::inverse_kinematics(x, T), [](const robot::IkSolution& s) { return s.q_deg; });
           },
           "T"_a,
           "All joint solutions within the limits, array (k, 6) in degrees; joints with range > 360 deg "
@@ -31,7 +28,7 @@ void bind_robot(py::module_& m) {
       .def(
           "inverse_configurations",
           [](const Robot& x, const Pose& T) {
-            return column(robot::inverse_kinematics(x, T), [](const robot::IkSolution& s) { return s.configuration; });
+            return collect(robot::inverse_kinematics(x, T), [](const robot::IkSolution& s) { return s.configuration; });
           },
           "T"_a, "Configuration index (bit 0 arm back, bit 1 elbow, bit 2 hand flip) of each inverse() row.")
       .def("unreachable_reason", &robot::unreachable_reason, "T"_a,

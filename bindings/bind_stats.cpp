@@ -35,6 +35,14 @@ auto on_device(const RowMatrix& X, const std::vector<double>& y, const std::stri
   return out;
 }
 
+// centre_of_gravity with the constant-responses warning (vertices (0, 3): the point alone).
+CentreOfGravity warned_cog(const PointMatrix& vertices, const PointMatrix& coil_centres, const std::vector<double>& y,
+                           const std::string& kind, double no_response_value) {
+  const CentreOfGravity g = centre_of_gravity(vertices, coil_centres, y, parse_response_kind(kind), no_response_value);
+  warn_if(g.constant_responses);
+  return g;
+}
+
 Eigen::VectorXd map_statistic(Statistic s, const RowMatrix& X, const std::vector<double>& y, const std::string& device,
                               const std::string& kind, const std::string& method) {
   const StatOptions o{parse_response_kind(kind), parse_kendall_method(method)};
@@ -73,46 +81,28 @@ void bind_stats(py::module_& m) {
         "response_kind"_a = response_kind_name(d.kind), "method"_a = kendall_method_name(d.kendall),
         (e.doc + common).c_str());
   }
+  const auto kind_arg = "response_kind"_a = response_kind_name(d.kind),
+             no_response = "no_response_value"_a = kDefaultNoResponseValue;
   st.def(
       "centre_of_gravity",
       [](const PointMatrix& vertices, const PointMatrix& coil_centres, const std::vector<double>& y,
-         const std::string& kind, double no_response_value) {
-        const CentreOfGravity g =
-            centre_of_gravity(vertices, coil_centres, y, parse_response_kind(kind), no_response_value);
-        warn_if(g.constant_responses);
-        return g.map;
-      },
-      "vertices"_a, "coil_centres"_a, "y"_a, "response_kind"_a = response_kind_name(d.kind),
-      "no_response_value"_a = kDefaultNoResponseValue,
+         const std::string& k,
+         double no_response_value) { return warned_cog(vertices, coil_centres, y, k, no_response_value).map; },
+      "vertices"_a, "coil_centres"_a, "y"_a, kind_arg, no_response,
       "Centre-of-gravity map ([Matthaeus2008] Eq. 4.15): normalised distance of each vertex (N, 3) mm to the "
       "response-weighted mean of the coil centres (n, 3) mm; nearest 0, farthest 1 (hotspot = minimum).");
   st.def(
       "centre_of_gravity_point",
-      [](const PointMatrix& coil_centres, const std::vector<double>& y, const std::string& kind,
+      [](const PointMatrix& coil_centres, const std::vector<double>& y, const std::string& k,
          double no_response_value) {
-        const CentreOfGravity g =
-            centre_of_gravity(PointMatrix(0, 3), coil_centres, y, parse_response_kind(kind), no_response_value);
-        warn_if(g.constant_responses);
-        return g.point;
+        return warned_cog(PointMatrix(0, 3), coil_centres, y, k, no_response_value).point;
       },
-      "coil_centres"_a, "y"_a, "response_kind"_a = response_kind_name(d.kind),
-      "no_response_value"_a = kDefaultNoResponseValue,
+      "coil_centres"_a, "y"_a, kind_arg, no_response,
       "The weighted centre p_cog (3,) mm of Eq. 4.15 (threshold data, Eq. 4.18: sites with y >= "
       "no_response_value are non-responders and carry no weight; y_max is the largest responder threshold, "
       "weights y_max - y).");
   st.def("sturges_bins", &sturges_bins, "n"_a, "NMI bin count for n pulses: ceil(log2 n) + 1.");
-  fields(
-      CM_CLASS(st, RegressionMap,
-               "per-vertex fits of one pyNIBS model (stats/regression.h): model (linear, exp, sigmoid4), r2 "
-               "(n_vertices,) = 1 - SS_res / SS_tot in [0, 1], parameter_names, parameters {name: (n_vertices,)} "
-               "in original units (x0: field at half-maximum)",
-               r2, parameter_names),
-      "model", [](const RegressionMap& r) { return regression_model_name(r.model); }, "parameters",
-      [](const RegressionMap& r) {
-        std::map<std::string, std::vector<double>> named;
-        for (size_t k = 0; k < r.parameter_names.size(); ++k) named[r.parameter_names[k]] = r.parameters[k];
-        return named;
-      });
+  bind_results<RegressionMap, bench::StatsBenchmark>(st);
   st.def(
       "regression",
       [](const RowMatrix& X, const std::vector<double>& y, const std::string& model, const std::string& device) {
@@ -125,11 +115,6 @@ void bind_stats(py::module_& m) {
       "device"_a = field::device_name(field::Device::Auto),
       "per-vertex least-squares fit of y on each row of X (n_vertices, n_pulses) with a pyNIBS model "
       "(linear, exp, sigmoid4; bounds and starts in kernels/stats_regression.h): a RegressionMap");
-  fields(CM_CLASS(st, bench::StatsBenchmark,
-                  "statistic timings: opencl_device ('' without OpenCL), cpu_threads, timings (stat, device, method, "
-                  "n_vertices, n_pulses, seconds, checksum per case)",
-                  opencl_device, cpu_threads),
-         "timings", [](const bench::StatsBenchmark& b) { return nlohmann::json(b)["timings"]; });
   using SC = bench::StatsBenchmarkCase;
   Options<SC>(st, "StatsBenchmarkCase", "stat, Kendall method, the back ends timed")
       .choice("stat", &SC::stat, parse_statistic, statistic_name)

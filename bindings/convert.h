@@ -32,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/point_matrix.h"
 #include "core/rigid_transform.h"
 #include "core/triangle_mesh.h"
@@ -93,10 +94,16 @@ py::array_t<typename T::Scalar, py::array::c_style | py::array::forcecast> load_
 py::object json_to_python(const nlohmann::json& j);
 using namespace pybind11::literals;  // "name"_a for py::arg("name")
 
-// A lib struct as a Python class (CM_CLASS): read-only attributes named as its members, and, where
-// lib has its to_json (nlohmann's `void to_json(json&, const T&)` or `json to_json(const T&)`),
-// to_dict(): that JSON as Python values, i.e. the CLI's keys and units. The class name is the C++
-// one without its namespace.
+// The class name of a C++ one: without its namespace.
+inline const char* python_name(const char* cpp) {
+  const char* colon = std::strrchr(cpp, ':');
+  return colon ? colon + 1 : cpp;
+}
+
+// A lib struct described by CM_DESCRIBE (core/describe.h) as a Python class: its fields as
+// read-only attributes, the class docstring listing them with their docs, and, where lib has its
+// to_json (`void to_json(json&, const T&)` or `json to_json(const T&)`), to_dict(): that JSON as
+// Python values, i.e. the CLI's keys and units. bind_results<A, B>(scope) binds several.
 template <class T, class = void>
 struct returns_json : std::false_type {};
 template <class T>
@@ -107,29 +114,31 @@ template <class T>
 struct fills_json<T, std::void_t<decltype(to_json(std::declval<nlohmann::json&>(), std::declval<const T&>()))>>
     : std::true_type {};
 
-inline const char* python_name(const char* cpp) {
-  const char* colon = std::strrchr(cpp, ':');
-  return colon ? colon + 1 : cpp;
-}
-
 template <class T>
-py::class_<T> result_class(py::handle scope, const char* name, const char* doc) {
-  py::class_<T> c(scope, python_name(name), doc);
+py::class_<T> bind_result(py::handle scope) {
+  const auto d = description_of<T>();
+  std::string doc = std::string(d.doc) + "\n\nAttributes:";
+  for_each_field<T>([&doc](const auto& f) { doc += std::string("\n    ") + f.name + (*f.doc ? ": " : "") + f.doc; });
+  py::class_<T> c(scope, python_name(d.name), doc.c_str());
+  for_each_field<T>([&c](const auto& f) {
+    if constexpr (std::is_member_object_pointer_v<decltype(f.get)>)
+      c.def_readonly(f.name, f.get, f.doc);
+    else
+      c.def_property_readonly(
+          f.name, [get = f.get](const T& t) { return std::invoke(get, t); }, f.doc);
+  });
+  const char* to_dict_doc = "the CLI's JSON (keys, units) as Python";
   if constexpr (returns_json<T>::value)
     c.def(
-        "to_dict", [](const T& r) { return nlohmann::json(to_json(r)); }, "the CLI's JSON (keys, units) as Python");
+        "to_dict", [](const T& r) { return nlohmann::json(to_json(r)); }, to_dict_doc);
   else if constexpr (fills_json<T>::value)
     c.def(
-        "to_dict", [](const T& r) { return nlohmann::json(r); }, "the CLI's JSON (keys, units) as Python");
+        "to_dict", [](const T& r) { return nlohmann::json(r); }, to_dict_doc);
   return c;
 }
-
-// f(x) for every x of v (a column of a vector of structs).
-template <class T, class F>
-auto column(const std::vector<T>& v, F f) {
-  std::vector<std::decay_t<decltype(f(v[0]))>> out;
-  for (const auto& x : v) out.push_back(f(x));
-  return out;
+template <class... T>
+void bind_results(py::handle scope) {
+  (bind_result<T>(scope), ...);
 }
 
 // f(p) for each row p (3,) of points (N, 3).
@@ -140,71 +149,11 @@ auto per_row(const PointMatrix& points, F f) {
   return out;
 }
 
-// A 1-D numpy array of a vector of numbers or bools (std::vector<double> converts by itself).
-template <class T>
-py::array to_numpy(const std::vector<T>& v) {
-  py::array_t<T> a(py::ssize_t(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-
-// Attributes from (name, getter) pairs, a getter being a member pointer or a function of const T&:
-// fields(cls, "X", &T::X, "rms", [](const T& t) { ... }, ...); the class docstring documents them.
-template <class C>
-C fields(C c) {
-  return c;
-}
-template <class C, class G, class... Rest>
-C fields(C c, const char* name, G get, Rest... rest) {
-  if constexpr (std::is_member_object_pointer_v<G>)
-    c.def_readonly(name, get);
-  else
-    c.def_property_readonly(name, get);
-  return fields(c, rest...);
-}
-// Attributes of a part of T: via(cls, &T::part, "a", &Part::a, ...) is t.part.a; with a vector part
-// (std::vector<E> T::*) each attribute is the column [e.a for e in t.part] (a list, an array of
-// float64 or of shapes; as_array(get): an array of any numbers). A getter is a member pointer or a
-// function of the element.
-template <class G>
-struct AsArray {
-  G get;
-};
-template <class G>
-AsArray<G> as_array(G get) {
-  return {get};
-}
-template <class G>
-struct is_as_array : std::false_type {};
-template <class G>
-struct is_as_array<AsArray<G>> : std::true_type {};
-template <class C, class P>
-C via(C c, P) {
-  return c;
-}
-template <class C, class P, class G, class... Rest>
-C via(C c, P part, const char* name, G get, Rest... rest) {
-  c.def_property_readonly(name, [part, get](const typename C::type& t) {
-    const auto& p = t.*part;
-    constexpr bool vector = py::detail::is_template_base_of<std::vector, std::decay_t<decltype(p)>>::value;
-    if constexpr (is_as_array<G>::value && vector)
-      return to_numpy(column(p, [&](const auto& e) { return std::invoke(get.get, e); }));
-    else if constexpr (is_as_array<G>::value)
-      return to_numpy(std::invoke(get.get, p));
-    else if constexpr (vector)
-      return column(p, [&](const auto& e) { return std::invoke(get, e); });
-    else
-      return std::invoke(get, p);
-  });
-  return via(c, part, rest...);
-}
-
-// CM_CLASS(scope, T, doc, a, b) binds T (result_class) with the read-only attributes a and b.
+// CM_MEMBERS(cls, method, T, a, b) is cls.method("a", &T::a).method("b", &T::b).
 #define CM_MEMBER_(r, method_type, m) \
   .BOOST_PP_SEQ_ELEM(0, method_type)(BOOST_PP_STRINGIZE(m), &BOOST_PP_SEQ_ELEM(1, method_type)::m)
 #define CM_MEMBERS(cls, method, T, ...) \
   cls BOOST_PP_SEQ_FOR_EACH(CM_MEMBER_, (method)(T), BOOST_PP_VARIADIC_TO_SEQ(__VA_ARGS__))
-#define CM_CLASS(scope, T, doc, ...) CM_MEMBERS(result_class<T>(scope, #T, doc), def_readonly, T, __VA_ARGS__)
 
 // Option structs as keyword arguments. An option struct T is bound once as a Python class
 // (Options<T>) whose read-write attributes are its options by their Python names (the CLI's, '-'
@@ -369,11 +318,6 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 void require_field_matrix(const RowMatrix& X, size_t n_responses);
 // A rigid transform T with target ~ T source (Horn), from (N, 3) point arrays.
 Pose horn_points(const PointMatrix& source, const PointMatrix& target);
-
-// A vector of 0/1 chars as a bool array.
-inline py::array flags(const std::vector<char>& v) {
-  return to_numpy(column(v, [](char c) { return c != 0; }));
-}
 
 // A mesh from numpy vertices (N, 3) mm and faces (F, 3), validated (cm::InputError naming `what`),
 // with area-weighted vertex normals.

@@ -11,20 +11,29 @@
 
 #include "calibration/calibration_data.h"
 #include "calibration/calibration_errors.h"
+#include "core/describe.h"
 
 namespace cm::calibration {
 
 struct CalibrationResult {
   std::string method;
-  Pose X, Y, Z, Z_probe;                  // orthonormalised / rigid; Z_probe = Z except for qr24
-  Pose X_raw, Y_raw, Z_raw, Z_probe_raw;  // before orthonormalisation (= rigid ones for "refined")
+  Pose X, Y, Z, Z_probe;
+  Pose X_raw, Y_raw, Z_raw, Z_probe_raw;
   bool has_probe = false;
-  bool two_z = false;                       // qr24 with probe data
-  std::vector<size_t> outliers;             // robust: 0-based training rows with weight 0
-  int iterations = 0;                       // refined / robust
-  double initial_cost = 0, final_cost = 0;  // refined: Eq. 7 squared objective before/after LM
-  double condition = 0;                     // of the (column-scaled) linear system, the worse of two for qr24
+  bool two_z = false;
+  std::vector<size_t> outliers;
+  int iterations = 0;
+  double initial_cost = 0, final_cost = 0;
+  double condition = 0;
 };
+CM_DESCRIBE(CalibrationResult, "one method on a data set (CLI `calibrate`)", (method, ""),
+            (X, "orthonormalised / rigid"), (Y, ""), (Z, ""),
+            (Z_probe, "the probe's own Z for qr24 with probe data, else Z"),
+            (X_raw, "before orthonormalisation (= the rigid ones for refined)"), (Y_raw, ""), (Z_raw, ""),
+            (Z_probe_raw, ""), (has_probe, ""), (two_z, "qr24 with probe data"),
+            (outliers, "robust: 0-based training rows with weight 0"), (iterations, "refined / robust"),
+            (initial_cost, "refined: the squared Eq. 7 objective before LM"), (final_cost, "refined: after LM"),
+            (condition, "of the (column-scaled) linear system, the worse of two for qr24"))
 
 // "qr36", "qr24", "refined" or "robust". Throws InputError for an unknown method or when the method
 // needs probe data the set lacks.

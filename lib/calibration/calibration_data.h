@@ -4,21 +4,28 @@
 // point); the notation of [Wang2018], Eq. 3. Translations in mm.
 // CSV format (header required): A11,A12,A13,A14,A21,...,A34, B11...B34 [, C11...C34] -- the top
 // three rows of each 4x4, row-major. Other columns are ignored.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 
 namespace cm::calibration {
 
 struct CalibrationData {
   std::vector<Pose> A, B, C;  // C empty when the file has no probe columns
-  std::vector<long> lines;    // 1-based file line of each pose (0 when not from a file)
-  std::string path;           // for messages
+  std::vector<long> lines;
+  std::string path;
 
   size_t size() const { return A.size(); }
   bool has_probe() const { return !C.empty(); }
 };
+CM_DESCRIBE(CalibrationData, "a calibration set", (A, "(n, 4, 4) ^R T_E"), (B, "(n, 4, 4) ^T T_M"),
+            (
+                C, [](const CalibrationData& d) { return d.has_probe() ? std::optional(d.C) : std::nullopt; },
+                "(n, 4, 4) ^T T_P, None without probe columns"),
+            (lines, "1-based file line of each pose (0 when not from a file)"), (path, "for messages"))
 
 // Reads the CSV format above; throws InputError naming file, line and column on bad input.
 CalibrationData read_calibration_csv(const std::string& path);

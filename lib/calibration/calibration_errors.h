@@ -10,15 +10,19 @@
 // Without probe data (C empty) only the marker terms are filled; e_t = e_M, theta_t = theta_M.
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 
 namespace cm::calibration {
 
 struct CalibrationErrors {
-  double e_M = 0, e_P = 0, e_z = 0, e_t = 0;                  // mm, means over the test poses
-  double theta_M = 0, theta_P = 0, theta_z = 0, theta_t = 0;  // degrees
+  double e_M = 0, e_P = 0, e_z = 0, e_t = 0;
+  double theta_M = 0, theta_P = 0, theta_z = 0, theta_t = 0;
   size_t poses = 0;
 };
+CM_DESCRIBE(CalibrationErrors, "mean errors of Eqs 8-13 over the test poses", (e_M, "mm"), (e_P, "mm"), (e_z, "mm"),
+            (e_t, "mm"), (theta_M, "degrees"), (theta_P, "degrees"), (theta_z, "degrees"), (theta_t, "degrees"),
+            (poses, "test poses"))
 
 // One pose's error matrix pair (Eq. 8): translation (mm) and rotation angle (degrees) of E^perp.
 struct PoseError {

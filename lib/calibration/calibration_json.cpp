@@ -17,13 +17,9 @@ void to_json(nlohmann::json& j, const ConvergenceRow& r) {
   j["n"] = r.n;
 }
 
-void to_json(nlohmann::json& j, const LinearSolution& s) {
-  CM_JSON_MEMBERS(j, s, X, Y, Z, X_raw, Y_raw, Z_raw, rank, residual, condition);
-}
+void to_json(nlohmann::json& j, const LinearSolution& s) { describe_json(j, s); }
 
-void to_json(nlohmann::json& j, const RefinedSolution& s) {
-  CM_JSON_MEMBERS(j, s, X, Y, Z, initial_cost, final_cost, iterations, converged);
-}
+void to_json(nlohmann::json& j, const RefinedSolution& s) { describe_json(j, s); }
 
 void to_json(nlohmann::json& j, const RobustSolution& s) {
   j = s.solution;

@@ -17,8 +17,8 @@ extern const char* const kCalibrationFrames;
 
 void to_json(nlohmann::json& j, const CalibrationErrors& e);
 void to_json(nlohmann::json& j, const ConvergenceRow& r);   // errors + n
-void to_json(nlohmann::json& j, const LinearSolution& s);   // X, Y, Z, *_raw, rank, residual, condition
-void to_json(nlohmann::json& j, const RefinedSolution& s);  // X, Y, Z, initial_cost, final_cost, iterations, converged
+void to_json(nlohmann::json& j, const LinearSolution& s);   // the described fields
+void to_json(nlohmann::json& j, const RefinedSolution& s);  // the described fields
 void to_json(nlohmann::json& j,
              const RobustSolution& s);  // the linear keys + weights, outliers, iterations, median_score
 // method, condition, frames, X, Z, X_raw, Z_raw; Y, Y_raw with probe data; Z_probe, Z_probe_raw

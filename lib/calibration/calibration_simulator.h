@@ -15,6 +15,7 @@
 #include <random>
 
 #include "calibration/calibration_data.h"
+#include "core/describe.h"
 
 namespace cm::calibration {
 
@@ -30,11 +31,20 @@ struct CalibrationSimulationOptions {
 };
 
 struct SimulatedCalibration {
-  CalibrationData data;  // disturbed A~, B~, C~
-  Pose X, Y, Z;          // the truth
+  CalibrationData data;
+  Pose X, Y, Z;
   std::vector<Pose> A_true, B_true, C_true;
   CalibrationSimulationOptions options;  // what made it
 };
+CM_DESCRIBE(SimulatedCalibration, "[Wang2018]'s simulated protocol",
+            (
+                A, [](const SimulatedCalibration& s) { return s.data.A; }, "(n, 4, 4) disturbed"),
+            (
+                B, [](const SimulatedCalibration& s) { return s.data.B; }, "disturbed"),
+            (
+                C, [](const SimulatedCalibration& s) { return s.data.C; }, "disturbed"),
+            (X, "the truth"), (Y, "the truth"), (Z, "the truth"), (A_true, "undisturbed"), (B_true, "undisturbed"),
+            (C_true, "undisturbed"))
 
 SimulatedCalibration simulate_calibration(const CalibrationSimulationOptions& options);
 

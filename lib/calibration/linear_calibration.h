@@ -13,17 +13,23 @@
 // translation, rotations about one axis only, repeated poses): the message gives the rank.
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 
 namespace cm::calibration {
 
 struct LinearSolution {
-  Pose X, Y, Z;              // orthonormalised (Y is identity for QR24)
-  Pose X_raw, Y_raw, Z_raw;  // the linear least-squares solution w, reshaped
-  long rank = 0;             // numerical rank of D (36 or 24 when accepted)
-  double residual = 0;       // |D w - b|_2
-  double condition = 0;      // 2-norm condition number of D with unit-norm columns
+  Pose X, Y, Z;
+  Pose X_raw, Y_raw, Z_raw;
+  long rank = 0;
+  double residual = 0;
+  double condition = 0;
 };
+CM_DESCRIBE(LinearSolution, "QR36/QR24 least squares", (X, "^E T_M, orthonormalised"),
+            (Y, "^E T_P, orthonormalised (identity for QR24)"), (Z, "^R T_T, orthonormalised"),
+            (X_raw, "the linear least-squares solution w, reshaped"), (Y_raw, ""), (Z_raw, ""),
+            (rank, "numerical rank of D (36 or 24 when accepted)"), (residual, "|D w - b|_2"),
+            (condition, "2-norm condition number of D with unit-norm columns"))
 
 // Above this condition number the poses are nearly degenerate (rotations spanning about 0.1 degree,
 // or nearly repeated poses): simulated data of the paper's protocol gives about 20-80.

@@ -7,17 +7,21 @@
 // The Jacobian is analytic. Inputs mm; start from orthonormalised matrices.
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 
 namespace cm::calibration {
 
 struct RefinedSolution {
-  Pose X, Y, Z;             // rigid
-  double initial_cost = 0;  // the objective at the start (mm^2, rotation entries unitless)
+  Pose X, Y, Z;
+  double initial_cost = 0;
   double final_cost = 0;
   int iterations = 0;
-  bool converged = false;  // relative cost change or step below 1e-12
+  bool converged = false;
 };
+CM_DESCRIBE(RefinedSolution, "Levenberg-Marquardt over rigid X, Y, Z", (X, "rigid"), (Y, "rigid"), (Z, "rigid"),
+            (initial_cost, "the squared Eq. 7 objective at the start (mm^2, rotation entries unitless)"),
+            (final_cost, ""), (iterations, ""), (converged, "relative cost change or step below 1e-12"))
 
 RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
                                    const Pose& X0, const Pose& Y0, const Pose& Z0,

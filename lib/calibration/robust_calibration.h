@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calibration/linear_calibration.h"
+#include "core/describe.h"
 
 namespace cm::calibration {
 
@@ -19,12 +20,15 @@ struct RobustOptions {
 };
 
 struct RobustSolution {
-  LinearSolution solution;       // of the last weighted solve
-  std::vector<double> weights;   // Tukey weights per pose, in [0, 1]
-  std::vector<size_t> outliers;  // 0-based indices of poses with weight 0
+  LinearSolution solution;
+  std::vector<double> weights;
+  std::vector<size_t> outliers;
   int iterations = 0;
-  double median_score = 0;  // m of the last iteration (mm)
+  double median_score = 0;
 };
+CM_DESCRIBE(RobustSolution, "IRLS-robust QR36", (solution, "the LinearSolution of the last weighted solve"),
+            (weights, "Tukey weights per pose, in [0, 1]"), (outliers, "0-based indices of poses with weight 0"),
+            (iterations, ""), (median_score, "m of the last iteration (mm)"))
 
 RobustSolution solve_qr36_robust(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
                                  const RobustOptions& options = {});

@@ -10,20 +10,26 @@
 #include <vector>
 
 #include "coil/coil.h"
+#include "core/describe.h"
 
 namespace cm::coil {
 
 struct CoilInfo {
   std::string name, source;
   size_t segments = 0, rings = 0, dipoles = 0;
-  double wire_length = 0.0;         // mm
-  double ampere_turn_length = 0.0;  // mm (sum of |weight| * length)
-  Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero(),
-                  bbox_max = Eigen::Vector3d::Zero();           // mm, exact for rings; a sampled coil: its grid
-  Eigen::Vector3d dipole_moment_sum = Eigen::Vector3d::Zero();  // A*m^2 per ampere
-  std::optional<double> didt_max;                               // A/s
+  double wire_length = 0.0;
+  double ampere_turn_length = 0.0;
+  Eigen::Vector3d bbox_min = Eigen::Vector3d::Zero(), bbox_max = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dipole_moment_sum = Eigen::Vector3d::Zero();
+  std::optional<double> didt_max;
   std::vector<std::string> notes;
 };
+CM_DESCRIBE(CoilInfo, "coil summary (CLI `coil info --json`)", (name, ""), (source, ""), (segments, "element count"),
+            (rings, "element count"), (dipoles, "element count"),
+            (wire_length_mm, &CoilInfo::wire_length, "of the filaments"),
+            (ampere_turn_length_mm, &CoilInfo::ampere_turn_length, "sum of |weight| * length, mm"),
+            (bbox_min, "mm, exact for rings; a sampled coil: its grid"), (bbox_max, "mm"),
+            (dipole_moment_sum, "A*m^2 per ampere"), (didt_max, "A/s, None when unknown"), (notes, ""))
 
 CoilInfo coil_info(const Coil& coil);
 

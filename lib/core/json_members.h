@@ -1,10 +1,21 @@
 #pragma once
-// The JSON keys of a result that are its members' own names: CM_JSON_MEMBERS(j, r, a, b) sets
-// j["a"] = r.a and j["b"] = r.b (Eigen members as core/json_eigen.h writes them), so that a to_json
-// spells out only the keys that are not a member's name. j becomes an object if it is null.
+// The JSON keys of a result that are its fields' own names. describe_json(j, r) sets j[name] for each
+// field of r's description (core/describe.h): the to_json of a result whose JSON is its fields as
+// they are. CM_JSON_MEMBERS(j, r, a, b) sets j["a"] = r.a and j["b"] = r.b, for a to_json that
+// spells out the keys that are not fields. Eigen values as core/json_eigen.h writes them; j becomes
+// an object if it is null.
+#include <functional>
 #include <nlohmann/json.hpp>
 
+#include "core/describe.h"
 #include "core/json_eigen.h"
+
+namespace cm {
+template <class T>
+void describe_json(nlohmann::json& j, const T& r) {
+  for_each_field<T>([&](const auto& f) { j[f.name] = std::invoke(f.get, r); });
+}
+}  // namespace cm
 
 #define CM_JSON_MEMBERS(j, r, ...)                                           \
   do {                                                                       \

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "core/describe.h"
 #include "core/limits.h"
 #include "core/triangle_mesh.h"
 
@@ -22,11 +23,20 @@ struct MriHeadOptions {
 };
 
 struct MriHead {
-  TriangleMesh mesh;     // mm, outward normals
-  double threshold = 0;  // the threshold used
-  int regions = 0;       // connected surfaces found before keeping the largest
-  std::string frame;     // "sform", "qform" or "voxel"
+  TriangleMesh mesh;
+  double threshold = 0;
+  int regions = 0;
+  std::string frame;
 };
+CM_DESCRIBE(MriHead, "a head surface from an MRI (scanner mm)",
+            (
+                vertices, [](const MriHead& h) { return h.mesh.vertices; }, "(N, 3) mm"),
+            (
+                faces, [](const MriHead& h) { return h.mesh.faces; }, "(F, 3)"),
+            (
+                normals, [](const MriHead& h) { return h.mesh.normals; }, "(N, 3) outward unit"),
+            (threshold, "the intensity threshold used"),
+            (regions, "connected surfaces found before keeping the largest"), (frame, "'sform', 'qform' or 'voxel'"))
 
 // Throws InputError naming the file when it is not a readable NIfTI-1 file (.nii / .nii.gz), its
 // header declares more than max_voxels voxels (or, uncompressed, more data than the file holds;

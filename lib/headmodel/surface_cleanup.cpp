@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/input_error.h"
+#include "core/json_members.h"
 #include "io/per_vertex_normals.h"
 #include "io/vtk_polydata.h"
 
@@ -66,8 +67,6 @@ EdgeCounts count_edges(const TriangleMesh& m) {
   return e;
 }
 
-void to_json(nlohmann::json& j, const EdgeCounts& e) {
-  j = {{"boundary", e.boundary}, {"non_manifold", e.non_manifold}, {"total", e.total}};
-}
+void to_json(nlohmann::json& j, const EdgeCounts& e) { describe_json(j, e); }
 
 }  // namespace cm::headmodel

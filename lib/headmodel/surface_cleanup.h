@@ -5,6 +5,7 @@
 // area-weighted vertex normals (io/per_vertex_normals.h). Coordinates in mm.
 #include <nlohmann/json.hpp>
 
+#include "core/describe.h"
 #include "core/triangle_mesh.h"
 
 namespace cm::headmodel {
@@ -20,13 +21,12 @@ TriangleMesh decimate_surface(const TriangleMesh& mesh, double reduction);
 // closed or head-like open surface ends up with outward normals.
 void orient_outward(TriangleMesh& mesh);
 
-// Boundary edges (used by one face only) and edges used by more than two faces: 0 and 0 for a
-// watertight manifold surface.
 struct EdgeCounts {
   long boundary = 0, non_manifold = 0, total = 0;
 };
+CM_DESCRIBE(EdgeCounts, "edge counts of a surface (0, 0: a watertight manifold)",
+            (boundary, "edges used by one face only"), (non_manifold, "edges used by more than two faces"), (total, ""))
 EdgeCounts count_edges(const TriangleMesh& mesh);
-// {"boundary", "non_manifold", "total"}.
-void to_json(nlohmann::json& j, const EdgeCounts& e);
+void to_json(nlohmann::json& j, const EdgeCounts& e);  // the described fields
 
 }  // namespace cm::headmodel

@@ -17,6 +17,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "core/describe.h"
 #include "mapping/stimulation_records.h"
 #include "stats/statistic.h"
 
@@ -30,12 +31,15 @@ struct ArtificialZeroOptions {
 };
 
 struct ArtificialZeros {
-  std::vector<Eigen::Matrix4d> poses;                       // ^M T_C of the added sites
-  double value = 0;                                         // their response (every muscle)
-  double radius_mm = 0;                                     // the ring's geodesic distance (the option)
-  Eigen::Vector3d sphere_centre = Eigen::Vector3d::Zero();  // mm
-  double sphere_radius = 0;                                 // mm
+  std::vector<Eigen::Matrix4d> poses;
+  double value = 0;
+  double radius_mm = 0;
+  Eigen::Vector3d sphere_centre = Eigen::Vector3d::Zero();
+  double sphere_radius = 0;
 };
+CM_DESCRIBE(ArtificialZeros, "[Matthaeus2008] §4.5.3.1-2: the sites added far from the stimulated region",
+            (poses, "(n, 4, 4) ^M T_C of the added sites"), (value, "their response (every muscle)"),
+            (radius_mm, "the ring's geodesic distance (the option)"), (sphere_centre, "mm"), (sphere_radius, "mm"))
 
 // The sites for a session (records only supplies poses and didt). Throws InputError for count < 0,
 // radius_mm <= 0, or a ring that would wrap past the far pole (radius_mm >= pi r).

@@ -11,10 +11,12 @@
 //    "artificial_zeros": {"count", "radius_mm", "value", "sphere_centre_mm", "sphere_radius_mm",
 //                         "positions_mm"}}; n_pulses counts the artificial zero sites.
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/triangle_mesh.h"
 #include "mapping/hotspot.h"
 #include "mapping/motor_map.h"
@@ -23,7 +25,7 @@ namespace cm::mapping {
 
 struct MapResult {
   MotorMap map;
-  std::vector<Hotspot> hotspots;  // one per layer, in layer order
+  std::vector<Hotspot> hotspots;
   size_t n_vertices = 0, n_pulses = 0;
   MapOptions options;  // what the run used
 };
@@ -56,5 +58,49 @@ std::vector<stats::Statistic> parse_statistics(const std::string& list);
 
 void to_json(nlohmann::json& j, const Hotspot& h);
 void to_json(nlohmann::json& j, const MapResult& r);
+
+// {layer name: layer.*member} of the layers whose member is not empty.
+template <class V>
+std::map<std::string, V> per_layer(const MotorMap& map, V MapLayer::*member) {
+  std::map<std::string, V> out;
+  for (const auto& l : map.layers)
+    if (!(l.*member).empty()) out[layer_name(l)] = l.*member;
+  return out;
+}
+
+// Every array of layer_arrays for every layer: {name: (n_vertices,)}.
+inline std::map<std::string, Eigen::VectorXd> map_arrays(const MapResult& r) {
+  std::map<std::string, Eigen::VectorXd> maps;
+  for (const auto& l : r.map.layers)
+    for (const auto& [name, v] : layer_arrays(l))
+      maps[name] = Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
+  return maps;
+}
+
+CM_DESCRIBE(
+    MapResult, "a mapping run; to_dict() is the CLI's summary JSON",
+    (maps, map_arrays,
+     "{'<muscle>_<stat>': (n_vertices,) array}, with '<muscle>_<stat>_<parameter>' (r2-*), '_pfwe' (permutations), "
+     "'_region95' (bootstrap mask)"),
+    (hotspots, "one Hotspot per map, in map order"), (n_vertices, ""), (n_pulses, "the artificial zero sites included"),
+    (
+        null_maxima, [](const MapResult& r) { return per_layer(r.map, &MapLayer::null_maxima); },
+        "with permutations {'<muscle>_<stat>': the map maximum under each permutation (sorted ascending)}"),
+    (
+        bootstrap_hotspots, [](const MapResult& r) { return per_layer(r.map, &MapLayer::bootstrap_hotspots); },
+        "with bootstrap {'<muscle>_<stat>': the hotspot vertex of each resampled map}"),
+    (
+        timing_s, [](const MapResult& r) { return r.map.timing_s; },
+        "seconds: grid_tabulation, field_and_statistics, total"),
+    (
+        warnings, [](const MapResult& r) { return r.map.warnings; }, "constant responses etc."),
+    (
+        device, [](const MapResult& r) { return r.map.device; }, "'opencl: <name>' or 'cpu'"),
+    (
+        field_mean, [](const MapResult& r) { return r.map.field_mean; }, "with field_summary (V/m or the quantity)"),
+    (
+        field_max, [](const MapResult& r) { return r.map.field_max; }, "with field_summary"),
+    (
+        artificial_zeros, [](const MapResult& r) { return r.map.artificial; }, "the ArtificialZeros added"))
 
 }  // namespace cm::mapping

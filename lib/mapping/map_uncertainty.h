@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/describe.h"
 #include "core/triangle_mesh.h"
 
 namespace cm::mapping {
@@ -35,14 +36,21 @@ struct HotspotRegion {
   double confidence = 0.95;
   int n_bootstrap = 0;
   int hotspot_vertex = -1;
-  double radius_mm = 0;  // largest distance of a region vertex from the hotspot h
-  double area_mm2 = 0;   // sum of the region's vertex areas (a third of each adjacent face)
-  double extent_mm = 0;  // largest distance between two region vertices (2 radius_mm above kExactExtentVertices)
-  double hotspot_frequency = 0;  // share of replicates whose hotspot is h itself
+  double radius_mm = 0;
+  double area_mm2 = 0;
+  double extent_mm = 0;
+  double hotspot_frequency = 0;
   int n_distinct_hotspots = 0;
-  std::vector<std::pair<int, int>> hotspot_counts;  // (vertex, replicates), most frequent first
-  std::vector<double> mask;                         // per vertex: 1 inside the region, 0 outside
+  std::vector<std::pair<int, int>> hotspot_counts;
+  std::vector<double> mask;
 };
+CM_DESCRIBE(HotspotRegion, "the bootstrap confidence region of a hotspot h", (confidence, ""), (n_bootstrap, ""),
+            (hotspot_vertex, "h"), (radius_mm, "largest distance of a region vertex from h"),
+            (area_mm2, "sum of the region's vertex areas (a third of each adjacent face)"),
+            (extent_mm, "largest distance between two region vertices (2 radius_mm above kExactExtentVertices)"),
+            (hotspot_frequency, "share of replicates whose hotspot is h itself"), (n_distinct_hotspots, ""),
+            (hotspot_counts, "[(vertex, replicates)], most frequent first"),
+            (mask, "per vertex: 1 inside the region, 0 outside"))
 // {"confidence", "n_bootstrap", "radius_mm", "area_mm2", "extent_mm", "n_vertices", ...,
 //  "hotspot_counts": [[vertex, replicates], ...]} (no mask).
 nlohmann::json to_json(const HotspotRegion& r);

@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "core/input_error.h"
-#include "core/json_eigen.h"
+#include "core/json_members.h"
 #include "core/validate.h"
 #include "mapping/map_outputs.h"
 #include "mapping/motor_map.h"
@@ -125,10 +125,7 @@ std::vector<char> visited_sites(const std::vector<Eigen::Matrix4d>& candidates,
   return v;
 }
 
-void to_json(nlohmann::json& j, const RankedSite& s) {
-  j = {{"rank", s.rank}, {"candidate", s.candidate},     {"file", s.file},      {"index", s.index},
-       {"pose", s.pose}, {"concordance", s.concordance}, {"visited", s.visited}};
-}
+void to_json(nlohmann::json& j, const RankedSite& s) { describe_json(j, s); }
 
 void to_json(nlohmann::json& j, const NextSiteResult& r) {
   j = {{"muscle", r.muscle},

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "coil/coil.h"
+#include "core/describe.h"
 #include "core/triangle_mesh.h"
 #include "field/field_request.h"
 #include "mapping/candidate_sites.h"
@@ -85,29 +86,47 @@ std::vector<char> visited_sites(const std::vector<Eigen::Matrix4d>& candidates,
                                 const std::vector<Eigen::Matrix4d>& pulses, double mm, double deg);
 
 struct RankedSite {
-  int rank = 0;       // 1 = best
-  int candidate = 0;  // index over all candidates (files concatenated)
+  int rank = 0;
+  int candidate = 0;
   std::string file;
-  int index = 0;  // in its file's targets
+  int index = 0;
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
-  double concordance = 0;  // C(p)
-  bool visited = false;    // a pulse so far was given here (ranked after the others)
+  double concordance = 0;
+  bool visited = false;
 };
+CM_DESCRIBE(RankedSite, "one ranked candidate", (rank, "1 = best"),
+            (candidate, "index over all candidates (files concatenated)"),
+            (file, "its `plan grid` file ('' from arrays)"),
+            (index, "in its file's targets (the array index from arrays)"), (pose, "(4, 4) ^M T_C"),
+            (concordance, "C(p), lower is better"),
+            (visited, "a pulse so far was given here (ranked after the others)"))
 
-// {"rank", "candidate", "file", "index", "pose", "concordance", "visited"}.
-void to_json(nlohmann::json& j, const RankedSite& s);
+void to_json(nlohmann::json& j, const RankedSite& s);  // the described fields
 
 struct NextSiteResult {
   std::string muscle;
   stats::Statistic statistic = stats::Statistic::Kendall;
   int n_pulses = 0, n_candidates = 0;
-  Hotspot hotspot;  // of the map of the pulses so far
+  Hotspot hotspot;
   LeadingCandidates leading;
-  std::vector<RankedSite> ranked;   // best first
-  std::vector<double> concordance;  // C(p) of every candidate, input order
-  int n_visited = 0;                // candidates already stimulated
+  std::vector<RankedSite> ranked;
+  std::vector<double> concordance;
+  int n_visited = 0;  // candidates already stimulated
   std::vector<std::string> warnings;
 };
+CM_DESCRIBE(NextSiteResult, "the ranked next coil sites", (muscle, ""),
+            (
+                stat, [](const NextSiteResult& r) { return stats::statistic_name(r.statistic); }, ""),
+            (n_pulses, ""), (n_candidates, ""), (hotspot, "of the map of the pulses so far"),
+            (leading_vertices, numbers([](const NextSiteResult& r) { return r.leading.vertices; }),
+             "the candidates separated: the map's best vertices"),
+            (
+                leading_weights, [](const NextSiteResult& r) { return r.leading.weights; },
+                "top: 1 each; bootstrap: share of the replicates"),
+            (
+                leading_source, [](const NextSiteResult& r) { return r.leading.source; }, "'top' or 'bootstrap'"),
+            (ranked, "RankedSite, best first"), (concordance, "(n_candidates,) C(p) of every candidate, input order"),
+            (warnings, ""))
 // {"muscle", "stat", "criterion", "n_pulses", "n_candidates", "hotspot": {hotspot keys of map's summary},
 //  "leading": {"source", "vertices", "weights"}, "ranked": [{"rank", "candidate", "file", "index", "pose",
 //  "concordance", "visited"}, ...], "concordance": [...], "n_visited", "warnings": [...]}.

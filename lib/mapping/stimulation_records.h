@@ -8,15 +8,21 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
+
 namespace cm::mapping {
 
 struct StimulationRecords {
-  std::vector<Eigen::Matrix4d> poses;  // ^M T_C per pulse (coil -> mesh)
-  std::vector<double> didt;            // A/s per pulse (1e6 when the file has no didt column)
-  std::vector<std::string> muscles;    // response column names, file order
-  Eigen::MatrixXd responses;           // pulses x muscles
-  std::vector<long> lines;             // file line of each pulse (for messages)
+  std::vector<Eigen::Matrix4d> poses;
+  std::vector<double> didt;
+  std::vector<std::string> muscles;
+  Eigen::MatrixXd responses;
+  std::vector<long> lines;
 };
+CM_DESCRIBE(StimulationRecords, "a mapping session", (poses, "(n, 4, 4) ^M T_C per pulse (coil -> mesh, mm)"),
+            (didt, "(n,) A/s per pulse (1e6 when the file has no didt column)"),
+            (muscles, "response column names, file order"), (responses, "(n, m), one column per muscle"),
+            (lines, "file line of each pulse (0: not from a file)"))
 
 // Reads and checks the file: >= 3 pulses; axes orthonormal and right-handed within `tolerance`
 // (the error names the row); responses finite (a NaN or missing value names the row and muscle:

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "mapping/stimulation_records.h"
 
 namespace cm::navigator {
@@ -18,25 +19,56 @@ namespace cm::navigator {
 constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
 
 struct NavigatorPulse {
-  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();  // ^W T_C, SimNIBS coil axes, mm
-  bool tracked = true;                                 // false: the navigator saw no coil (identity / "(null)" pose)
-  double didt = kMissing;                              // A/s (Localite valueA in A/us x 1e6); NaN when not recorded
-  double stimulator_output = kMissing;  // % of maximum output (Localite amplitudeA, Brainsight Stim. Power A)
-  double time_ms = kMissing;            // Localite recordingTime; Brainsight Time (ms since midnight)
-  std::string name;                     // marker description / sample or target name
-  long line = 0;                        // line of the element or row in the file
-  std::vector<double> responses;        // one per NavigatorSession::muscles (NaN where missing)
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  bool tracked = true;
+  double didt = kMissing;
+  double stimulator_output = kMissing;
+  double time_ms = kMissing;
+  std::string name;
+  long line = 0;
+  std::vector<double> responses;  // one per NavigatorSession::muscles (NaN where missing)
 };
 
 struct NavigatorSession {
   std::string path;
-  std::string format;  // localite-trigger-markers, localite-instrument-markers, brainsight-samples, brainsight-targets
-  std::string coordinate_space;  // as the file states it (RAS, LPS, NIfTI:Aligned, Brainsight, ...)
-  std::string frame;  // how it was converted: ras, lps, image (T1 header), nifti-world, brainsight (T1 header)
-  std::vector<std::string> muscles;  // response names (Brainsight: EMG1, EMG2, ... in uV)
+  std::string format;
+  std::string coordinate_space;
+  std::string frame;
+  std::vector<std::string> muscles;
   std::vector<NavigatorPulse> pulses;
   std::vector<std::string> warnings;
 };
+CM_DESCRIBE(NavigatorSession,
+            "A navigator export in world RAS mm and SimNIBS coil axes; to_dict() is `corticomap session import`'s "
+            "'navigator' object",
+            (path, ""),
+            (format, "localite-trigger-markers, localite-instrument-markers, brainsight-samples, brainsight-targets"),
+            (coordinate_space, "as the file states it (RAS, LPS, NIfTI:Aligned, Brainsight, ...)"),
+            (frame, "how it was converted: ras, lps, image (T1 header), nifti-world, brainsight (T1 header)"),
+            (muscles, "response names (Brainsight: EMG1, EMG2, ... in uV)"), (warnings, ""),
+            (poses, column(&NavigatorSession::pulses, &NavigatorPulse::pose),
+             "(n, 4, 4) ^W T_C, SimNIBS coil axes, mm (identity where untracked)"),
+            (tracked, column(&NavigatorSession::pulses, &NavigatorPulse::tracked),
+             "False: the navigator saw no coil (identity / '(null)' pose)"),
+            (didt, column(&NavigatorSession::pulses, &NavigatorPulse::didt),
+             "A/s (Localite valueA in A/us x 1e6); NaN when not recorded"),
+            (stimulator_output, column(&NavigatorSession::pulses, &NavigatorPulse::stimulator_output),
+             "% of maximum output (Localite amplitudeA, Brainsight Stim. Power A)"),
+            (time_ms, column(&NavigatorSession::pulses, &NavigatorPulse::time_ms),
+             "Localite recordingTime; Brainsight Time (ms since midnight); NaN where not recorded"),
+            (names, column(&NavigatorSession::pulses, &NavigatorPulse::name),
+             "marker description / sample or target name"),
+            (lines, column(&NavigatorSession::pulses, &NavigatorPulse::line), "line of the element or row in the file"),
+            (
+                responses,
+                [](const NavigatorSession& s) {
+                  Eigen::MatrixXd Y(s.pulses.size(), s.muscles.size());
+                  for (size_t i = 0; i < s.pulses.size(); ++i)
+                    for (size_t k = 0; k < s.muscles.size(); ++k)
+                      Y(Eigen::Index(i), Eigen::Index(k)) = s.pulses[i].responses[k];
+                  return Y;
+                },
+                "(n, muscles), NaN where missing"))
 
 // Adds "<k> of <n> <what> untracked (<how>): flagged, not mapped" to the warnings when k > 0.
 void warn_untracked(NavigatorSession& s, const std::string& what, const std::string& how);
@@ -54,9 +86,20 @@ void to_json(nlohmann::json& j, const NavigatorSession& s);
 struct TrackedRecords {
   mapping::StimulationRecords records;
   std::vector<size_t> kept;
-  std::vector<std::pair<size_t, std::string>> dropped;  // session pulse index, reason
+  std::vector<std::pair<size_t, std::string>> dropped;
   std::vector<std::string> warnings;
 };
+CM_DESCRIBE(TrackedRecords, "The mappable pulses of a session",
+            (
+                poses, [](const TrackedRecords& t) { return t.records.poses; }, "(n, 4, 4)"),
+            (
+                didt, [](const TrackedRecords& t) { return t.records.didt; }, "(n,)"),
+            (
+                muscles, [](const TrackedRecords& t) { return t.records.muscles; }, ""),
+            (
+                responses, [](const TrackedRecords& t) { return t.records.responses; }, "(n, m)"),
+            (kept, "session pulse index of each record"),
+            (dropped, "(session pulse index, reason) of each pulse not mapped"), (warnings, ""))
 TrackedRecords tracked_records(const NavigatorSession& session, const Eigen::MatrixXd& responses = {},
                                const std::vector<std::string>& muscles = {});
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 
@@ -51,11 +52,15 @@ struct PoseClearance {
 PoseClearance casing_clearance(const headsurface::HeadSurface& head, const Pose& coil_pose, const CoilCasing& casing);
 
 struct PathCollision {
-  int first_colliding_pose = -1;     // index into the poses, -1: none collides
-  double penetration_mm = 0;         // of the first colliding pose
-  std::string part;                  // of the first colliding pose
-  std::vector<double> clearance_mm;  // per pose
+  int first_colliding_pose = -1;
+  double penetration_mm = 0;
+  std::string part;  // of the first colliding pose
+  std::vector<double> clearance_mm;
 };
+CM_DESCRIBE(PathCollision, "casing check along coil poses",
+            (first_colliding_pose, "index into the poses, -1: none collides"),
+            (penetration_mm, "of the first colliding pose"),
+            (clearance_mm, "per pose, the smallest sample signed distance (mm)"))
 
 // Checks every pose in order; pose indices in messages count from 0 as given.
 PathCollision check_path_collision(const headsurface::HeadSurface& head, const std::vector<Pose>& coil_poses,

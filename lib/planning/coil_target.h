@@ -22,6 +22,7 @@
 // N_par = -S_par on the forehead (n.N > 0: the handle points up), +S_par on the occiput (handle down).
 #include <Eigen/Core>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 
@@ -41,11 +42,14 @@ struct TargetFrame {
 };
 
 struct CoilTarget {
-  Pose pose = Pose::Identity();            // ^I T_C
-  Eigen::Vector3d surface_point{0, 0, 0};  // p
-  Eigen::Vector3d normal{0, 0, 0};         // n, outward
-  Eigen::Vector3d yaw_reference{0, 0, 0};  // N_par (the coil front at gamma = 0; the handle is -N_par)
+  Pose pose = Pose::Identity();
+  Eigen::Vector3d surface_point{0, 0, 0};
+  Eigen::Vector3d normal{0, 0, 0};
+  Eigen::Vector3d yaw_reference{0, 0, 0};
 };
+CM_DESCRIBE(CoilTarget, "a tangential coil pose on the head ([Matthaeus2008] Sec. 3.4.1)", (pose, "^I T_C (4, 4)"),
+            (surface_point, "p (mm)"), (normal, "n, outward"),
+            (yaw_reference, "N_par: the coil front at gamma = 0 (the handle is -N_par)"))
 
 // The tangential pose at surface point p with outward normal n (p need not be the closest point).
 CoilTarget tangential_pose(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const TargetSpec& spec,

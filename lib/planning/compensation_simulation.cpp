@@ -362,9 +362,7 @@ nlohmann::json to_json(const LoopResult& r, bool with_samples) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.events) ev.push_back(to_json(e));
   nlohmann::json j = {{"events", ev}};
-  CM_JSON_MEMBERS(j, r, latency_s, compensation_time_s, loop_rate_hz, loops, moves, refused, rms_error_mm,
-                  rms_error_deg, max_error_mm, final_error_mm, stopped, stop_t_s, velocity_average,
-                  fault_detection_distance_mm, fault_bound_mm, fault_total_distance_mm, trajectory_poses_reached);
+  describe_json(j, r);
   if (with_samples) {
     std::vector<double> t, e, d, h, c;
     for (const auto& s : r.samples)

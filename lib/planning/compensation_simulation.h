@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/describe.h"
 #include "planning/collision_check.h"
 #include "planning/motion_compensation.h"
 #include "planning/pose_predictor.h"
@@ -18,13 +19,19 @@
 namespace cm::planning {
 
 struct CompensationRun {
-  double final_error_mm = 0, final_error_deg = 0;  // coil vs target, relative to the true head
+  double final_error_mm = 0, final_error_deg = 0;
   int updates = 0, moved = 0, refused = 0;
-  bool configuration_changed = false;  // a commanded joint vector left the start configuration
+  bool configuration_changed = false;
   double max_joint_step_deg = 0;
   robot::Joints final_q_deg;
-  double head_shift_mm = 0, head_rotation_deg = 0;  // the simulated head motion
+  double head_shift_mm = 0, head_rotation_deg = 0;
 };
+CM_DESCRIBE(CompensationRun, "closed-loop motion compensation on a simulated head motion",
+            (final_error_mm, "coil vs target, relative to the true head"), (final_error_deg, ""), (updates, ""),
+            (moved, ""), (refused, ""),
+            (configuration_changed, "a commanded joint vector left the start configuration"), (max_joint_step_deg, ""),
+            (final_joints_deg, &CompensationRun::final_q_deg, ""), (head_shift_mm, "the simulated head motion"),
+            (head_rotation_deg, "the simulated head motion"))
 
 CompensationRun simulate_compensation(const robot::Robot& robot, const CompensationFrames& frames,
                                       const robot::Joints& start_deg, const HeadMotion& head, SimulatedTracker& tracker,
@@ -97,17 +104,24 @@ struct LoopSample {
 struct LoopResult {
   std::vector<LoopSample> samples;
   std::vector<SafetyEvent> events;
-  double latency_s = -1, compensation_time_s = -1;  // -1: not reached / not applicable
+  double latency_s = -1, compensation_time_s = -1;
   double loop_rate_hz = 0;
   int loops = 0, moves = 0, refused = 0;
   double rms_error_mm = 0, max_error_mm = 0, final_error_mm = 0, rms_error_deg = 0;
   bool stopped = false;
   double stop_t_s = -1;
-  int velocity_average = 0;  // n of the speed monitor
-  // runaway fault: distance beyond the commanded position until detection, Eq. 3.34's bound, and after braking
+  int velocity_average = 0;
   double fault_detection_distance_mm = -1, fault_bound_mm = -1, fault_total_distance_mm = -1;
   int trajectory_poses_reached = 0;
 };
+CM_DESCRIBE(LoopResult, "planning.simulate_compensation_loop", (latency_s, "-1: not reached"),
+            (compensation_time_s, "-1: not reached"), (loop_rate_hz, ""), (loops, ""), (moves, ""), (refused, ""),
+            (rms_error_mm, ""), (max_error_mm, ""), (final_error_mm, ""), (rms_error_deg, ""),
+            (stopped, "a safety monitor stopped the robot"), (stop_t_s, ""),
+            (velocity_average, "n of the speed monitor"),
+            (fault_detection_distance_mm, "runaway fault: distance beyond the commanded position until detection"),
+            (fault_bound_mm, "Eq. 3.34's bound"), (fault_total_distance_mm, "after braking"),
+            (trajectory_poses_reached, ""))
 
 // The compensation loop for frames/start joints (as in the scenario above) against a head script.
 LoopResult simulate_compensation_loop(const robot::Robot& robot, const CompensationFrames& frames,

@@ -121,8 +121,7 @@ nlohmann::json to_json(const ApproachResult& r) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.events) ev.push_back(to_json(e));
   nlohmann::json j = {{"events", ev}};
-  CM_JSON_MEMBERS(j, r, contact_time_s, detect_time_s, max_penetration_mm, penetration_bound_mm, final_distance_mm,
-                  stopped, emergency, backed_off, t_s, distance_mm, force_N);
+  describe_json(j, r);
   return j;
 }
 

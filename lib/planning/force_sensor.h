@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "core/describe.h"
 #include "planning/safety_monitor.h"
 
 namespace cm::planning {
@@ -57,13 +58,18 @@ struct ApproachSettings {
 
 struct ApproachResult {
   std::vector<SafetyEvent> events;
-  double contact_time_s = -1, detect_time_s = -1;  // first true contact, first detection
+  double contact_time_s = -1, detect_time_s = -1;
   double max_penetration_mm = 0;
-  double penetration_bound_mm = 0;  // (weak + 4 noise) / k + v / f + v^2 / (2 a)
-  double final_distance_mm = 0;     // from the true scalp at the end (> 0: clear)
+  double penetration_bound_mm = 0;
+  double final_distance_mm = 0;
   bool stopped = false, emergency = false, backed_off = false;
-  std::vector<double> t_s, distance_mm, force_N;  // trace at the sensor rate
+  std::vector<double> t_s, distance_mm, force_N;
 };
+CM_DESCRIBE(ApproachResult, "planning.simulate_contact", (contact_time_s, "first true contact (-1: none)"),
+            (detect_time_s, "first detection (-1: none)"), (max_penetration_mm, ""),
+            (penetration_bound_mm, "(weak + 4 noise) / k + v / f + v^2 / (2 a)"),
+            (final_distance_mm, "from the true scalp at the end (> 0: clear)"), (stopped, ""), (emergency, ""),
+            (backed_off, ""), (t_s, "trace at the sensor rate"), (distance_mm, "trace"), (force_N, "trace"))
 ApproachResult simulate_contact_approach(const ForceSensorModel& model, const ApproachSettings& settings);
 nlohmann::json to_json(const ApproachResult& r);
 

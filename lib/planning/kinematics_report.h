@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 #include "robot/inverse_kinematics.h"
 
@@ -18,18 +19,25 @@ struct ForwardReport {
   int configuration = 0;
   Pose flange_pose = Pose::Identity(), coil_pose = Pose::Identity();
 };
+CM_DESCRIBE(ForwardReport, "forward kinematics with the coil (CLI `plan fk`)", (robot, ""), (joints_deg, ""),
+            (within_limits, ""), (configuration, "index 0..7"), (flange_pose, "^R T_E"), (coil_pose, "^R T_C"))
 
 ForwardReport forward_report(const robot::Robot& robot, const robot::Joints& q_deg,
                              const Pose& tool = Pose::Identity());
 
 struct InverseReport {
   std::string robot;
-  Pose target_pose = Pose::Identity(), flange_pose = Pose::Identity();  // target = the coil pose with a tool
-  std::vector<robot::IkSolution> solutions;                             // within the joint limits
-  int nearest = -1;  // with a start: index of the solution nearest by Eq. 3.6
+  Pose target_pose = Pose::Identity(), flange_pose = Pose::Identity();
+  std::vector<robot::IkSolution> solutions;
+  int nearest = -1;
   double nearest_distance_deg = 0;
-  std::string unreachable;  // why there is no solution ("" when there is one)
+  std::string unreachable;
 };
+CM_DESCRIBE(InverseReport, "all joint solutions for a coil pose (CLI `plan ik`)", (robot, ""),
+            (target_pose, "the coil pose (with a tool)"), (flange_pose, "^R T_E"),
+            (solutions, "[{joints_deg, configuration}] within the joint limits"),
+            (nearest, "with a start: index of the solution nearest by Eq. 3.6, else -1"), (nearest_distance_deg, ""),
+            (unreachable, "why there is no solution ('' when there is one)"))
 
 InverseReport inverse_report(const robot::Robot& robot, const Pose& target, const Pose& tool = Pose::Identity(),
                              const std::optional<robot::Joints>& start = std::nullopt,

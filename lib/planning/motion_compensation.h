@@ -7,6 +7,7 @@
 // Units: mm, degrees.
 #include <string>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 #include "planning/joint_metric.h"
 #include "robot/robot_model.h"
@@ -26,10 +27,13 @@ Pose compensation_flange_pose(const CompensationFrames& f, const Pose& tracker_f
 Pose adjust_coil_target(const Pose& head_from_coil, double dz_mm, double rotate_z_deg);
 
 struct CompensationStep {
-  bool moved = false;  // false: refused, q_deg = the current joints
+  bool moved = false;
   robot::Joints q_deg;
-  std::string refusal;  // why not moved ("" when moved)
+  std::string refusal;
 };
+CM_DESCRIBE(CompensationStep, "one motion-compensation command ([Matthaeus2008] Sec. 3.4.4)",
+            (moved, "False: refused, joints_deg = the current joints"), (joints_deg, &CompensationStep::q_deg, ""),
+            (refusal, "why not moved ('' when moved)"))
 
 // One update from current joints to the flange pose; max_step_deg per joint (Sec. 3.5 safety).
 CompensationStep compensation_step(const robot::Robot& robot, const robot::Joints& current_deg, const Pose& flange_pose,

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 #include "planning/collision_check.h"
 #include "planning/joint_metric.h"
@@ -53,10 +54,10 @@ struct PathPose {
 };
 
 struct PlannedPath {
-  std::vector<PathPose> poses;      // one per coil pose (start excluded)
-  double value = 0;                 // the objective's value (deg)
-  double rjm_deg = 0, coc_deg = 0;  // both objectives of the chosen path
-  std::vector<int> layer_sizes;     // vertices per layer, layer 0 = start
+  std::vector<PathPose> poses;  // one per coil pose (start excluded)
+  double value = 0;
+  double rjm_deg = 0, coc_deg = 0;
+  std::vector<int> layer_sizes;
   long edges_evaluated = 0;
   bool relaxed = false;
   bool collision_checked = false;
@@ -66,6 +67,13 @@ struct PlannedPath {
   long motion_samples = 0;      // FK samples over all checked moves
   int searches = 0;             // solver runs (1 + one per round that found colliding moves)
 };
+CM_DESCRIBE(PlannedPath, "joint solutions along coil poses ([Matthaeus2008] Sec. 3.4.3), the start excluded",
+            (value, "the objective's value (deg)"), (rjm_deg, "Eq. 3.10 of the chosen path"),
+            (coc_deg, "Eq. 3.18 of the chosen path"), (layer_sizes, "vertices per layer, layer 0 = start"),
+            (edges_evaluated, ""), (relaxed, "pitch relaxation (Eq. 3.26) used"),
+            (joints_deg, column(&PlannedPath::poses, &PathPose::q_deg), "(n, 6)"),
+            (configurations, column(&PlannedPath::poses, &PathPose::configuration), "per pose"),
+            (pitch_deg, column(&PlannedPath::poses, &PathPose::pitch_deg), "Eq. 3.26, per pose"))
 
 PlannedPath plan_path(const robot::Robot& robot, const PathRequest& request);
 
@@ -73,16 +81,21 @@ PlannedPath plan_path(const robot::Robot& robot, const PathRequest& request);
 // unreachable or the value exceeds max_value_deg. Throws InputError when both fail, naming why.
 PlannedPath plan_path_two_step(const robot::Robot& robot, PathRequest request, double max_value_deg);
 
-// A planned path with its context, as `corticomap plan path` reports it: the robot, objective,
-// solver and start, and each pose's flange pose ^R T_E (FK) and coil pose ^R T_E ^E T_C.
 struct RobotPath {
   std::string robot;
   PathObjective objective = PathObjective::coc;
   PathSolver solver = PathSolver::optimal;
   Joints start_joints_deg = Joints::Zero();
   PlannedPath path;
-  std::vector<Pose> flange_poses, coil_poses;  // one per path pose
+  std::vector<Pose> flange_poses, coil_poses;
 };
+CM_DESCRIBE(RobotPath, "a planned path with its context (CLI `plan path`)", (robot, ""),
+            (
+                objective, [](const RobotPath& x) { return objective_name(x.objective); }, "'coc' or 'rjm'"),
+            (
+                solver, [](const RobotPath& x) { return solver_name(x.solver); }, ""),
+            (start_joints_deg, ""), (path, "the PlannedPath"), (flange_poses, "(n, 4, 4) ^R T_E by FK, per path pose"),
+            (coil_poses, "(n, 4, 4) ^R T_E ^E T_C, per path pose"))
 
 // plan_path (or plan_path_two_step when two_step_deg is given) with the context above.
 RobotPath plan_robot_path(const robot::Robot& robot, const PathRequest& request,

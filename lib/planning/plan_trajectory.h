@@ -12,6 +12,7 @@
 //    only the moves away from it must stay clear.
 // Throws InputError for bad input (non-finite poses, limits <= 0), an unreachable pose (naming it and
 // why) and when no collision-free path exists (naming the pose and the part). Units mm, degrees.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,9 +70,40 @@ struct TrajectoryPose {
 struct TrajectoryPlan {
   HeuristicTrajectory heuristic;
   std::vector<TrajectoryPose> poses;
-  std::optional<PlannedPath> path;  // with a robot
+  std::optional<PlannedPath> path;
   std::string robot_name, objective;
 };
+CM_DESCRIBE(TrajectoryPlan,
+            "CLI `plan trajectory`: a trajectory in image coordinates and, with a robot, its joint path",
+            (trajectory, &TrajectoryPlan::heuristic, "the HeuristicTrajectory"),
+            (poses, column(&TrajectoryPlan::poses, &TrajectoryPose::pose), "(n+1, 4, 4) image coordinates"),
+            (head_distance_mm, column(&TrajectoryPlan::poses, &TrajectoryPose::head_distance_mm),
+             "per pose, signed, of the coil centre"),
+            (casing_clearance_mm,
+             column(&TrajectoryPlan::poses,
+                    [](const TrajectoryPose& p) { return p.casing_clearance_mm.value_or(std::nan("")); }),
+             "per pose, casing + handle; NaN for the start and unchecked poses"),
+            (robot, &TrajectoryPlan::robot_name, "the robot's name ('' without one)"), (objective, ""),
+            (path, "the PlannedPath (one pose per move) with a robot, else None"),
+            (
+                joints_deg,
+                [](const TrajectoryPlan& p) {
+                  return p.path
+                             ? column(&TrajectoryPlan::poses, [](const TrajectoryPose& q) { return *q.joints_deg; })(p)
+                             : std::vector<robot::Joints>{};
+                },
+                "(n+1, 6), the start first; empty without a robot"),
+            (
+                robot_coil_poses,
+                [](const TrajectoryPlan& p) {
+                  std::vector<Pose> out;
+                  for (size_t i = 1; p.path && i < p.poses.size(); ++i) out.push_back(*p.poses[i].robot_coil_pose);
+                  return out;
+                },
+                "(n, 4, 4) ^R T_C by FK; empty without a robot"),
+            (
+                value_deg, [](const TrajectoryPlan& p) { return p.path ? p.path->value : std::nan(""); },
+                "objective value of the joint path (NaN without a robot)"))
 
 TrajectoryPlan plan_trajectory(const headsurface::HeadSurface& head, const TrajectoryRequest& request,
                                const RobotPlacement* robot = nullptr);

@@ -12,9 +12,7 @@ void to_json(nlohmann::json& j, const IkSolution& s) {
 
 namespace cm::planning {
 
-void to_json(nlohmann::json& j, const CoilTarget& t) {
-  CM_JSON_MEMBERS(j, t, pose, surface_point, normal, yaw_reference);
-}
+void to_json(nlohmann::json& j, const CoilTarget& t) { describe_json(j, t); }
 
 void to_json(nlohmann::json& j, const GridTarget& t) {
   j = t.target;
@@ -23,9 +21,7 @@ void to_json(nlohmann::json& j, const GridTarget& t) {
 
 void to_json(nlohmann::json& j, const TargetGrid& g) { j = {{"base", g.base}, {"targets", g.targets}}; }
 
-void to_json(nlohmann::json& j, const PathCollision& c) {
-  CM_JSON_MEMBERS(j, c, first_colliding_pose, penetration_mm, clearance_mm);
-}
+void to_json(nlohmann::json& j, const PathCollision& c) { describe_json(j, c); }
 
 void to_json(nlohmann::json& j, const HeuristicTrajectory& t) {
   CM_JSON_MEMBERS(j, t, head_centre, arc_axis, arc_deg, lift_mm, lift_skipped, n_a, n_t, start_yaw_deg, end_yaw_deg,
@@ -56,9 +52,7 @@ void to_json(nlohmann::json& j, const RobotPath& p) {
     j["poses"][i]["flange_pose"] = p.flange_poses[i], j["poses"][i]["coil_pose"] = p.coil_poses[i];
 }
 
-void to_json(nlohmann::json& j, const ForwardReport& r) {
-  CM_JSON_MEMBERS(j, r, robot, joints_deg, within_limits, configuration, flange_pose, coil_pose);
-}
+void to_json(nlohmann::json& j, const ForwardReport& r) { describe_json(j, r); }
 
 void to_json(nlohmann::json& j, const InverseReport& r) {
   j = {{"robot", r.robot}, {"target_pose", r.target_pose}, {"flange_pose", r.flange_pose}, {"solutions", r.solutions}};
@@ -66,14 +60,8 @@ void to_json(nlohmann::json& j, const InverseReport& r) {
   if (r.solutions.empty()) j["unreachable"] = r.unreachable;
 }
 
-void to_json(nlohmann::json& j, const CompensationStep& s) {
-  j = {{"moved", s.moved}, {"joints_deg", s.q_deg}, {"refusal", s.refusal}};
-}
+void to_json(nlohmann::json& j, const CompensationStep& s) { describe_json(j, s); }
 
-void to_json(nlohmann::json& j, const CompensationRun& r) {
-  CM_JSON_MEMBERS(j, r, final_error_mm, final_error_deg, updates, moved, refused, configuration_changed,
-                  max_joint_step_deg, head_shift_mm, head_rotation_deg);
-  j["final_joints_deg"] = r.final_q_deg;
-}
+void to_json(nlohmann::json& j, const CompensationRun& r) { describe_json(j, r); }
 
 }  // namespace cm::planning

@@ -9,6 +9,7 @@
 // distance d_C and yaw gamma (shifts are not repeated: they already moved the base pose, so grid
 // point (0, 0) is the base origin). Units mm and degrees; poses in image coordinates.
 // A ray that misses the head throws cm::InputError naming the grid point.
+#include <array>
 #include <vector>
 
 #include "planning/coil_target.h"
@@ -27,15 +28,31 @@ struct GridSpec {
 };
 
 struct GridTarget {
-  int i = 0, j = 0;                     // column (x) and row (y) index, 0 = base
-  Eigen::Vector3d grid_point{0, 0, 0};  // g_ij
-  CoilTarget target;                    // at h_ij = target.surface_point
+  int i = 0, j = 0;
+  Eigen::Vector3d grid_point{0, 0, 0};
+  CoilTarget target;
 };
+CM_DESCRIBE(GridTarget, "one target of a grid", (i, "column (x) index, 0 = base"), (j, "row (y) index, 0 = base"),
+            (grid_point, "g_ij (mm)"), (target, "the CoilTarget at h_ij = target.surface_point"))
 
 struct TargetGrid {
   CoilTarget base;
-  std::vector<GridTarget> targets;  // row-major: j from -y- to y+, then i from -x- to x+
+  std::vector<GridTarget> targets;
 };
+CM_DESCRIBE(TargetGrid, "targets projected from the base pose's x-y plane ([Matthaeus2008] Sec. 5.1.1)",
+            (base, "the CoilTarget at the marked point"),
+            (targets, "GridTargets, row-major: j from -y- to y+, then i from -x- to x+"),
+            (poses, column(&TargetGrid::targets, [](const GridTarget& t) { return t.target.pose; }), "(n, 4, 4)"),
+            (indices,
+             column(&TargetGrid::targets,
+                    [](const GridTarget& t) {
+                      return std::array{t.i, t.j};
+                    }),
+             "(i, j) per target"),
+            (grid_points, column(&TargetGrid::targets, &GridTarget::grid_point), "(n, 3)"),
+            (surface_points, column(&TargetGrid::targets, [](const GridTarget& t) { return t.target.surface_point; }),
+             "(n, 3)"),
+            (normals, column(&TargetGrid::targets, [](const GridTarget& t) { return t.target.normal; }), "(n, 3)"))
 
 TargetGrid target_grid(const headsurface::HeadSurface& head, const TargetSpec& base, const GridSpec& grid,
                        const TargetFrame& frame = {});

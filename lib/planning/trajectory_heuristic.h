@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/rigid_transform.h"
 #include "headsurface/head_surface.h"
 
@@ -41,18 +42,25 @@ enum class TrajectorySegment { start, lift, arc, lower };
 const char* segment_name(TrajectorySegment s);
 
 struct HeuristicTrajectory {
-  std::vector<Pose> poses;                  // ^I T_C^i, i = 0..n (0 = start)
-  std::vector<TrajectorySegment> segments;  // one per pose
-  std::vector<double> arc_t;                // t of arc poses, -1 elsewhere
-  std::vector<double> yaw_deg;              // gamma(t) on the arc, 0 elsewhere
+  std::vector<Pose> poses;
+  std::vector<TrajectorySegment> segments;
+  std::vector<double> arc_t;
+  std::vector<double> yaw_deg;
   Eigen::Vector3d head_centre{0, 0, 0};
-  Eigen::Vector3d arc_axis{0, 0, 1};  // k
+  Eigen::Vector3d arc_axis{0, 0, 1};
   double arc_deg = 0, lift_mm = 0;
-  double lower_turn_deg = 0;  // rotation between the last arc pose and the first lowering pose
+  double lower_turn_deg = 0;
   double start_yaw_deg = 0, end_yaw_deg = 0;
   int n_a = 0, n_t = 0;
   bool lift_skipped = false;
 };
+CM_DESCRIBE(HeuristicTrajectory, "lift-arc-lower coil trajectory ([Matthaeus2008] Sec. 3.4.2)",
+            (poses, "(n+1, 4, 4) ^I T_C^i, i = 0..n (0 = the start)"),
+            (segments, column(&HeuristicTrajectory::segments, segment_name),
+             "'start', 'lift', 'arc', 'lower' per pose"),
+            (arc_t, "t of arc poses, -1 elsewhere"), (yaw_deg, "gamma(t) on the arc, 0 elsewhere"), (head_centre, "mm"),
+            (arc_axis, "k"), (arc_deg, ""), (lift_mm, ""), (lift_skipped, ""), (start_yaw_deg, ""), (end_yaw_deg, ""),
+            (n_a, ""), (n_t, ""), (lower_turn_deg, "rotation between the last arc pose and the first lowering pose"))
 
 HeuristicTrajectory heuristic_trajectory(const headsurface::HeadSurface& head, const Pose& start, const Pose& target,
                                          const Eigen::Vector3d& head_centre, const TrajectoryHeuristic& params = {});

@@ -10,18 +10,22 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/point_matrix.h"
 #include "registration/surface_closest_point.h"
 
 namespace cm::registration {
 
-// ^I T_H minimising sum |image_i - T head_i|^2 (Horn) and its fiducial registration error.
 struct LandmarkTransform {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  Eigen::VectorXd residuals;       // |image_i - T head_i| per landmark, mm
-  double fre_rms = 0;              // RMS of the residuals (FRE), mm
-  std::vector<std::string> names;  // of the landmarks, for reports (empty: "1", "2", ...)
+  Eigen::VectorXd residuals;
+  double fre_rms = 0;
+  std::vector<std::string> names;
 };
+CM_DESCRIBE(LandmarkTransform, "^I T_H from landmark pairs, minimising sum |image_i - T head_i|^2 (Horn)", (T, ""),
+            (residuals, "|image_i - T head_i| per landmark, mm"),
+            (fre_rms, "RMS of the residuals (fiducial registration error), mm"),
+            (names, "of the landmarks, for reports (empty: '1', '2', ...)"))
 
 // Throws InputError for fewer than 3 landmarks, different counts, or collinear landmarks.
 LandmarkTransform landmark_transform(const PointsRef& head, const PointsRef& image);
@@ -35,14 +39,19 @@ struct IcpOptions {
 };
 
 struct IcpResult {
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();  // ^I T_H
-  std::vector<char> inlier;                         // per input point: 1 when kept, 0 when deleted as an outlier
-  Eigen::VectorXd distance;           // per input point: distance of T p to the surface after the last run, mm
-  int iterations = 0;                 // ICP iterations over all runs
-  int rounds = 0;                     // ICP runs
-  int outliers = 0;                   // deleted points
-  double rms = 0, mean = 0, max = 0;  // distances of the kept points, mm
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  std::vector<char> inlier;
+  Eigen::VectorXd distance;
+  int iterations = 0;
+  int rounds = 0;
+  int outliers = 0;
+  double rms = 0, mean = 0, max = 0;
 };
+CM_DESCRIBE(IcpResult, "point-to-point ICP with 3 x RMS outlier deletion", (T, "^I T_H"),
+            (inlier, numbers(&IcpResult::inlier), "(N,) bool: True when kept, False when deleted as an outlier"),
+            (distance, "(N,) distance of T p to the surface after the last run, mm"),
+            (iterations, "ICP iterations over all runs"), (rounds, "ICP runs"), (outliers, "deleted points"),
+            (rms, "of the distances of the kept points, mm"), (mean, "mm"), (max, "mm"))
 
 // ICP from `start`; points (N x 3, head frame) must be non-empty (else InputError).
 IcpResult icp(const SurfaceClosestPoint& surface, const PointsRef& points, const Eigen::Matrix4d& start,
@@ -52,6 +61,8 @@ struct HeadRegistration {
   LandmarkTransform landmarks;
   IcpResult icp;
 };
+CM_DESCRIBE(HeadRegistration, "CLI `register`: landmark transform, then ICP", (landmarks, "the LandmarkTransform"),
+            (icp, "the IcpResult"))
 
 // landmark_transform(head_landmarks, image_landmarks), then icp from it.
 HeadRegistration register_head(const SurfaceClosestPoint& surface, const PointsRef& points,

@@ -7,15 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/point_matrix.h"
 
 namespace cm::registration {
 
 struct NamedPointPairs {
   std::vector<std::string> names;
-  PointMatrix image;  // N x 3, image coordinates, mm
-  PointMatrix head;   // N x 3, head-marker coordinates, mm
+  PointMatrix image;
+  PointMatrix head;
 };
+CM_DESCRIBE(NamedPointPairs, "named points", (names, ""), (image, "(N, 3) image coordinates, mm"),
+            (head, "(N, 3) head-marker coordinates, mm"))
 
 // Throws InputError naming file and line for a missing column, a bad number or a wrong field count.
 NamedPointPairs read_named_point_pairs(const std::string& path);

@@ -46,12 +46,16 @@ struct DigitizationOptions {
 };
 
 struct Digitization {
-  PointMatrix points;         // n x 3, head-marker coordinates
-  std::vector<char> outlier;  // per point: 1 for a planted gross outlier
-  NamedPointPairs landmarks;  // image = fiducial, head = noisy digitised landmark
-  NamedPointPairs targets;    // true positions in both frames
+  PointMatrix points;
+  std::vector<char> outlier;
+  NamedPointPairs landmarks;
+  NamedPointPairs targets;
   Eigen::Matrix4d T_head_from_image = Eigen::Matrix4d::Identity();
 };
+CM_DESCRIBE(Digitization, "a simulated digitisation", (points, "(n, 3) head-marker coordinates, mm"),
+            (outlier, numbers(&Digitization::outlier), "(n,) bool: True for a planted gross outlier"),
+            (landmarks, "NamedPointPairs: image = fiducial, head = noisy digitised landmark"),
+            (targets, "NamedPointPairs: true positions in both frames"), (T_head_from_image, ""))
 
 // Throws InputError when a named landmark is missing, n < 1, or the hat/face regions hold no surface.
 // The truth file of `simulate digitization` (Python Digitization.to_dict()): T_image_from_head,

@@ -11,19 +11,23 @@
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
+
 namespace cm::robot {
 
 using Joints = Eigen::Matrix<double, 6, 1>;  // controller joint values, degrees
 
 struct OpwParameters {
-  double a1 = 0, a2 = 0, b = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;  // mm
-  std::array<double, 6> offsets_deg{};                           // theta = sign * q - offset
-  std::array<int, 6> signs{1, 1, 1, 1, 1, 1};                    // +1 or -1
+  double a1 = 0, a2 = 0, b = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
+  std::array<double, 6> offsets_deg{};
+  std::array<int, 6> signs{1, 1, 1, 1, 1, 1};
 };
+CM_DESCRIBE(OpwParameters, "OPW link lengths (mm) and joint offsets", (a1, ""), (a2, ""), (b, ""), (c1, ""), (c2, ""),
+            (c3, ""), (c4, ""), (offsets_deg, "theta = sign * q - offset"), (signs, "+1 or -1"))
 
 struct Robot {
   std::string name;
-  std::string source;  // where the parameters come from (shipped JSON names it)
+  std::string source;
   OpwParameters opw;
   Joints lower_deg = Joints::Constant(-180);
   Joints upper_deg = Joints::Constant(180);
@@ -38,6 +42,8 @@ struct Robot {
   // file and field when the definition is malformed, or listing the shipped names when unknown.
   static Robot load(const std::string& name_or_path);
 };
+CM_DESCRIBE(Robot, "an OPW arm", (name, ""), (source, "where the parameters come from (shipped JSON names it)"),
+            (lower_deg, "joint limits"), (upper_deg, "joint limits"), (opw, "OpwParameters"))
 
 // Parses a robot definition (format of robots/*.json; path is used in messages).
 Robot parse_robot_json(const std::string& text, const std::string& path);

@@ -7,11 +7,13 @@
 // Bounds, starts and the Levenberg-Marquardt iteration: kernels/stats_regression.h (the one
 // formula, double on the CPU, float on OpenCL). x in the field unit (V/m), y in the response unit;
 // x0 of the sigmoid is the field of the half-maximum response, within the vertex's field range.
+#include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/describe.h"
 #include "stats/prepared_responses.h"
 #include "stats/statistic.h"
 #include "stats/stats_cpu.h"
@@ -39,10 +41,21 @@ constexpr size_t kRegressionPadding = 16;
 
 struct RegressionMap {
   RegressionModel model = RegressionModel::Sigmoid4;
-  std::vector<double> r2;                       // one per vertex, in [0, 1]
-  std::vector<std::string> parameter_names;     // regression_parameter_names(model)
+  std::vector<double> r2;
+  std::vector<std::string> parameter_names;
   std::vector<std::vector<double>> parameters;  // [parameter][vertex], original units
 };
+// {parameter name: (n_vertices,)}.
+inline std::map<std::string, std::vector<double>> named_parameters(const RegressionMap& r) {
+  std::map<std::string, std::vector<double>> named;
+  for (size_t k = 0; k < r.parameter_names.size(); ++k) named[r.parameter_names[k]] = r.parameters[k];
+  return named;
+}
+CM_DESCRIBE(RegressionMap, "per-vertex fits of one pyNIBS model",
+            (
+                model, [](const RegressionMap& r) { return regression_model_name(r.model); }, "linear, exp, sigmoid4"),
+            (r2, "(n_vertices,) 1 - SS_res / SS_tot in [0, 1]"), (parameter_names, "regression_parameter_names(model)"),
+            (parameters, named_parameters, "{name: (n_vertices,)} in original units (x0: field at half-maximum)"))
 // {"model", "r2": [...], "parameters": {"x0": [...], ...}}
 nlohmann::json to_json(const RegressionMap& m);
 
