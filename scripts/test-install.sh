@@ -39,6 +39,6 @@ PY
 "$venv/bin/python" -m pip install -q -r "$root/requirements.txt"
 "$venv/bin/python" -c "import numpy, sys; sys.exit(int(numpy.__version__.split('.')[0]) < 2)" ||
   { echo "test-install: requirements.txt moved numpy below 2" >&2; exit 1; }
-CORTICOMAP_CLI="$venv/bin/corticomap" "$venv/bin/python" -m pytest -q -p no:cacheprovider \
+CORTICOMAP_TEST_INSTALLED=1 CORTICOMAP_CLI="$venv/bin/corticomap" "$venv/bin/python" -m pytest -q -p no:cacheprovider \
   --rootdir "$root/test/python" "$root/test/python" --ignore "$root/test/python/test_viewer.py"
 echo "test-install: ok"
