@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/enum_names.h"
 #include "core/input_error.h"
 #include "opencl/internal/kernel_args.h"
 #include "stats/internal/stats_device.h"
@@ -64,22 +65,16 @@ struct LinearArgs {
 
 }  // namespace
 
-std::string regression_model_name(RegressionModel m) {
-  switch (m) {
-    case RegressionModel::Linear:
-      return "linear";
-    case RegressionModel::Exponential:
-      return "exp";
-    case RegressionModel::Sigmoid4:
-      return "sigmoid4";
-  }
-  return "?";
-}
+namespace {
+const EnumNames<RegressionModel> kRegressionModels = {{RegressionModel::Linear, "linear"},
+                                                      {RegressionModel::Exponential, "exp"},
+                                                      {RegressionModel::Sigmoid4, "sigmoid4"}};
+}  // namespace
+
+std::string regression_model_name(RegressionModel m) { return enum_name(kRegressionModels, m); }
 
 RegressionModel parse_regression_model(const std::string& name) {
-  for (RegressionModel m : {RegressionModel::Linear, RegressionModel::Exponential, RegressionModel::Sigmoid4})
-    if (regression_model_name(m) == name) return m;
-  throw InputError("unknown regression model '" + name + "' (expected linear, exp or sigmoid4)");
+  return parse_enum(kRegressionModels, name, "regression model");
 }
 
 RegressionModel regression_model(Statistic s) {

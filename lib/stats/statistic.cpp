@@ -5,35 +5,27 @@
 
 namespace cm::stats {
 
-std::string statistic_name(Statistic s) {
-  switch (s) {
-    case Statistic::Kendall:
-      return "kendall";
-    case Statistic::Pearson:
-      return "pearson";
-    case Statistic::Ratio:
-      return "ratio";
-    case Statistic::NMI:
-      return "nmi";
-    case Statistic::CoG:
-      return "cog";
-    case Statistic::R2Linear:
-      return "r2-linear";
-    case Statistic::R2Exp:
-      return "r2-exp";
-    case Statistic::R2Sigmoid:
-      return "r2-sigmoid";
-  }
-  return "?";
-}
+namespace {
+// Every statistic, the map statistics first (all_statistics), then the regression R^2 ones.
+const EnumNames<Statistic> kStatistics = {{Statistic::Kendall, "kendall"}, {Statistic::Pearson, "pearson"},
+                                          {Statistic::Ratio, "ratio"},     {Statistic::NMI, "nmi"},
+                                          {Statistic::CoG, "cog"},         {Statistic::R2Linear, "r2-linear"},
+                                          {Statistic::R2Exp, "r2-exp"},    {Statistic::R2Sigmoid, "r2-sigmoid"}};
+const EnumNames<ResponseKind> kResponseKinds = {{ResponseKind::Amplitude, "amplitude"},
+                                                {ResponseKind::Threshold, "threshold"}};
+const EnumNames<KendallMethod> kKendallMethods = {
+    {KendallMethod::Auto, "auto"}, {KendallMethod::Pairs, "pairs"}, {KendallMethod::Merge, "merge"}};
+}  // namespace
+
+std::string statistic_name(Statistic s) { return enum_name(kStatistics, s); }
 
 std::vector<Statistic> all_statistics() {
   return {Statistic::Kendall, Statistic::Pearson, Statistic::Ratio, Statistic::NMI, Statistic::CoG};
 }
 
 std::vector<Statistic> known_statistics() {
-  std::vector<Statistic> s = all_statistics();
-  s.insert(s.end(), {Statistic::R2Linear, Statistic::R2Exp, Statistic::R2Sigmoid});
+  std::vector<Statistic> s;
+  for (const auto& [value, name] : kStatistics) s.push_back(value);
   return s;
 }
 
@@ -41,25 +33,11 @@ bool is_regression(Statistic s) {
   return s == Statistic::R2Linear || s == Statistic::R2Exp || s == Statistic::R2Sigmoid;
 }
 
-Statistic parse_statistic(const std::string& name) {
-  for (Statistic s : known_statistics())
-    if (statistic_name(s) == name) return s;
-  throw InputError("unknown statistic '" + name +
-                   "' (expected kendall, pearson, ratio, nmi, cog, r2-linear, r2-exp or r2-sigmoid)");
-}
+Statistic parse_statistic(const std::string& name) { return parse_enum(kStatistics, name, "statistic"); }
 
-std::string response_kind_name(ResponseKind k) { return k == ResponseKind::Amplitude ? "amplitude" : "threshold"; }
+std::string response_kind_name(ResponseKind k) { return enum_name(kResponseKinds, k); }
 
-ResponseKind parse_response_kind(const std::string& name) {
-  if (name == "amplitude") return ResponseKind::Amplitude;
-  if (name == "threshold") return ResponseKind::Threshold;
-  throw InputError("unknown response kind '" + name + "' (expected amplitude or threshold)");
-}
-
-namespace {
-const EnumNames<KendallMethod> kKendallMethods = {
-    {KendallMethod::Auto, "auto"}, {KendallMethod::Pairs, "pairs"}, {KendallMethod::Merge, "merge"}};
-}
+ResponseKind parse_response_kind(const std::string& name) { return parse_enum(kResponseKinds, name, "response kind"); }
 
 std::string kendall_method_name(KendallMethod m) { return enum_name(kKendallMethods, m); }
 KendallMethod parse_kendall_method(const std::string& name) {
