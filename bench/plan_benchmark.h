@@ -26,10 +26,10 @@ struct PlanBenchmark {
 CM_DESCRIBE(PlanBenchmark, "path-optimisation timings (ms, median of the repeats); to_dict() adds [Matthaeus2008]'s",
             (n, "poses"), (A, "pitches"), (M, "configurations"),
             (mean_layer_size, "vertices per layer (A times the in-limit solutions incl. k*360)"),
-            (edges, "of the full graph"), (coc_optimal_path_ms, ""), (rjm_optimal_path_ms, ""), (greedy_path_ms, ""),
+            (edges, "of the full graph"), (coc_optimal_path_ms), (rjm_optimal_path_ms), (greedy_path_ms),
             (coc_dp_eager_ms, "the same optimum, every edge evaluated"), (coc_graph_algorithm_ms, "as coc_dp_eager_ms"),
-            (coc_edges_evaluated, "by the lazy optimal solver"), (coc_value_deg, ""), (rjm_value_deg, ""),
-            (greedy_rjm_value_deg, ""), (ik_solves_per_s, ""),
+            (coc_edges_evaluated, "by the lazy optimal solver"), (coc_value_deg), (rjm_value_deg),
+            (greedy_rjm_value_deg), (ik_solves_per_s),
             (compensation_updates_per_s, "average + Eq. (3.29) + IK + checks, 60 Hz jittery tracker"))
 
 PlanBenchmark run_plan_benchmark(int repeats = 5, bool include_eager = true);

@@ -41,7 +41,7 @@ std::vector<StatsBenchmarkCase> default_stats_benchmark_cases();
 // {"opencl_device", "cpu_threads", "timings": [{"stat", "device", "method", "n_vertices", "n_pulses",
 // "seconds", "checksum"}]}.
 void to_json(nlohmann::json& j, const StatsBenchmark& b);
-CM_DESCRIBE(StatsBenchmark, "statistic timings", (opencl_device, "'' without OpenCL"), (cpu_threads, ""),
+CM_DESCRIBE(StatsBenchmark, "statistic timings", (opencl_device, "'' without OpenCL"), (cpu_threads),
             (
                 timings, [](const StatsBenchmark& b) { return nlohmann::json(b)["timings"]; },
                 "stat, device, method, n_vertices, n_pulses, seconds, checksum per case"))

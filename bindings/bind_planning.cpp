@@ -106,11 +106,7 @@ void bind_planning(py::module_& m) {
           sizes.push_back(int(weights[i].cols()));
         }
         const EdgeWeight w = [&](int i, int a, int b) { return weights[size_t(i)](a, b); };
-        const PathSolver s = parse_solver(solver);
-        const LayeredPath r = s == PathSolver::graph    ? graph_algorithm_path(sizes, w)
-                              : s == PathSolver::dp     ? minmax_dp_path(sizes, w)
-                              : s == PathSolver::greedy ? greedy_path(sizes, w)
-                                                        : minmax_path_lazy(sizes, w, w);
+        const LayeredPath r = solve_layered_path(parse_solver(solver), sizes, w, w);
         return std::make_pair(r.value, r.vertex);
       },
       "weights"_a, "solver"_a = solver_name(PathRequest{}.solver),

@@ -26,13 +26,12 @@ struct CalibrationResult {
   double initial_cost = 0, final_cost = 0;
   double condition = 0;
 };
-CM_DESCRIBE(CalibrationResult, "one method on a data set (CLI `calibrate`)", (method, ""),
-            (X, "orthonormalised / rigid"), (Y, ""), (Z, ""),
-            (Z_probe, "the probe's own Z for qr24 with probe data, else Z"),
-            (X_raw, "before orthonormalisation (= the rigid ones for refined)"), (Y_raw, ""), (Z_raw, ""),
-            (Z_probe_raw, ""), (has_probe, ""), (two_z, "qr24 with probe data"),
-            (outliers, "robust: 0-based training rows with weight 0"), (iterations, "refined / robust"),
-            (initial_cost, "refined: the squared Eq. 7 objective before LM"), (final_cost, "refined: after LM"),
+CM_DESCRIBE(CalibrationResult, "one method on a data set (CLI `calibrate`)", (method), (X, "orthonormalised / rigid"),
+            (Y), (Z), (Z_probe, "the probe's own Z for qr24 with probe data, else Z"),
+            (X_raw, "before orthonormalisation (= the rigid ones for refined)"), (Y_raw), (Z_raw), (Z_probe_raw),
+            (has_probe), (two_z, "qr24 with probe data"), (outliers, "robust: 0-based training rows with weight 0"),
+            (iterations, "refined / robust"), (initial_cost, "refined: the squared Eq. 7 objective before LM"),
+            (final_cost, "refined: after LM"),
             (condition, "of the (column-scaled) linear system, the worse of two for qr24"))
 
 // "qr36", "qr24", "refined" or "robust". Throws InputError for an unknown method or when the method

@@ -17,7 +17,7 @@ struct ConvergenceRow {
   size_t n = 0;
   CalibrationErrors errors;
 };
-CM_DESCRIBE(ConvergenceRow, "the errors after training on rows 1..n", (n, ""), (errors, "CalibrationErrors"))
+CM_DESCRIBE(ConvergenceRow, "the errors after training on rows 1..n", (n), (errors, "CalibrationErrors"))
 
 // The paper's protocol: n = 5..250, test rows 251..500 of the 500 simulated poses (the CLI's and
 // Python's defaults).

@@ -27,7 +27,7 @@ struct LinearSolution {
 };
 CM_DESCRIBE(LinearSolution, "QR36/QR24 least squares", (X, "^E T_M, orthonormalised"),
             (Y, "^E T_P, orthonormalised (identity for QR24)"), (Z, "^R T_T, orthonormalised"),
-            (X_raw, "the linear least-squares solution w, reshaped"), (Y_raw, ""), (Z_raw, ""),
+            (X_raw, "the linear least-squares solution w, reshaped"), (Y_raw), (Z_raw),
             (rank, "numerical rank of D (36 or 24 when accepted)"), (residual, "|D w - b|_2"),
             (condition, "2-norm condition number of D with unit-norm columns"))
 

@@ -20,8 +20,8 @@ struct RefinedSolution {
   bool converged = false;
 };
 CM_DESCRIBE(RefinedSolution, "Levenberg-Marquardt over rigid X, Y, Z", (X, "rigid"), (Y, "rigid"), (Z, "rigid"),
-            (initial_cost, "the squared Eq. 7 objective at the start (mm^2, rotation entries unitless)"),
-            (final_cost, ""), (iterations, ""), (converged, "relative cost change or step below 1e-12"))
+            (initial_cost, "the squared Eq. 7 objective at the start (mm^2, rotation entries unitless)"), (final_cost),
+            (iterations), (converged, "relative cost change or step below 1e-12"))
 
 RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
                                    const Pose& X0, const Pose& Y0, const Pose& Z0,

@@ -28,7 +28,7 @@ struct RobustSolution {
 };
 CM_DESCRIBE(RobustSolution, "IRLS-robust QR36", (solution, "the LinearSolution of the last weighted solve"),
             (weights, "Tukey weights per pose, in [0, 1]"), (outliers, "0-based indices of poses with weight 0"),
-            (iterations, ""), (median_score, "m of the last iteration (mm)"))
+            (iterations), (median_score, "m of the last iteration (mm)"))
 
 RobustSolution solve_qr36_robust(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
                                  const RobustOptions& options = {});

@@ -24,12 +24,12 @@ struct CoilInfo {
   std::optional<double> didt_max;
   std::vector<std::string> notes;
 };
-CM_DESCRIBE(CoilInfo, "coil summary (CLI `coil info --json`)", (name, ""), (source, ""), (segments, "element count"),
+CM_DESCRIBE(CoilInfo, "coil summary (CLI `coil info --json`)", (name), (source), (segments, "element count"),
             (rings, "element count"), (dipoles, "element count"),
             (wire_length_mm, &CoilInfo::wire_length, "of the filaments"),
             (ampere_turn_length_mm, &CoilInfo::ampere_turn_length, "sum of |weight| * length, mm"),
             (bbox_min, "mm, exact for rings; a sampled coil: its grid"), (bbox_max, "mm"),
-            (dipole_moment_sum, "A*m^2 per ampere"), (didt_max, "A/s, None when unknown"), (notes, ""))
+            (dipole_moment_sum, "A*m^2 per ampere"), (didt_max, "A/s, None when unknown"), (notes))
 
 CoilInfo coil_info(const Coil& coil);
 

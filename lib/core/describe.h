@@ -6,9 +6,10 @@
 //
 //   CM_DESCRIBE(T, "what T is", (member, "doc"), (name, getter, "doc"), ...)
 //
-// (member, "doc") is a member under its own name; (name, getter, "doc") a field under another name or
-// computed: a member pointer or a function of const T& (a getter with a comma outside parentheses goes
-// in parentheses). column(...) and numbers(...) make getters over the records of a vector member.
+// (member, "doc") or (member) is a member under its own name; (name, getter, "doc") a field under
+// another name or computed: a member pointer or a function of const T& (a getter with a comma
+// outside parentheses goes in parentheses). column(...) and numbers(...) make getters over the
+// records of a vector member; to_column(v) is a vector as an Eigen column (a numpy array).
 #include <Eigen/Core>
 #include <boost/preprocessor/cat.hpp>
 #include <boost/preprocessor/punctuation/comma_if.hpp>
@@ -93,6 +94,7 @@ auto numbers(G get) {
 
 }  // namespace cm
 
+#define CM_FIELD_1(T, member) ::cm::make_field(#member, &T::member, "")
 #define CM_FIELD_2(T, member, doc) ::cm::make_field(#member, &T::member, doc)
 #define CM_FIELD_3(T, name, get, doc) ::cm::make_field(#name, get, doc)
 #define CM_FIELD_CALL_(macro, args) macro args

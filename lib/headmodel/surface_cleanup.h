@@ -25,7 +25,7 @@ struct EdgeCounts {
   long boundary = 0, non_manifold = 0, total = 0;
 };
 CM_DESCRIBE(EdgeCounts, "edge counts of a surface (0, 0: a watertight manifold)",
-            (boundary, "edges used by one face only"), (non_manifold, "edges used by more than two faces"), (total, ""))
+            (boundary, "edges used by one face only"), (non_manifold, "edges used by more than two faces"), (total))
 EdgeCounts count_edges(const TriangleMesh& mesh);
 void to_json(nlohmann::json& j, const EdgeCounts& e);  // the described fields
 

@@ -18,7 +18,7 @@ struct Hotspot {
   int n_max_regions = 0;
 };
 CM_DESCRIBE(Hotspot, "the best vertex of one map (muscle, stat)", (muscle, "the map's layer (filled by map_hotspots)"),
-            (stat, "the map's layer"), (vertex, ""), (position_mm, ""), (value, ""),
+            (stat, "the map's layer"), (vertex), (position_mm), (value),
             (n_max_regions,
              "connected components (over mesh edges) of the vertices within 5 % of the best value ([Matthaeus2008] "
              "§4.5.3): value >= best - 0.05 |best| for maxima, value <= best + 0.05 (max - min) for minima (CoG)"))

@@ -82,7 +82,7 @@ CM_DESCRIBE(
     (maps, map_arrays,
      "{'<muscle>_<stat>': (n_vertices,) array}, with '<muscle>_<stat>_<parameter>' (r2-*), '_pfwe' (permutations), "
      "'_region95' (bootstrap mask)"),
-    (hotspots, "one Hotspot per map, in map order"), (n_vertices, ""), (n_pulses, "the artificial zero sites included"),
+    (hotspots, "one Hotspot per map, in map order"), (n_vertices), (n_pulses, "the artificial zero sites included"),
     (
         null_maxima, [](const MapResult& r) { return per_layer(r.map, &MapLayer::null_maxima); },
         "with permutations {'<muscle>_<stat>': the map maximum under each permutation (sorted ascending)}"),

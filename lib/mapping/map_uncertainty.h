@@ -44,11 +44,11 @@ struct HotspotRegion {
   std::vector<std::pair<int, int>> hotspot_counts;
   std::vector<double> mask;
 };
-CM_DESCRIBE(HotspotRegion, "the bootstrap confidence region of a hotspot h", (confidence, ""), (n_bootstrap, ""),
+CM_DESCRIBE(HotspotRegion, "the bootstrap confidence region of a hotspot h", (confidence), (n_bootstrap),
             (hotspot_vertex, "h"), (radius_mm, "largest distance of a region vertex from h"),
             (area_mm2, "sum of the region's vertex areas (a third of each adjacent face)"),
             (extent_mm, "largest distance between two region vertices (2 radius_mm above kExactExtentVertices)"),
-            (hotspot_frequency, "share of replicates whose hotspot is h itself"), (n_distinct_hotspots, ""),
+            (hotspot_frequency, "share of replicates whose hotspot is h itself"), (n_distinct_hotspots),
             (hotspot_counts, "[(vertex, replicates)], most frequent first"),
             (mask, "per vertex: 1 inside the region, 0 outside"))
 // {"confidence", "n_bootstrap", "radius_mm", "area_mm2", "extent_mm", "n_vertices", ...,

@@ -114,10 +114,10 @@ struct NextSiteResult {
   int n_visited = 0;  // candidates already stimulated
   std::vector<std::string> warnings;
 };
-CM_DESCRIBE(NextSiteResult, "the ranked next coil sites", (muscle, ""),
+CM_DESCRIBE(NextSiteResult, "the ranked next coil sites", (muscle),
             (
                 stat, [](const NextSiteResult& r) { return stats::statistic_name(r.statistic); }, ""),
-            (n_pulses, ""), (n_candidates, ""), (hotspot, "of the map of the pulses so far"),
+            (n_pulses), (n_candidates), (hotspot, "of the map of the pulses so far"),
             (leading_vertices, numbers([](const NextSiteResult& r) { return r.leading.vertices; }),
              "the candidates separated: the map's best vertices"),
             (
@@ -126,7 +126,7 @@ CM_DESCRIBE(NextSiteResult, "the ranked next coil sites", (muscle, ""),
             (
                 leading_source, [](const NextSiteResult& r) { return r.leading.source; }, "'top' or 'bootstrap'"),
             (ranked, "RankedSite, best first"), (concordance, "(n_candidates,) C(p) of every candidate, input order"),
-            (warnings, ""))
+            (warnings))
 // {"muscle", "stat", "criterion", "n_pulses", "n_candidates", "hotspot": {hotspot keys of map's summary},
 //  "leading": {"source", "vertices", "weights"}, "ranked": [{"rank", "candidate", "file", "index", "pose",
 //  "concordance", "visited"}, ...], "concordance": [...], "n_visited", "warnings": [...]}.

@@ -41,11 +41,11 @@ struct NavigatorSession {
 CM_DESCRIBE(NavigatorSession,
             "A navigator export in world RAS mm and SimNIBS coil axes; to_dict() is `corticomap session import`'s "
             "'navigator' object",
-            (path, ""),
+            (path),
             (format, "localite-trigger-markers, localite-instrument-markers, brainsight-samples, brainsight-targets"),
             (coordinate_space, "as the file states it (RAS, LPS, NIfTI:Aligned, Brainsight, ...)"),
             (frame, "how it was converted: ras, lps, image (T1 header), nifti-world, brainsight (T1 header)"),
-            (muscles, "response names (Brainsight: EMG1, EMG2, ... in uV)"), (warnings, ""),
+            (muscles, "response names (Brainsight: EMG1, EMG2, ... in uV)"), (warnings),
             (poses, column(&NavigatorSession::pulses, &NavigatorPulse::pose),
              "(n, 4, 4) ^W T_C, SimNIBS coil axes, mm (identity where untracked)"),
             (tracked, column(&NavigatorSession::pulses, &NavigatorPulse::tracked),
@@ -99,7 +99,7 @@ CM_DESCRIBE(TrackedRecords, "The mappable pulses of a session",
             (
                 responses, [](const TrackedRecords& t) { return t.records.responses; }, "(n, m)"),
             (kept, "session pulse index of each record"),
-            (dropped, "(session pulse index, reason) of each pulse not mapped"), (warnings, ""))
+            (dropped, "(session pulse index, reason) of each pulse not mapped"), (warnings))
 TrackedRecords tracked_records(const NavigatorSession& session, const Eigen::MatrixXd& responses = {},
                                const std::vector<std::string>& muscles = {});
 

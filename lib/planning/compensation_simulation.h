@@ -27,11 +27,10 @@ struct CompensationRun {
   double head_shift_mm = 0, head_rotation_deg = 0;
 };
 CM_DESCRIBE(CompensationRun, "closed-loop motion compensation on a simulated head motion",
-            (final_error_mm, "coil vs target, relative to the true head"), (final_error_deg, ""), (updates, ""),
-            (moved, ""), (refused, ""),
-            (configuration_changed, "a commanded joint vector left the start configuration"), (max_joint_step_deg, ""),
-            (final_joints_deg, &CompensationRun::final_q_deg, ""), (head_shift_mm, "the simulated head motion"),
-            (head_rotation_deg, "the simulated head motion"))
+            (final_error_mm, "coil vs target, relative to the true head"), (final_error_deg), (updates), (moved),
+            (refused), (configuration_changed, "a commanded joint vector left the start configuration"),
+            (max_joint_step_deg), (final_joints_deg, &CompensationRun::final_q_deg, ""),
+            (head_shift_mm, "the simulated head motion"), (head_rotation_deg, "the simulated head motion"))
 
 CompensationRun simulate_compensation(const robot::Robot& robot, const CompensationFrames& frames,
                                       const robot::Joints& start_deg, const HeadMotion& head, SimulatedTracker& tracker,
@@ -115,13 +114,12 @@ struct LoopResult {
   int trajectory_poses_reached = 0;
 };
 CM_DESCRIBE(LoopResult, "planning.simulate_compensation_loop", (latency_s, "-1: not reached"),
-            (compensation_time_s, "-1: not reached"), (loop_rate_hz, ""), (loops, ""), (moves, ""), (refused, ""),
-            (rms_error_mm, ""), (max_error_mm, ""), (final_error_mm, ""), (rms_error_deg, ""),
-            (stopped, "a safety monitor stopped the robot"), (stop_t_s, ""),
-            (velocity_average, "n of the speed monitor"),
+            (compensation_time_s, "-1: not reached"), (loop_rate_hz), (loops), (moves), (refused), (rms_error_mm),
+            (max_error_mm), (final_error_mm), (rms_error_deg), (stopped, "a safety monitor stopped the robot"),
+            (stop_t_s), (velocity_average, "n of the speed monitor"),
             (fault_detection_distance_mm, "runaway fault: distance beyond the commanded position until detection"),
             (fault_bound_mm, "Eq. 3.34's bound"), (fault_total_distance_mm, "after braking"),
-            (trajectory_poses_reached, ""))
+            (trajectory_poses_reached))
 
 // The compensation loop for frames/start joints (as in the scenario above) against a head script.
 LoopResult simulate_compensation_loop(const robot::Robot& robot, const CompensationFrames& frames,

@@ -66,10 +66,10 @@ struct ApproachResult {
   std::vector<double> t_s, distance_mm, force_N;
 };
 CM_DESCRIBE(ApproachResult, "planning.simulate_contact", (contact_time_s, "first true contact (-1: none)"),
-            (detect_time_s, "first detection (-1: none)"), (max_penetration_mm, ""),
+            (detect_time_s, "first detection (-1: none)"), (max_penetration_mm),
             (penetration_bound_mm, "(weak + 4 noise) / k + v / f + v^2 / (2 a)"),
-            (final_distance_mm, "from the true scalp at the end (> 0: clear)"), (stopped, ""), (emergency, ""),
-            (backed_off, ""), (t_s, "trace at the sensor rate"), (distance_mm, "trace"), (force_N, "trace"))
+            (final_distance_mm, "from the true scalp at the end (> 0: clear)"), (stopped), (emergency), (backed_off),
+            (t_s, "trace at the sensor rate"), (distance_mm, "trace"), (force_N, "trace"))
 ApproachResult simulate_contact_approach(const ForceSensorModel& model, const ApproachSettings& settings);
 nlohmann::json to_json(const ApproachResult& r);
 

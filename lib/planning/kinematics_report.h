@@ -19,8 +19,8 @@ struct ForwardReport {
   int configuration = 0;
   Pose flange_pose = Pose::Identity(), coil_pose = Pose::Identity();
 };
-CM_DESCRIBE(ForwardReport, "forward kinematics with the coil (CLI `plan fk`)", (robot, ""), (joints_deg, ""),
-            (within_limits, ""), (configuration, "index 0..7"), (flange_pose, "^R T_E"), (coil_pose, "^R T_C"))
+CM_DESCRIBE(ForwardReport, "forward kinematics with the coil (CLI `plan fk`)", (robot), (joints_deg), (within_limits),
+            (configuration, "index 0..7"), (flange_pose, "^R T_E"), (coil_pose, "^R T_C"))
 
 ForwardReport forward_report(const robot::Robot& robot, const robot::Joints& q_deg,
                              const Pose& tool = Pose::Identity());
@@ -33,10 +33,10 @@ struct InverseReport {
   double nearest_distance_deg = 0;
   std::string unreachable;
 };
-CM_DESCRIBE(InverseReport, "all joint solutions for a coil pose (CLI `plan ik`)", (robot, ""),
+CM_DESCRIBE(InverseReport, "all joint solutions for a coil pose (CLI `plan ik`)", (robot),
             (target_pose, "the coil pose (with a tool)"), (flange_pose, "^R T_E"),
             (solutions, "[{joints_deg, configuration}] within the joint limits"),
-            (nearest, "with a start: index of the solution nearest by Eq. 3.6, else -1"), (nearest_distance_deg, ""),
+            (nearest, "with a start: index of the solution nearest by Eq. 3.6, else -1"), (nearest_distance_deg),
             (unreachable, "why there is no solution ('' when there is one)"))
 
 InverseReport inverse_report(const robot::Robot& robot, const Pose& target, const Pose& tool = Pose::Identity(),

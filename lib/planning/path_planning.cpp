@@ -29,6 +29,21 @@ const char* objective_name(PathObjective o) { return enum_name(kObjectives, o); 
 PathSolver parse_solver(const std::string& name) { return parse_enum(kSolvers, name, "solver"); }
 const char* solver_name(PathSolver s) { return enum_name(kSolvers, s); }
 
+LayeredPath solve_layered_path(PathSolver solver, const std::vector<int>& layer_sizes, const EdgeWeight& weight,
+                               const EdgeWeight& lower_bound, bool bound_is_weight) {
+  switch (solver) {
+    case PathSolver::dp:
+      return minmax_dp_path(layer_sizes, weight);
+    case PathSolver::graph:
+      return graph_algorithm_path(layer_sizes, weight);
+    case PathSolver::greedy:
+      return greedy_path(layer_sizes, weight);
+    case PathSolver::optimal:
+      break;
+  }
+  return minmax_path_lazy(layer_sizes, weight, lower_bound, bound_is_weight);
+}
+
 namespace {
 struct Vertex {
   PathPose pose;
@@ -158,20 +173,7 @@ PlannedPath plan_path(const robot::Robot& robot, const PathRequest& req) {
   int last_layer = -1;
   for (;;) {
     ++out.searches;
-    switch (req.solver) {
-      case PathSolver::optimal:
-        p = minmax_path_lazy(sizes, w, lb, req.objective == PathObjective::rjm);
-        break;
-      case PathSolver::dp:
-        p = minmax_dp_path(sizes, w);
-        break;
-      case PathSolver::graph:
-        p = graph_algorithm_path(sizes, w);
-        break;
-      case PathSolver::greedy:
-        p = greedy_path(sizes, w);
-        break;
-    }
+    p = solve_layered_path(req.solver, sizes, w, lb, req.objective == PathObjective::rjm);
     out.edges_evaluated += p.edges_evaluated;
     if (!std::isfinite(p.value)) {
       std::ostringstream ss;

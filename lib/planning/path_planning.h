@@ -19,6 +19,7 @@
 #include "core/rigid_transform.h"
 #include "planning/collision_check.h"
 #include "planning/joint_metric.h"
+#include "planning/layered_path.h"
 #include "planning/pitch_relaxation.h"
 #include "robot/robot_model.h"
 
@@ -31,6 +32,10 @@ PathObjective parse_objective(const std::string& name);
 const char* objective_name(PathObjective o);
 PathSolver parse_solver(const std::string& name);
 const char* solver_name(PathSolver s);
+
+// The min-max path of layered_path.h by `solver` (optimal: minmax_path_lazy with lower_bound).
+LayeredPath solve_layered_path(PathSolver solver, const std::vector<int>& layer_sizes, const EdgeWeight& weight,
+                               const EdgeWeight& lower_bound, bool bound_is_weight = false);
 
 struct PathRequest {
   Joints start_deg = Joints::Zero();
@@ -70,7 +75,7 @@ struct PlannedPath {
 CM_DESCRIBE(PlannedPath, "joint solutions along coil poses ([Matthaeus2008] Sec. 3.4.3), the start excluded",
             (value, "the objective's value (deg)"), (rjm_deg, "Eq. 3.10 of the chosen path"),
             (coc_deg, "Eq. 3.18 of the chosen path"), (layer_sizes, "vertices per layer, layer 0 = start"),
-            (edges_evaluated, ""), (relaxed, "pitch relaxation (Eq. 3.26) used"),
+            (edges_evaluated), (relaxed, "pitch relaxation (Eq. 3.26) used"),
             (joints_deg, column(&PlannedPath::poses, &PathPose::q_deg), "(n, 6)"),
             (configurations, column(&PlannedPath::poses, &PathPose::configuration), "per pose"),
             (pitch_deg, column(&PlannedPath::poses, &PathPose::pitch_deg), "Eq. 3.26, per pose"))
@@ -89,12 +94,12 @@ struct RobotPath {
   PlannedPath path;
   std::vector<Pose> flange_poses, coil_poses;
 };
-CM_DESCRIBE(RobotPath, "a planned path with its context (CLI `plan path`)", (robot, ""),
+CM_DESCRIBE(RobotPath, "a planned path with its context (CLI `plan path`)", (robot),
             (
                 objective, [](const RobotPath& x) { return objective_name(x.objective); }, "'coc' or 'rjm'"),
             (
                 solver, [](const RobotPath& x) { return solver_name(x.solver); }, ""),
-            (start_joints_deg, ""), (path, "the PlannedPath"), (flange_poses, "(n, 4, 4) ^R T_E by FK, per path pose"),
+            (start_joints_deg), (path, "the PlannedPath"), (flange_poses, "(n, 4, 4) ^R T_E by FK, per path pose"),
             (coil_poses, "(n, 4, 4) ^R T_E ^E T_C, per path pose"))
 
 // plan_path (or plan_path_two_step when two_step_deg is given) with the context above.

@@ -83,7 +83,7 @@ CM_DESCRIBE(TrajectoryPlan,
              column(&TrajectoryPlan::poses,
                     [](const TrajectoryPose& p) { return p.casing_clearance_mm.value_or(std::nan("")); }),
              "per pose, casing + handle; NaN for the start and unchecked poses"),
-            (robot, &TrajectoryPlan::robot_name, "the robot's name ('' without one)"), (objective, ""),
+            (robot, &TrajectoryPlan::robot_name, "the robot's name ('' without one)"), (objective),
             (path, "the PlannedPath (one pose per move) with a robot, else None"),
             (
                 joints_deg,

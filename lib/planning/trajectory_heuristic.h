@@ -59,8 +59,8 @@ CM_DESCRIBE(HeuristicTrajectory, "lift-arc-lower coil trajectory ([Matthaeus2008
             (segments, column(&HeuristicTrajectory::segments, segment_name),
              "'start', 'lift', 'arc', 'lower' per pose"),
             (arc_t, "t of arc poses, -1 elsewhere"), (yaw_deg, "gamma(t) on the arc, 0 elsewhere"), (head_centre, "mm"),
-            (arc_axis, "k"), (arc_deg, ""), (lift_mm, ""), (lift_skipped, ""), (start_yaw_deg, ""), (end_yaw_deg, ""),
-            (n_a, ""), (n_t, ""), (lower_turn_deg, "rotation between the last arc pose and the first lowering pose"))
+            (arc_axis, "k"), (arc_deg), (lift_mm), (lift_skipped), (start_yaw_deg), (end_yaw_deg), (n_a), (n_t),
+            (lower_turn_deg, "rotation between the last arc pose and the first lowering pose"))
 
 HeuristicTrajectory heuristic_trajectory(const headsurface::HeadSurface& head, const Pose& start, const Pose& target,
                                          const Eigen::Vector3d& head_centre, const TrajectoryHeuristic& params = {});

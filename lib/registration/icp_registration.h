@@ -22,7 +22,7 @@ struct LandmarkTransform {
   double fre_rms = 0;
   std::vector<std::string> names;
 };
-CM_DESCRIBE(LandmarkTransform, "^I T_H from landmark pairs, minimising sum |image_i - T head_i|^2 (Horn)", (T, ""),
+CM_DESCRIBE(LandmarkTransform, "^I T_H from landmark pairs, minimising sum |image_i - T head_i|^2 (Horn)", (T),
             (residuals, "|image_i - T head_i| per landmark, mm"),
             (fre_rms, "RMS of the residuals (fiducial registration error), mm"),
             (names, "of the landmarks, for reports (empty: '1', '2', ...)"))

@@ -17,7 +17,7 @@ struct NamedPointPairs {
   PointMatrix image;
   PointMatrix head;
 };
-CM_DESCRIBE(NamedPointPairs, "named points", (names, ""), (image, "(N, 3) image coordinates, mm"),
+CM_DESCRIBE(NamedPointPairs, "named points", (names), (image, "(N, 3) image coordinates, mm"),
             (head, "(N, 3) head-marker coordinates, mm"))
 
 // Throws InputError naming file and line for a missing column, a bad number or a wrong field count.

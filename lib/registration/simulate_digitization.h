@@ -55,7 +55,7 @@ struct Digitization {
 CM_DESCRIBE(Digitization, "a simulated digitisation", (points, "(n, 3) head-marker coordinates, mm"),
             (outlier, numbers(&Digitization::outlier), "(n,) bool: True for a planted gross outlier"),
             (landmarks, "NamedPointPairs: image = fiducial, head = noisy digitised landmark"),
-            (targets, "NamedPointPairs: true positions in both frames"), (T_head_from_image, ""))
+            (targets, "NamedPointPairs: true positions in both frames"), (T_head_from_image))
 
 // Throws InputError when a named landmark is missing, n < 1, or the hat/face regions hold no surface.
 // The truth file of `simulate digitization` (Python Digitization.to_dict()): T_image_from_head,

@@ -22,8 +22,8 @@ struct OpwParameters {
   std::array<double, 6> offsets_deg{};
   std::array<int, 6> signs{1, 1, 1, 1, 1, 1};
 };
-CM_DESCRIBE(OpwParameters, "OPW link lengths (mm) and joint offsets", (a1, ""), (a2, ""), (b, ""), (c1, ""), (c2, ""),
-            (c3, ""), (c4, ""), (offsets_deg, "theta = sign * q - offset"), (signs, "+1 or -1"))
+CM_DESCRIBE(OpwParameters, "OPW link lengths (mm) and joint offsets", (a1), (a2), (b), (c1), (c2), (c3), (c4),
+            (offsets_deg, "theta = sign * q - offset"), (signs, "+1 or -1"))
 
 struct Robot {
   std::string name;
@@ -42,7 +42,7 @@ struct Robot {
   // file and field when the definition is malformed, or listing the shipped names when unknown.
   static Robot load(const std::string& name_or_path);
 };
-CM_DESCRIBE(Robot, "an OPW arm", (name, ""), (source, "where the parameters come from (shipped JSON names it)"),
+CM_DESCRIBE(Robot, "an OPW arm", (name), (source, "where the parameters come from (shipped JSON names it)"),
             (lower_deg, "joint limits"), (upper_deg, "joint limits"), (opw, "OpwParameters"))
 
 // Parses a robot definition (format of robots/*.json; path is used in messages).
