@@ -7,13 +7,13 @@
 #include "coil_field_sum.h"
 #include "field_matrix_entry.h"
 #include "field_matrix_lanes.h"
-#include "grid_sample.h"
+#include "grid_entry_lanes.h"
 #include "ring_multipole.h"
 
-/* Grid variant: A from the coil's tabulated grid. Entries outside the grid are marked NaN, and
-   outside[v] = 1 flags the vertices that have any; field_matrix_fixup then fills those vertices
-   (listed by the host) from the exact elements: keeping the element loop out of this kernel keeps it
-   short, and the list keeps the fixup off the vertices that need none. */
+/* Grid variant: the entries from the coil's tabulated A (grid_entry_lanes.h). Entries outside the grid
+   are marked NaN, and outside[v] = 1 flags the vertices that have any; field_matrix_fixup then fills
+   those vertices (listed by the host) from the exact elements: keeping the element loop out of this
+   kernel keeps it short, and the list keeps the fixup off the vertices that need none. */
 __kernel void field_matrix_grid(__global const float* grid_values, float4 grid_origin_h, int4 grid_dims,
                                 __global const float* poses, __global const float* didt, int n_pulses,
                                 __global const float* vertices, __global const float* normals, int n_vertices,
@@ -27,12 +27,8 @@ __kernel void field_matrix_grid(__global const float* grid_values, float4 grid_o
   const int count = min(CM_LANES, n_vertices - v0);
   CM_MASK any_outside = (CM_MASK)(0);
   for (int i = 0; i < n_pulses; ++i) {
-    __global const float* pose = poses + i * CM_POSE_STRIDE;
     CM_MASK inside;
-    cm_vec3 a = cm_grid_sample_lanes(g, grid_values, cm_world_to_coil(pose, p), &inside);
-    /* The magnitude needs no normal: skip its rotation (kind is uniform). */
-    cm_vec3 nc = kind == CM_FIELD_MAGNITUDE ? n : cm_rotate_to_coil(pose, n);
-    float16 x = cm_field_quantity(cm_scale(a, (float16)(-didt[i])), nc, kind);
+    float16 x = cm_grid_entry_lanes(g, grid_values, poses + i * CM_POSE_STRIDE, didt[i], p, n, kind, &inside);
     x = inside ? x : (float16)(NAN);
     any_outside |= inside == (CM_MASK)(0);
     __global float* row = X + (long)i * n_vertices + v0;

@@ -30,6 +30,9 @@
 #define CM_KENDALL_PERMUTED_MAX_N 512
 #define CM_KENDALL_SORT_LANES 8
 
+/* The scalar functions need CM_REAL to be a scalar: kernels with vertex lanes (CM_LANES, cm_real.h)
+   count pairs with stats_kendall_lanes.h instead. */
+#ifndef CM_LANES
 static inline CM_REAL cm_kendall_from_counts(CM_LONG s, CM_LONG n0, CM_LONG n1, CM_LONG n2) {
   if (n1 >= n0 || n2 >= n0) return CM_C(0);
   return (CM_REAL)s / sqrt((CM_REAL)(n0 - n1) * (CM_REAL)(n0 - n2));
@@ -127,5 +130,7 @@ static inline CM_REAL cm_kendall_tau_b_merge(CM_GLOBAL const CM_REAL* x, CM_LONG
   const CM_LONG s = n0 - n1 - n2 + n3 - 2 * nd;
   return cm_kendall_from_counts(s, n0, n1, n2);
 }
+
+#endif /* CM_LANES */
 
 #endif

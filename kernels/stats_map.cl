@@ -4,6 +4,7 @@
    out[out_offset + v]; take_abs != 0 maps |S| (threshold responses). Formulas: kernels/stats_*.h,
    shared with the double CPU reference in lib/stats. */
 #include "stats_kendall.h"
+#include "stats_kendall_lanes.h"
 #include "stats_pearson.h"
 #include "stats_ratio.h"
 #include "stats_nmi.h"
@@ -17,32 +18,6 @@ static inline float stats_signed(float s, int take_abs) { return take_abs ? fabs
    this is cm_kendall_tau_b_pairs (kernels/stats_kendall.h) lane-wise, with the same float
    operations, and the tail (fewer than CM_KENDALL_LANES vertices) calls it directly. Vector
    comparisons give -1 for true. */
-/* Vectors of CM_KENDALL_LANES (stats_kendall.h) elements. */
-#define cm_floatL float16
-#define cm_intL int16
-#define cm_vloadL vload16
-#define cm_vstoreL vstore16
-#define cm_convert_floatL convert_float16
-
-/* cm_kendall_tau_b_pairs lane-wise over xs[0 .. n) in y order; |tau| when take_abs. */
-static inline cm_floatL kendall_pairs_lanes(const cm_floatL* xs, __global const int* group_start, int n, long n2,
-                                            int take_abs) {
-  cm_intL s = (cm_intL)(0), t = (cm_intL)(0);
-  for (int j = 1; j < n; ++j) {
-    const cm_floatL xj = xs[j];
-    const int g = group_start[j];
-    for (int i = 0; i < g; ++i) {
-      s += (xj < xs[i]) - (xj > xs[i]);
-      t -= (xj == xs[i]);
-    }
-    for (int i = g; i < j; ++i) t -= (xj == xs[i]);
-  }
-  const int n0 = n * (n - 1) / 2;
-  const cm_floatL den = sqrt(cm_convert_floatL((cm_intL)(n0) - t) * (float)(n0 - n2));
-  cm_floatL tau = select(cm_convert_floatL(s) / den, (cm_floatL)(0.0f), t >= (cm_intL)(n0));
-  return take_abs ? fabs(tau) : tau;
-}
-
 __kernel void stats_kendall_pairs(__global const float* X, int V, __global const int* order,
                                   __global const int* group_start, int n, long n2, int take_abs,
                                   __global float* out, int out_offset) {

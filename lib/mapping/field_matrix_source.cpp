@@ -7,8 +7,10 @@
 #include "field/internal/packed_coil.h"
 #include "opencl/internal/kernel_args.h"
 #include "stats/internal/stats_device.h"
+#include "stats/kendall_tau_b.h"
 #include "stats/regression.h"
 #include "stats/stats_cpu.h"
+#include "stats_kendall.h"
 
 namespace cm::mapping {
 
@@ -105,6 +107,22 @@ struct SphereMatrixArgs {
   auto fields() const { return std::tie(coil, centres, pulses); }
 };
 
+struct KendallGridArgs {
+  field::DeviceGrid grid;
+  cl::Buffer poses, didt;
+  cl_int n_pulses;
+  cl::Buffer vertices, normals;
+  cl_int n_vertices, kind;
+  cl::Buffer order, group_start;
+  cl_long n2;
+  cl_int take_abs;
+  cl::Buffer out, outside;
+  auto fields() const {
+    return std::tie(grid, poses, didt, n_pulses, vertices, normals, n_vertices, kind, order, group_start, n2, take_abs,
+                    out, outside);
+  }
+};
+
 // CM_LANES of kernels/field_matrix.cl and field_matrix_exact.cl: vertices per work-item.
 constexpr size_t kLanes = 16;
 
@@ -135,40 +153,20 @@ class OpenCLSource : public FieldMatrixSource {
     for (const auto& r : y) y_.push_back(stats::upload_responses(r));
     X_ = opencl::device_buffer<float>(chunk * n_ + stats::kRegressionPadding);
     map_ = opencl::device_buffer<float>(chunk, CL_MEM_WRITE_ONLY);
-  }
-  // The chunk is computed in a spatially coherent order (core/spatial_order.h): work-groups and 16-lane
-  // vectors then get neighbouring vertices, whose grid lookups share cache lines and whose lanes agree
-  // on a ring group's multipole test. X and the maps on the device are in that order; everything read
-  // back is returned in the caller's order.
-  void compute(const PointsRef& vertices, const PointsRef& normals) override {
-    cv_ = static_cast<size_t>(vertices.rows());
-    if (cv_ == 0) return;
-    order_ = spatial_order(vertices);
-    PointMatrix sv(cv_, 3), sn(cv_, 3);
-    for (size_t k = 0; k < cv_; ++k) {
-      sv.row(k) = vertices.row(order_[k]);
-      sn.row(k) = normals.row(order_[k]);
+    if (grid_) {
+      outside_ = opencl::device_buffer<cl_int>(chunk);
+      field::device_grid(*grid_);  // the table to the device now if the tabulation did not put it there
     }
-    const PulseArgs pulses{poses_,
-                           didt_,
-                           static_cast<cl_int>(n_),
-                           opencl::upload_points(sv),
-                           opencl::upload_points(sn),
-                           static_cast<cl_int>(cv_),
-                           kind_,
-                           X_};
+  }
+  void compute(const PointsRef& vertices, const PointsRef& normals) override {
+    const PulseArgs pulses = upload_chunk(vertices, normals);
+    if (cv_ == 0) return;
     if (grid_) {
       // Grid entries first; those outside the grid (NaN) are then filled from the exact elements, at
       // the vertices the grid kernel flagged.
-      if (outside_.get() == nullptr) outside_ = opencl::device_buffer<cl_int>(chunk_);
       opencl::run("field_matrix.cl", "field_matrix_grid", GridMatrixArgs{field::device_grid(*grid_), pulses, outside_},
                   (cv_ + kLanes - 1) / kLanes);
-      std::vector<cl_int> flags(cv_);
-      opencl::check(opencl::runtime().queue.enqueueReadBuffer(outside_, CL_TRUE, 0, sizeof(cl_int) * cv_, flags.data()),
-                    "reading the grid's outside flags");
-      std::vector<cl_int> list;
-      for (size_t v = 0; v < cv_; ++v)
-        if (flags[v]) list.push_back(static_cast<cl_int>(v));
+      const std::vector<cl_int> list = flagged_vertices();
       if (!list.empty())
         opencl::run("field_matrix.cl", "field_matrix_fixup",
                     FixupArgs{coil_, groups_, pulses, opencl::upload(list), static_cast<cl_int>(list.size())},
@@ -181,6 +179,43 @@ class OpenCLSource : public FieldMatrixSource {
         opencl::run("field_matrix_exact.cl", "field_matrix_exact", CoilMatrixArgs{coil_, groups_, pulses},
                     (cv_ + kLanes - 1) / kLanes);
     }
+  }
+  // Grid and Kendall by pair counts: kernels/grid_kendall_map.cl, the field of each vertex in private
+  // memory only. Its vertices with a pulse outside the grid are then mapped again as a chunk of their
+  // own through compute + statistic_map (the exact field for those entries).
+  bool fused_map(stats::Statistic s, size_t muscle, const PointsRef& vertices, const PointsRef& normals,
+                 double* values) override {
+    if (!grid_ || s != stats::Statistic::Kendall ||
+        stats::resolve_kendall_method(o_.kendall, static_cast<int>(n_), true) != stats::KendallMethod::Pairs ||
+        n_ > CM_KENDALL_PAIRS_MAX_N)
+      return false;
+    const stats::DeviceResponses& y = y_[muscle];
+    if (y.constant) {  // as statistic_map_opencl: zeros
+      std::fill(values, values + vertices.rows(), 0.0);
+      return true;
+    }
+    const PulseArgs pulses = upload_chunk(vertices, normals);
+    if (cv_ == 0) return true;
+    opencl::run("grid_kendall_map.cl", "grid_kendall_map",
+                KendallGridArgs{field::device_grid(*grid_), pulses.poses, pulses.didt, pulses.n_pulses, pulses.vertices,
+                                pulses.normals, pulses.n_vertices, pulses.kind, y.order, y.group_start, y.n2,
+                                o_.kind == stats::ResponseKind::Threshold ? 1 : 0, map_, outside_},
+                (cv_ + kLanes - 1) / kLanes);
+    read_map(map_, 0, values, "reading a map");
+    const std::vector<cl_int> list = flagged_vertices();
+    if (list.empty()) return true;
+    std::vector<int> rows(list.size());  // in the caller's order
+    for (size_t k = 0; k < list.size(); ++k) rows[k] = order_[list[k]];
+    PointMatrix fv(rows.size(), 3), fn(rows.size(), 3);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      fv.row(k) = vertices.row(rows[k]);
+      fn.row(k) = normals.row(rows[k]);
+    }
+    compute(fv, fn);
+    std::vector<double> fixed(rows.size());
+    statistic_map(s, muscle, fixed.data());
+    for (size_t k = 0; k < rows.size(); ++k) values[rows[k]] = fixed[k];
+    return true;
   }
   void statistic_map(stats::Statistic s, size_t muscle, double* values) override {
     stats::statistic_map_opencl(s, y_[muscle], X_, cv_, map_, 0, o_);
@@ -230,6 +265,35 @@ class OpenCLSource : public FieldMatrixSource {
                                                             sizeof(float) * cv_, host.data()),
                   what);
     for (size_t k = 0; k < cv_; ++k) out[order_[k]] = host[k];
+  }
+
+  // The chunk in a spatially coherent order (core/spatial_order.h) on the device: work-groups and
+  // 16-lane vectors then get neighbouring vertices, whose grid lookups share cache lines and whose
+  // lanes agree on a ring group's multipole test. X and the maps on the device are in that order;
+  // everything read back is returned in the caller's order (order_).
+  PulseArgs upload_chunk(const PointsRef& vertices, const PointsRef& normals) {
+    cv_ = static_cast<size_t>(vertices.rows());
+    if (cv_ == 0) return {};
+    order_ = spatial_order(vertices);
+    std::vector<float> sv(3 * cv_), sn(3 * cv_);  // the device's floats, gathered in one pass
+    for (size_t k = 0; k < cv_; ++k)
+      for (int j = 0; j < 3; ++j) {
+        sv[3 * k + j] = static_cast<float>(vertices(order_[k], j));
+        sn[3 * k + j] = static_cast<float>(normals(order_[k], j));
+      }
+    return PulseArgs{
+        poses_, didt_, static_cast<cl_int>(n_), opencl::upload(sv), opencl::upload(sn), static_cast<cl_int>(cv_),
+        kind_,  X_};
+  }
+  // The vertices (computed order) that the last grid kernel flagged as having a pulse outside the grid.
+  std::vector<cl_int> flagged_vertices() {
+    std::vector<cl_int> flags(cv_);
+    opencl::check(opencl::runtime().queue.enqueueReadBuffer(outside_, CL_TRUE, 0, sizeof(cl_int) * cv_, flags.data()),
+                  "reading the grid's outside flags");
+    std::vector<cl_int> list;
+    for (size_t v = 0; v < cv_; ++v)
+      if (flags[v]) list.push_back(static_cast<cl_int>(v));
+    return list;
   }
 
   const field::SampledGrid* grid_;

@@ -1,5 +1,6 @@
 #include "mapping/motor_map.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -217,8 +218,20 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   stats::StatOptions so;
   so.kind = o.kind;
   const std::unique_ptr<FieldMatrixSource> source = make_field_matrix_source(device, in, prepared, so, chunk);
+  // One muscle, one field statistic and nothing else that reads the field matrix: the source may
+  // map straight from the field (FieldMatrixSource::fused_map).
+  const size_t fused_layer =
+      std::find(o.statistics.begin(), o.statistics.end(), fstats.empty() ? stats::Statistic::CoG : fstats[0]) -
+      o.statistics.begin();
+  const bool try_fused = n_muscles == 1 && fstats.size() == 1 && !stats::is_regression(fstats[0]) && perms.empty() &&
+                         boots.empty() && !o.field_summary;
   for (size_t v0 = 0; v0 < V; v0 += chunk) {
     const size_t cv = std::min(chunk, V - v0);
+    if (try_fused && source->fused_map(fstats[0], 0, cortex.vertices.middleRows(v0, cv),
+                                       cortex.normals.middleRows(v0, cv), out.layers[fused_layer].values.data() + v0)) {
+      progress.update(double(v0 + cv));
+      continue;
+    }
     source->compute(cortex.vertices.middleRows(v0, cv), cortex.normals.middleRows(v0, cv));
     for (int m = 0; m < n_muscles; ++m)
       for (size_t s = 0; s < n_stats; ++s) {

@@ -33,6 +33,12 @@ class FieldMatrixSource {
   virtual void permutation_maxima(stats::Statistic s, size_t muscle,
                                   const std::vector<stats::PreparedResponses>& permuted, size_t n_vertices,
                                   double* maxima);
+  // The map of s for responses[muscle] over a chunk (rows of vertices and unit normals) straight from
+  // the field, one value per vertex into values, equal to compute + statistic_map, where the source
+  // has such a path: the OpenCL source with a grid for Kendall by pair counts (kernels/
+  // grid_kendall_map.cl; the field matrix never goes to global memory). Returns false, doing nothing,
+  // elsewhere. Leaves no last chunk to read (call compute before the other methods).
+  virtual bool fused_map(stats::Statistic, size_t, const PointsRef&, const PointsRef&, double*) { return false; }
   // The last chunk's X, pulse-major (n_pulses x chunk vertices), as double.
   virtual const double* field() = 0;
 };

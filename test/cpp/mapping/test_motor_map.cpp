@@ -154,6 +154,45 @@ TEST(MotorMap, OpenClFieldIsReturnedInVertexOrder) {
       }
 }
 
+// One muscle and tau on the OpenCL grid path map straight from the field (kernels/grid_kendall_map.cl,
+// the field matrix in private memory only); the field summary makes the engine keep the field matrix
+// instead (field_matrix_grid + stats_kendall_pairs). Both give the same map, for amplitudes and for
+// threshold responses (|tau|), and on the cortex scaled 3x, whose vertices outside the grid take the
+// fused path's fallback (those vertices mapped again with the exact field).
+TEST(MotorMap, FusedGridTauEqualsTheFieldMatrixPath) {
+  if (!opencl::available()) GTEST_SKIP() << "no OpenCL platform";
+  Session s = make_session(34, 11);
+  TriangleMesh large = s.cortex;
+  large.vertices *= 3.0;
+  // The large cortex has vertices outside the grid's box (|x|, |y| <= 150 mm, z >= 0, mapping_grid_spec).
+  int outside = 0;
+  for (Eigen::Index v = 0; v < large.vertices.rows(); ++v) {
+    bool out = false;
+    for (const auto& T : s.records.poses) {
+      const Eigen::Vector3d q =
+          T.topLeftCorner<3, 3>().transpose() * (large.vertices.row(v).transpose() - T.topRightCorner<3, 1>());
+      out |= std::abs(q.x()) > 160 || std::abs(q.y()) > 160 || q.z() < -5;
+    }
+    outside += out;
+  }
+  EXPECT_GT(outside, 0);
+  for (const TriangleMesh* cortex : {&s.cortex, &large})
+    for (stats::ResponseKind kind : {stats::ResponseKind::Amplitude, stats::ResponseKind::Threshold}) {
+      MapOptions o = options(field::Device::OpenCL, FieldMode::Grid);
+      o.kind = kind;
+      const MotorMap fused = compute_motor_map(*cortex, s.records, s.coil, o);
+      o.field_summary = true;
+      const MotorMap kept = compute_motor_map(*cortex, s.records, s.coil, o);
+      ASSERT_EQ(fused.layers[0].values.size(), kept.layers[0].values.size());
+      size_t nonzero = 0;
+      for (size_t v = 0; v < kept.layers[0].values.size(); ++v) {
+        EXPECT_EQ(fused.layers[0].values[v], kept.layers[0].values[v]) << "vertex " << v;
+        nonzero += kept.layers[0].values[v] != 0;
+      }
+      EXPECT_GT(nonzero, kept.layers[0].values.size() / 2);
+    }
+}
+
 TEST(MotorMap, PlantedHotspotIsFoundOnTheSphere) {
   Session s = make_session(40, 3);
   MotorMap m = compute_motor_map(s.cortex, s.records, s.coil, options(field::Device::Cpu, FieldMode::Exact));
