@@ -1,35 +1,121 @@
 #include "bench/cost_model.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bench/field_benchmark.h"
 
 namespace cm::bench {
 
+namespace {
+
+// Per lane and ring of the ring kernel (kernels/ring_field.h cm_ring_A, loop_elliptic.h with
+// CM_LANES): multiplies + FMAs, square roots, divisions of each part.
+struct RingOps {
+  double fma, sqrt, div;
+};
+// Geometry (z, r_perp, rho, D^2, Q^2: 14; rho and D: 2 sqrt; m and mc: 1 mul, 2 div) and A (D^3, the
+// F1 factor, the cross product n x r_perp and the accumulation: 11, 1 div).
+constexpr RingOps kRingGeometryAndA{14 + 1 + 11, 2, 3};
+// The 14-term series of E, G, F1, H (unrolled, constant coefficients): 4 FMAs + 1 multiply per term,
+// then the 4 factors pi/2.
+constexpr RingOps kRingSeries{14 * 5 - 1 + 4, 0, 0};
+// AGM set-up (b = sqrt(mc), the first sum term) and tail (K, E, G, F1, H: 6, 4 div); per step
+// c, a_n, sqrt(a b), 2^n, c^2 sum, the convergence test: 7 and 1 sqrt.
+constexpr RingOps kRingAgmFixed{1 + 6, 1, 4};
+constexpr RingOps kRingAgmStep{7, 1, 0};
+
+// The AGM of loop_elliptic.h in float over one work-item's lanes (those that take the series
+// evaluate the AGM at m = 0.25 when the lanes disagree): the steps until every lane has converged.
+int agm_steps(const std::vector<float>& m, const std::vector<float>& mc) {
+  std::vector<float> a(m.size(), 1.0f), b(m.size());
+  for (size_t k = 0; k < m.size(); ++k) b[k] = std::sqrt(mc[k]);
+  for (int i = 0; i < 32; ++i) {
+    bool all = true;
+    for (size_t k = 0; k < m.size(); ++k) {
+      const float c = 0.5f * (a[k] - b[k]), an = 0.5f * (a[k] + b[k]);
+      b[k] = std::sqrt(a[k] * b[k]);
+      a[k] = an;
+      all = all && std::fabs(c) <= 4.0f * std::numeric_limits<float>::epsilon() * a[k];
+    }
+    if (all) return i + 1;
+  }
+  return 32;
+}
+
+// What the ring kernel executes on the field benchmark (ring_benchmark_coil at the first `points`
+// benchmark points, 16 per work-item): per work-item and ring, the series when any lane has
+// m < 0.25, the AGM (with its number of steps) when any lane has m >= 0.25 (both when they
+// disagree). Returns the mean counts per ring * point.
+RingOps ring_benchmark_ops(int points) {
+  const coil::Coil coil = ring_benchmark_coil();
+  const PointMatrix p = benchmark_points(points);
+  double fma = 0, sqrt = 0, div = 0, n = 0;
+  std::vector<float> m(16), mc(16);
+  for (int w = 0; w + 16 <= points; w += 16)
+    for (const coil::Ring& r : coil.rings) {
+      bool any_series = false, any_agm = false;
+      for (int k = 0; k < 16; ++k) {
+        const Eigen::Vector3d d = p.row(w + k).transpose() - r.centre;
+        const double z = d.dot(r.normal), rho = (d - z * r.normal).norm();
+        const double D2 = (r.radius + rho) * (r.radius + rho) + z * z;
+        const double Q2 = (r.radius - rho) * (r.radius - rho) + z * z;
+        m[k] = static_cast<float>(4 * r.radius * rho / D2);
+        mc[k] = static_cast<float>(Q2 / D2);
+        (m[k] < 0.25f ? any_series : any_agm) = true;
+      }
+      RingOps ops = kRingGeometryAndA;
+      if (any_series) ops.fma += kRingSeries.fma;
+      if (any_agm) {
+        for (int k = 0; k < 16; ++k)
+          if (m[k] < 0.25f) m[k] = 0.25f, mc[k] = 0.75f;
+        const int steps = agm_steps(m, mc);
+        ops.fma += kRingAgmFixed.fma + steps * kRingAgmStep.fma;
+        ops.sqrt += kRingAgmFixed.sqrt + steps * kRingAgmStep.sqrt;
+        ops.div += kRingAgmFixed.div;
+      }
+      fma += ops.fma, sqrt += ops.sqrt, div += ops.div, n += 1;
+    }
+  return {fma / n, sqrt / n, div / n};
+}
+
+}  // namespace
+
 std::vector<PathCost> field_path_costs() {
+  const RingOps ring = ring_benchmark_ops(16384);
   return {
-      // d = r - p (3), d.d (5), d2 * sqrt (1), 0.1 / (..) (1 div), m x d (9), scale (3), sum (3).
-      {"dipole", 24, 2, 0, "kernels/dipole_field.h cm_dipole_A: 24 flops, 1 sqrt, 1 division"},
-      // Geometry (sub, dot, r_perp, rho, D^2, Q^2, m, mc: ~27 flops, 2 sqrt, 2 div); per lane both
-      // elliptic forms (when the 16 lanes disagree on the form, as the benchmark's random points do):
-      // series 14 terms x 9 flops, AGM ~6 steps x (8 flops + 1 sqrt) and its tail (~8 flops, 4 div);
-      // A (~20 flops, 1 div): ~230 flops, 8 sqrt, 7 div.
-      {"ring", 230, 15, 0, "kernels/ring_field.h + loop_elliptic.h: ~230 flops, 8 sqrt, 7 divisions"},
-      // Chained polyline (d1, R1 reused): d2, d1 x d2, R2, d1.d2, |d1 x d2|^2, S (~30 flops, 1 sqrt),
-      // A's ratio (1 div), the division-free log1p (~25 flops), scale and sum (~13 flops).
-      {"segment", 68, 2, 0, "kernels/segment_field.h: ~68 flops, 1 sqrt, 1 division"},
-      // One lookup per point: world->coil (18), cell position (6 flops, 3 div), 7 float4 mixes (84),
-      // coil->world vector (18), scale (3); 8 nodes of 16 bytes uncached + the point in, field out.
-      {"grid", 130, 3, 8 * 16 + 24, "kernels/grid_sample.h: ~130 flops, 3 divisions, 152 bytes if no node is cached"},
+      // The dipole loop as PoCL compiles it (scripts/kernel_loop_ops.py on coil_field_A: per lane
+      // 13 multiplies/FMAs, 6 additions, 6 compares/logic, 1 vsqrtps, 1 vdivps): d, d.d, d^2 sqrt(d^2),
+      // 0.1 / (...), m x d, the scaled accumulation.
+      {"dipole", 13, 1, 1, 0, "the compiled loop (kernels/dipole_field.h cm_dipole_A): 13 mul/FMA, 1 sqrt, 1 div"},
+      // ring_benchmark_ops: geometry and A, plus the elliptic forms the lanes need, counted on the
+      // benchmark's points.
+      {"ring", ring.fma, ring.sqrt, ring.div, 0,
+       "kernels/ring_field.h + loop_elliptic.h, the lanes' series/AGM choices and AGM steps counted on the benchmark "
+       "points"},
+      // The far-side path every benchmark lane takes (kernels/segment_field.h): d2, |d2|^2 (3, 1 sqrt),
+      // d1.d2 (3), R1 R2, the numerator (2), s = num / (2 den + num) (1, 1 div), 2 atanh(s) (7), the
+      // scaled accumulation (3); per work-item and segment one scalar division (1/16 per lane).
+      {"segment", 20, 1, 1.0 + 1.0 / 16, 0, "kernels/segment_field.h far-side path: 20 mul/FMA, 1 sqrt, 1.06 div"},
+      // One lookup per point: world->coil (9), cell position (3 + 1 reciprocal), the 8 trilinear
+      // weights (~12) and 8 nodes x 3 components (24), coil->world vector (9): ~57; 8 nodes of 16
+      // bytes uncached + the point in, field out.
+      {"grid", 57, 0, 1, 8 * 16 + 24, "kernels/grid_sample.h: ~57 mul/FMA, 1 division, 152 bytes if no node is cached"},
   };
 }
 
 PathBound path_bound(const PathCost& cost, const MachineLimits& limits) {
-  const double t_flops = cost.flops / (limits.fma_gflop_s * 1e9);
-  const double t_sqrt_div = cost.sqrt_div / (2.0 * limits.sqrt_div_per_s);
+  const double t_fma = cost.fma_ops / limits.fma_per_s();
+  // Square roots and divisions: as many as pair up at the measured pair rate, the rest at their own.
+  const double pairs = std::min(cost.sqrt, cost.div);
+  const double t_sqrt_div =
+      pairs / limits.sqrt_div_per_s + (cost.sqrt - pairs) / limits.sqrt_per_s + (cost.div - pairs) / limits.div_per_s;
   const double t_bytes = cost.bytes / (limits.triad_gb_s * 1e9);
-  const double t = std::max({t_flops, t_sqrt_div, t_bytes});
+  const double t = std::max({t_fma, t_sqrt_div, t_bytes});
   PathBound b;
   b.per_s = t > 0 ? 1.0 / t : 0.0;
-  b.limited_by = t == t_flops ? "flops" : t == t_sqrt_div ? "sqrt_div" : "bytes";
+  b.limited_by = t == t_fma ? "fma" : t == t_sqrt_div ? "sqrt_div" : "bytes";
   return b;
 }
 
@@ -37,10 +123,13 @@ std::map<std::string, double> cost_model_figures(const MachineLimits& limits) {
   std::map<std::string, double> f;
   f["machine_triad_gb_s"] = limits.triad_gb_s;
   f["machine_fma_gflop_s"] = limits.fma_gflop_s;
+  f["machine_sqrt_per_s"] = limits.sqrt_per_s;
+  f["machine_div_per_s"] = limits.div_per_s;
   f["machine_sqrt_div_per_s"] = limits.sqrt_div_per_s;
   for (const PathCost& c : field_path_costs()) {
-    f[c.name + "_flops"] = c.flops;
-    f[c.name + "_sqrt_div"] = c.sqrt_div;
+    f[c.name + "_fma_ops"] = c.fma_ops;
+    f[c.name + "_sqrt"] = c.sqrt;
+    f[c.name + "_div"] = c.div;
     f[c.name + "_bytes"] = c.bytes;
     f[c.name + "_bound_per_s_opencl"] = path_bound(c, limits).per_s;
   }

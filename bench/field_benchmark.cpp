@@ -1,8 +1,8 @@
 #include "bench/field_benchmark.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <functional>
 #include <numeric>
 #include <random>
@@ -17,7 +17,6 @@
 namespace cm::bench {
 
 using namespace field;
-namespace {
 
 // Figure-of-eight of 2 wings x 9 turns x 128 straight segments (2304 segments).
 coil::Coil segment_benchmark_coil() {
@@ -28,7 +27,8 @@ coil::Coil segment_benchmark_coil() {
       for (int i = 0; i < 128; ++i) {
         double a0 = 2 * M_PI * i / 128, a1 = 2 * M_PI * (i + 1) / 128;
         c.segments.push_back({{cx + r * std::cos(a0), sense * r * std::sin(a0), 0},
-                              {cx + r * std::cos(a1), sense * r * std::sin(a1), 0}, 1.0});
+                              {cx + r * std::cos(a1), sense * r * std::sin(a1), 0},
+                              1.0});
       }
     }
   return c;
@@ -60,6 +60,8 @@ PointMatrix benchmark_points(int n) {
   for (int i = 0; i < n; ++i) p.row(i) << U(rng), U(rng), Z(rng);
   return p;
 }
+
+namespace {
 
 // The benchmark sphere (coil frame): centre 200 mm deep, radius 195 mm, so the dipoles (z <= -4)
 // lie outside it; the benchmark points pulled radially inside it (at least 5 mm deep).
@@ -113,6 +115,11 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
   r["n_dipoles"] = dip.dipoles.size();
   r["n_points"] = o.points;
   GridSpec spec;  // the default mapping grid, 1.5 mm
+  // The device's limits are measured before and after the paths and the better of each kept, so that
+  // a load that changes during the run lowers the fractions of the bound rather than raising them.
+  const bool with_limits = o.opencl && opencl::available();
+  MachineLimits limits;
+  if (with_limits) limits = measure_machine_limits();
   std::vector<std::pair<std::string, Device>> devices;
   if (o.opencl && opencl::available()) devices.push_back({"opencl", Device::OpenCL});
   if (o.cpu) devices.push_back({"cpu", Device::Cpu});
@@ -155,7 +162,7 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
         gp.rows() * calls_per_second([&] { grid_field(grid, ring, gp, I, req); }, o.min_seconds);
   }
   // The device's limits and each path's share of its bound (bench/cost_model.h).
-  if (o.opencl && opencl::available()) add_cost_model_figures(r, measure_machine_limits());
+  if (with_limits) add_cost_model_figures(r, best_of(limits, measure_machine_limits()));
   return r;
 }
 

@@ -6,6 +6,9 @@
 #include <map>
 #include <string>
 
+#include "coil/coil.h"
+#include "core/point_matrix.h"
+
 namespace cm::bench {
 
 struct FieldBenchmarkOptions {
@@ -23,5 +26,13 @@ struct FieldBenchmarkOptions {
 // interleaved air/sphere repeats. With OpenCL the cost model's machine_* limits and
 // <path>_bound_per_s_opencl, <path>_fraction_of_bound_opencl (bench/cost_model.h).
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& options);
+
+// The benchmark's cases (also read by the cost model, bench/cost_model.h): 2712 dipoles, 180 rings
+// (10 layers of the MagStim-70 windings), 2304 segments (2 wings x 9 turns x 128), and n random
+// points in x, y in [-60, 60], z in [10, 60] mm (seed 12).
+coil::Coil dipole_benchmark_coil();
+coil::Coil ring_benchmark_coil();
+coil::Coil segment_benchmark_coil();
+PointMatrix benchmark_points(int n);
 
 }  // namespace cm::bench

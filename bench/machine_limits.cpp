@@ -56,15 +56,28 @@ MachineLimits measure_machine_limits(int repeats) {
   const TriadArgs triad{opencl::device_buffer<float>(n), opencl::upload(ones), opencl::upload(ones), 0.5f, n};
   m.triad_gb_s = 12.0 * n / best_launch_seconds("triad", triad, n, repeats) / 1e9;
 
-  // Enough work-items for every lane of every core, enough iterations to dwarf the launch.
-  const int items = 1 << 16;
-  cl::Buffer out = opencl::device_buffer<float>(items);
-  const int fma_iterations = 1024;
-  const double fma_s = best_launch_seconds("fma_peak", PeakArgs{out, 1.0f, fma_iterations}, items, repeats);
-  m.fma_gflop_s = 32.0 * fma_iterations * items / fma_s / 1e9;
-  const int sd_iterations = 256;
-  const double sd_s = best_launch_seconds("sqrt_div_peak", PeakArgs{out, 1.5f, sd_iterations}, items, repeats);
-  m.sqrt_div_per_s = 4.0 * sd_iterations * items / sd_s;
+  // Enough work-items for every lane of every core, enough iterations to dwarf the launch; each
+  // work-item runs 6 float16 chains (kernels/machine_limits.cl: 96 operations per iteration).
+  const int items = 1 << 14;
+  const double per_iteration = 6.0 * 16.0 * items;
+  cl::Buffer out = opencl::device_buffer<float>(16 * items);
+  auto rate = [&](const std::string& kernel, float x, int iterations) {
+    return per_iteration * iterations / best_launch_seconds(kernel, PeakArgs{out, x, iterations}, items, repeats);
+  };
+  m.fma_gflop_s = 2.0 * rate("fma_peak", 1.0f, 4096) / 1e9;
+  m.sqrt_per_s = rate("sqrt_peak", 1.5f, 256);
+  m.div_per_s = rate("div_peak", 1.5f, 256);
+  m.sqrt_div_per_s = rate("sqrt_div_peak", 1.5f, 256);
+  return m;
+}
+
+MachineLimits best_of(const MachineLimits& a, const MachineLimits& b) {
+  MachineLimits m = a;
+  m.triad_gb_s = std::max(a.triad_gb_s, b.triad_gb_s);
+  m.fma_gflop_s = std::max(a.fma_gflop_s, b.fma_gflop_s);
+  m.sqrt_per_s = std::max(a.sqrt_per_s, b.sqrt_per_s);
+  m.div_per_s = std::max(a.div_per_s, b.div_per_s);
+  m.sqrt_div_per_s = std::max(a.sqrt_div_per_s, b.sqrt_div_per_s);
   return m;
 }
 

@@ -57,12 +57,14 @@ typedef struct {
 } cm_vec3;
 
 /* log1p. PoCL's library log/log1p are scalar calls that cost more than the rest of a segment
-   evaluation, and a float division costs ~30 FMAs on AVX-512, so the device uses its own,
-   division-free: u = 1 + x = m 2^e with m in [sqrt(1/2), sqrt(2)), ln m by the Cephes logf
-   polynomial (S. L. Moshier, Cephes Math Library, logf.c: relative error ~1 ulp on that range),
-   ln u = ln m + e ln 2 (ln 2 split in two parts), and the rounding of 1 + x corrected to first
-   order, log1p(x) = ln u - ((u - 1) - x) / u, where an approximate 1/u suffices because the
-   correction is itself O(eps). Valid for x >= 0 (what the segment formula needs). */
+   evaluation, and a float division costs ~6 FMAs of throughput (bench machine), so the device uses its
+   own, division-free: u = 1 + x = m 2^e with m in [sqrt(1/2), sqrt(2)), ln m by the Cephes logf
+   polynomial (S. L. Moshier, Cephes Math Library, logf.c: relative error ~1 ulp on that range;
+   [Moshier1989]) evaluated in Estrin's scheme (depth 4 instead of Horner's 8: the loop over segments
+   is latency-bound otherwise), ln u = ln m + e ln 2 (ln 2 split in two parts), and the rounding of
+   1 + x corrected to first order, log1p(x) = ln u - ((u - 1) - x) / u. The correction is itself at
+   most eps/2, so 1/u to 12 % suffices: 1.5 - 0.5 u on [1, 3] (dropped beyond, where ln u > 1).
+   Valid for x >= 0 (what the segment formula needs). */
 #ifdef __OPENCL_VERSION__
 static inline CM_REAL cm_log1p(CM_REAL x) {
   CM_REAL u = 1.0f + x;
@@ -73,20 +75,17 @@ static inline CM_REAL cm_log1p(CM_REAL x) {
   CM_MASK low = m < 0.70710678f;
   e = e - (low ? (CM_INT)1 : (CM_INT)0);
   CM_REAL t = low ? m + m - 1.0f : m - 1.0f; /* [-0.2929, 0.4142] */
-  CM_REAL z = t * t;
-  CM_REAL p = 7.0376836292e-2f;
-  p = p * t - 1.1514610310e-1f;
-  p = p * t + 1.1676998740e-1f;
-  p = p * t - 1.2420140846e-1f;
-  p = p * t + 1.4249322787e-1f;
-  p = p * t - 1.6668057665e-1f;
-  p = p * t + 2.0000714765e-1f;
-  p = p * t - 2.4999993993e-1f;
-  p = p * t + 3.3333331174e-1f;
+  CM_REAL z = t * t, z2 = z * z;
+  CM_REAL p01 = fma(t, CM_C(-2.4999993993e-1f), CM_C(3.3333331174e-1f)),
+          p23 = fma(t, CM_C(-1.6668057665e-1f), CM_C(2.0000714765e-1f));
+  CM_REAL p45 = fma(t, CM_C(-1.2420140846e-1f), CM_C(1.4249322787e-1f)),
+          p67 = fma(t, CM_C(-1.1514610310e-1f), CM_C(1.1676998740e-1f));
+  CM_REAL p = fma(z2, fma(z2, CM_C(7.0376836292e-2f), fma(z, p67, p45)), fma(z, p23, p01));
   CM_REAL fe = CM_INT_TO_REAL(e);
   CM_REAL y = t * z * p - 2.12194440e-4f * fe - 0.5f * z;
   CM_REAL ln_u = t + y + 0.693359375f * fe;
-  return ln_u - rounding * native_recip(u);
+  CM_REAL inv_u = 1.5f - 0.5f * u;
+  return ln_u - rounding * (inv_u > 0.0f ? inv_u : 0.0f);
 }
 #else
 static inline double cm_log1p(double x) { return log1p(x); }

@@ -18,23 +18,29 @@ static inline cm_vec3 cm_coil_field_at(cm_vec3 r, CM_GLOBAL const CM_SCALAR* seg
                                        CM_GLOBAL const CM_SCALAR* rings, int n_rings,
                                        CM_GLOBAL const CM_SCALAR* dipoles, int n_dipoles, int quantity) {
   cm_vec3 sum = cm_zero3();
-  /* Polylines: when a segment starts where the previous one ended (a uniform test on the element
-     data), its d1 and R1 are the previous d2 and R2. */
-  cm_vec3 d_prev = cm_zero3();
-  CM_REAL R_prev = CM_C(0);
-  for (int i = 0; i < n_segments; ++i) {
+  /* Polylines: while a segment starts where the previous one ended (a uniform test on the element
+     data), its d1 and R1 are the previous d2 and R2, so only the first segment of a run takes the
+     square root of its start point. */
+  for (int i = 0; i < n_segments;) {
     CM_GLOBAL const CM_SCALAR* e = segments + i * CM_ELEMENT_STRIDE;
-    cm_vec3 a = cm_element_vec(e, CM_SEG_AX), b = cm_element_vec(e, CM_SEG_BX);
-    CM_REAL w = (CM_REAL)(e[CM_SEG_W]), L = (CM_REAL)(e[CM_SEG_L]);
-    CM_GLOBAL const CM_SCALAR* prev = e - CM_ELEMENT_STRIDE;
-    int chained =
-        i > 0 && e[CM_SEG_AX] == prev[CM_SEG_BX] && e[CM_SEG_AY] == prev[CM_SEG_BY] && e[CM_SEG_AZ] == prev[CM_SEG_BZ];
-    cm_vec3 d1 = chained ? d_prev : cm_sub(r, a);
-    CM_REAL R1 = chained ? R_prev : sqrt(cm_dot(d1, d1));
-    cm_segment_geometry g = cm_segment_geometry_chained(d1, R1, r, b, L);
-    d_prev = g.d2;
-    R_prev = g.R2;
-    sum = cm_add(sum, quantity == CM_QUANTITY_A ? cm_segment_A_from(g, a, b, w) : cm_segment_B_from(g, w));
+    cm_vec3 d1 = cm_sub(r, cm_element_vec(e, CM_SEG_AX));
+    CM_REAL R1 = sqrt(cm_dot(d1, d1));
+    int chained;
+    do {
+      e = segments + i * CM_ELEMENT_STRIDE;
+      cm_segment_geometry g = cm_segment_geometry_chained(d1, R1, r, cm_element_vec(e, CM_SEG_BX), e[CM_SEG_L]);
+      sum = cm_add(
+          sum, quantity == CM_QUANTITY_A
+                   ? cm_segment_A_from(g, cm_segment_A_factor(e[CM_SEG_AX], e[CM_SEG_AY], e[CM_SEG_AZ], e[CM_SEG_BX],
+                                                              e[CM_SEG_BY], e[CM_SEG_BZ], e[CM_SEG_W], e[CM_SEG_L]))
+                   : cm_segment_B_from(g, e[CM_SEG_W]));
+      d1 = g.d2;
+      R1 = g.R2;
+      CM_GLOBAL const CM_SCALAR* next = e + CM_ELEMENT_STRIDE;
+      ++i;
+      chained = i < n_segments && next[CM_SEG_AX] == e[CM_SEG_BX] && next[CM_SEG_AY] == e[CM_SEG_BY] &&
+                next[CM_SEG_AZ] == e[CM_SEG_BZ];
+    } while (chained);
   }
   for (int i = 0; i < n_rings; ++i) {
     CM_GLOBAL const CM_SCALAR* e = rings + i * CM_ELEMENT_STRIDE;

@@ -20,7 +20,9 @@
 #define CM_LOOP_SERIES_M CM_C(0.25)
 #ifdef __OPENCL_VERSION__
 #define CM_LOOP_SERIES_TERMS 14 /* 0.25^14 = 4e-9, below float precision */
+#define CM_UNROLL _Pragma("unroll")
 #else
+#define CM_UNROLL
 #define CM_LOOP_SERIES_TERMS 28 /* 0.25^28 = 1.4e-17, below double precision */
 #endif
 
@@ -32,6 +34,9 @@ static inline cm_loop_terms cm_loop_terms_series(CM_REAL m) {
   CM_REAL E = CM_C(0), G = CM_C(0), F1 = CM_C(0), H = CM_C(0);
   CM_SCALAR kj = 1, kj1 = 0.25;
   CM_REAL p = CM_C(1);
+  /* Unrolled on the device, so that the coefficients (scalar recurrences) are compile-time constants:
+     otherwise PoCL keeps ~2 scalar divisions per term in the loop, on the same divider as the lanes'. */
+  CM_UNROLL
   for (int j = 0; j < CM_LOOP_SERIES_TERMS; ++j) {
     CM_SCALAR fj = (CM_SCALAR)j;
     E += (kj / (1 - 2 * fj)) * p;

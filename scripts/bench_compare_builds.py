@@ -8,13 +8,17 @@ Each repeat runs `corticomap bench map --no-cpu --no-n1000 --no-uncertainty --js
 build, then of the `after` build (each from its checkout, on its meshes/), then times the NumPy baseline
 (corticomap.bench_map) on the same field matrix; ratios are formed within each repeat and summarised
 as median (min - max). With --field, `corticomap bench field --json` of both builds and the NumPy segment
-baseline join each repeat. The load average is printed with the figures; --out writes every run as JSON.
+baseline join each repeat. With --field-only, each repeat is `python -m corticomap.bench field --json` of the
+`before` package, then of the `after` one (each checkout's bindings/python on PYTHONPATH, so each run
+times its own NumPy baseline next to its kernels), and no map. The load average is printed with the
+figures; --out writes every run as JSON.
 """
 import argparse
 import json
 import os
 import statistics
 import subprocess
+import sys
 from pathlib import Path
 
 
@@ -24,6 +28,41 @@ def native(root, what, *args):
     if r.returncode != 0:
         raise SystemExit(f"{root}: corticomap bench {what} failed:\n{r.stderr}")
     return json.loads(r.stdout)
+
+
+def python_field(root):
+    env = dict(os.environ, PYTHONPATH=str(Path(root).resolve() / "bindings" / "python"))
+    r = subprocess.run([sys.executable, "-m", "corticomap.bench", "field", "--json"], cwd=root, env=env,
+                       capture_output=True, text=True, timeout=1800)
+    if r.returncode != 0:
+        raise SystemExit(f"{root}: python -m corticomap.bench field failed:\n{r.stderr}")
+    return json.loads(r.stdout)
+
+
+FIELD_KEYS = ("segment_points_per_s_opencl", "ring_points_per_s_opencl", "dipole_points_per_s_opencl",
+              "grid_points_per_s_opencl", "segment_fraction_of_bound_opencl", "ring_fraction_of_bound_opencl",
+              "dipole_fraction_of_bound_opencl", "speedup_opencl_vs_numpy", "segment_points_per_s_numpy",
+              "machine_fma_gflop_s", "machine_sqrt_div_per_s")
+
+
+def field_only(a):
+    runs = []
+    for _ in range(a.repeats):
+        run = {"load_before": os.getloadavg()[0]}
+        for side in ("before", "after"):
+            run[side] = python_field(getattr(a, side))
+        run["load_after"] = os.getloadavg()[0]
+        runs.append(run)
+    if a.out:
+        Path(a.out).write_text(json.dumps(runs, indent=1) + "\n")
+    print("load average (1 min) before/after each repeat:",
+          ", ".join(f"{r['load_before']:.1f}/{r['load_after']:.1f}" for r in runs))
+    for k in FIELD_KEYS:
+        for side in ("before", "after"):
+            if all(k in r[side] for r in runs):
+                print(f"{side + ' ' + k:48s} {summary([r[side][k] for r in runs])}")
+    for k in ("segment_points_per_s_opencl", "ring_points_per_s_opencl", "dipole_points_per_s_opencl"):
+        print(f"{'after / before ' + k:48s} {summary([r['after'][k] / r['before'][k] for r in runs])}")
 
 
 def summary(values):
@@ -37,8 +76,12 @@ def main():
     p.add_argument("--after", default=".", help="checkout with the measured build")
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--field", action="store_true", help="also bench field of both builds")
+    p.add_argument("--field-only", action="store_true",
+                   help="only python -m corticomap.bench field of both packages (with their NumPy baselines)")
     p.add_argument("--out", help="write every repeat's figures here (JSON)")
     a = p.parse_args()
+    if a.field_only:
+        return field_only(a)
     from corticomap import bench, bench_map
 
     root = Path(a.after)

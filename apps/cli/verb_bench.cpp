@@ -97,8 +97,10 @@ int bench_machine(const std::vector<std::string>& args) {
     print_figures(bench::cost_model_figures(limits), true, "machine");
     return 0;
   }
-  std::printf("device %s\n  triad %.3g GB/s, FMA %.3g GFLOP/s, sqrt+division %.3g pairs/s\n", limits.device.c_str(),
-              limits.triad_gb_s, limits.fma_gflop_s, limits.sqrt_div_per_s);
+  std::printf(
+      "device %s\n  triad %.3g GB/s, FMA %.3g GFLOP/s, sqrt %.3g/s, division %.3g/s, (sqrt, division) %.3g pairs/s\n",
+      limits.device.c_str(), limits.triad_gb_s, limits.fma_gflop_s, limits.sqrt_per_s, limits.div_per_s,
+      limits.sqrt_div_per_s);
   for (const bench::PathCost& c : bench::field_path_costs()) {
     const bench::PathBound b = bench::path_bound(c, limits);
     std::printf("  %-8s bound %10.4g per s (limited by %s; %s)\n", c.name.c_str(), b.per_s, b.limited_by.c_str(),

@@ -53,8 +53,11 @@ def test_short_run_of_the_planning_part():
         bench_suite.run_suite(parts=["feild"])
 
 
-# The cost model's counts as docs/benchmarks.md states them: flops, sqrt + divisions, bytes per element * point.
-DOCUMENTED_COSTS = {"dipole": (24, 2, 0), "ring": (230, 15, 0), "segment": (68, 2, 0), "grid": (130, 3, 152)}
+# The cost model's counts as docs/benchmarks.md states them: multiplies + FMAs, square roots, divisions and
+# bytes per element * point (the ring's are counted on the benchmark's points: checked against the documented
+# values to 2 %).
+DOCUMENTED_COSTS = {"dipole": (13, 1, 1, 0), "ring": (76, 7.75, 7, 0), "segment": (20, 1, 1.0625, 0),
+                    "grid": (57, 0, 1, 152)}
 
 
 def test_machine_bounds_follow_the_documented_cost_model():
@@ -69,10 +72,17 @@ def test_machine_bounds_follow_the_documented_cost_model():
         pytest.skip("no OpenCL device")
     assert r.returncode == 0, r.stderr
     f = json.loads(r.stdout)
-    peak, pairs, bw = f["machine_fma_gflop_s"] * 1e9, f["machine_sqrt_div_per_s"], f["machine_triad_gb_s"] * 1e9
-    assert peak > 0 and pairs > 0 and bw > 0
-    for name, (flops, sqrt_div, nbytes) in DOCUMENTED_COSTS.items():
-        assert (f[f"{name}_flops"], f[f"{name}_sqrt_div"], f[f"{name}_bytes"]) == (flops, sqrt_div, nbytes)
-        # Roofline with three resources [Williams2009]: the slowest one bounds the rate.
-        bound = 1.0 / max(flops / peak, sqrt_div / (2 * pairs), nbytes / bw)
+    fma = f["machine_fma_gflop_s"] * 1e9 / 2
+    sqrt, div, pairs = f["machine_sqrt_per_s"], f["machine_div_per_s"], f["machine_sqrt_div_per_s"]
+    bw = f["machine_triad_gb_s"] * 1e9
+    assert fma > 0 and sqrt > 0 and div > 0 and pairs > 0 and bw > 0
+    for name, documented in DOCUMENTED_COSTS.items():
+        counts = (f[f"{name}_fma_ops"], f[f"{name}_sqrt"], f[f"{name}_div"], f[f"{name}_bytes"])
+        assert counts == pytest.approx(documented, rel=0.02 if name == "ring" else 1e-12)
+        n_fma, n_sqrt, n_div, nbytes = counts
+        # Roofline with three resources [Williams2009]: the slowest one bounds the rate; square roots and
+        # divisions pair up at the measured pair rate, the rest go at their own rates.
+        n_pairs = min(n_sqrt, n_div)
+        t_divider = n_pairs / pairs + (n_sqrt - n_pairs) / sqrt + (n_div - n_pairs) / div
+        bound = 1.0 / max(n_fma / fma, t_divider, nbytes / bw)
         assert f[f"{name}_bound_per_s_opencl"] == pytest.approx(bound, rel=1e-12)

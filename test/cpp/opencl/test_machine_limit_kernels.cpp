@@ -43,34 +43,45 @@ struct PeakArgs {
   auto fields() const { return std::tie(out, x, iterations); }
 };
 
-TEST(MachineLimitKernels, FmaChainsAndSqrtDivisionChainsMatchTheHost) {
+// Host replica of a peak kernel: per work-item 16 lanes x 6 chains, lane l's chain c starting at
+// x + lane_offset[l] + 0.01 c, `iterations` steps each; lane l's output is the sum of its 6 chains.
+template <class Step>
+std::vector<double> host_peak(float x, int iterations, Step step) {
+  const float lane_offset[16] = {0,     1e-3f, 2e-3f, 3e-3f,   4e-3f,   5e-3f,   6e-3f,   7e-3f,
+                                 8e-3f, 9e-3f, 1e-2f, 1.1e-2f, 1.2e-2f, 1.3e-2f, 1.4e-2f, 1.5e-2f};
+  std::vector<double> lanes(16, 0.0);
+  for (int l = 0; l < 16; ++l)
+    for (int c = 0; c < 6; ++c) {
+      float v = (x + lane_offset[l]) + 0.01f * static_cast<float>(c);
+      for (int i = 0; i < iterations; ++i) v = step(v);
+      lanes[l] += v;
+    }
+  return lanes;
+}
+
+void expect_peak_kernel(const char* name, float x, int iterations, const std::vector<double>& lanes, double rel) {
+  const int items = 64;
+  PeakArgs args{cm::opencl::device_buffer<float>(16 * items), x, iterations};
+  cl::Kernel k = cm::opencl::kernel("machine_limits.cl", name);
+  cm::opencl::set_args(k, args, name);
+  cm::opencl::launch(k, items, name);
+  const std::vector<double> out = read(args.out, 16 * items);
+  for (int i = 0; i < 16 * items; ++i) EXPECT_NEAR(out[i], lanes[i % 16], rel * lanes[i % 16]) << name << " " << i;
+}
+
+TEST(MachineLimitKernels, PeakChainsMatchTheHost) {
   if (!cm::opencl::available()) GTEST_SKIP() << "no OpenCL device";
-  const int items = 64, iterations = 7;
-  PeakArgs args{cm::opencl::device_buffer<float>(items), 1.25f, iterations};
-  cl::Kernel fma = cm::opencl::kernel("machine_limits.cl", "fma_peak");
-  cm::opencl::set_args(fma, args, "fma_peak");
-  cm::opencl::launch(fma, items, "fma_peak");
-  // Host: 16 chains v_k = fma(v_k, m, c) from x + k * 1e-3 (the kernel's start values), summed.
-  const float starts[16] = {0,     1e-3f, 2e-3f, 3e-3f,   4e-3f,   5e-3f,   6e-3f,   7e-3f,
-                            8e-3f, 9e-3f, 1e-2f, 1.1e-2f, 1.2e-2f, 1.3e-2f, 1.4e-2f, 1.5e-2f};
-  double expected = 0;
-  for (float s : starts) {
-    float v = 1.25f + s;
-    for (int i = 0; i < iterations; ++i) v = std::fma(v, 0.9999999f, 1e-7f);
-    expected += v;
-  }
-  for (double v : read(args.out, items)) EXPECT_NEAR(v, expected, 1e-5 * expected);  // sum order may differ
-  cl::Kernel sd = cm::opencl::kernel("machine_limits.cl", "sqrt_div_peak");
-  cm::opencl::set_args(sd, args, "sqrt_div_peak");
-  cm::opencl::launch(sd, items, "sqrt_div_peak");
-  double expected_sd = 0;
-  for (float s : {0.0f, 0.1f, 0.2f, 0.3f}) {
-    double v = 1.25 + s;
-    for (int i = 0; i < iterations; ++i) v = std::sqrt(v) / (v + 1.0) + 0.5;
-    expected_sd += v;
-  }
+  const int iterations = 7;
+  // FMA: the same float arithmetic; only the order of the 6-chain sum may differ.
+  expect_peak_kernel("fma_peak", 1.25f, iterations,
+                     host_peak(1.25f, iterations, [](float v) { return std::fma(v, 0.9999999f, 1e-7f); }), 1e-6);
   // OpenCL allows 3 ulp for float sqrt and 2.5 ulp for division: compare in relative terms.
-  for (double v : read(args.out, items)) EXPECT_NEAR(v, expected_sd, 1e-5 * expected_sd);
+  expect_peak_kernel("sqrt_peak", 1.5f, iterations,
+                     host_peak(1.5f, iterations, [](float v) { return std::sqrt(v) + 0.5f; }), 1e-5);
+  expect_peak_kernel("div_peak", 1.5f, iterations,
+                     host_peak(1.5f, iterations, [](float v) { return 2.0f / (v + 1.0f); }), 1e-5);
+  expect_peak_kernel("sqrt_div_peak", 1.5f, iterations,
+                     host_peak(1.5f, iterations, [](float v) { return std::sqrt(v) / (v + 1.0f) + 0.5f; }), 1e-5);
 }
 
 }  // namespace
