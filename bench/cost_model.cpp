@@ -15,16 +15,17 @@ namespace {
 struct RingOps {
   double fma, sqrt, div;
 };
-// Geometry (z, r_perp, rho, D^2, Q^2: 14; rho and D: 2 sqrt; m and mc: 1 mul, 2 div) and A (D^3, the
-// F1 factor, the cross product n x r_perp and the accumulation: 11, 1 div).
-constexpr RingOps kRingGeometryAndA{14 + 1 + 11, 2, 3};
-// The 14-term series of E, G, F1, H (unrolled, constant coefficients): 4 FMAs + 1 multiply per term,
-// then the 4 factors pi/2.
-constexpr RingOps kRingSeries{14 * 5 - 1 + 4, 0, 0};
-// AGM set-up (b = sqrt(mc), the first sum term) and tail (K, E, G, F1, H: 6, 4 div); per step
-// c, a_n, sqrt(a b), 2^n, c^2 sum, the convergence test: 7 and 1 sqrt.
-constexpr RingOps kRingAgmFixed{1 + 6, 1, 4};
-constexpr RingOps kRingAgmStep{7, 1, 0};
+// Geometry (z, r_perp, rho^2, D^2 and Q^2 sharing z^2, m: 14; rho and D: 2 sqrt; m and mc: 2 div)
+// and A (the factor 16e-7 w a^2 F1 / D^3, n x r_perp, the accumulation: 14, 1 div).
+constexpr RingOps kRingGeometryAndA{28, 2, 3};
+// The 14-term series of E, G, F1, H, unrolled with constant coefficients: the first term and the
+// first power of m fold to constants, then 13 x 4 FMAs and 12 multiplies, and the 4 factors pi/2.
+constexpr RingOps kRingSeries{13 * 4 + 12 + 4, 0, 0};
+// AGM set-up (the first sum term; b = sqrt(mc)) and tail (E, G, F1, H: 4 and K, G, F1, H: 4 div);
+// per step c, a_n, a b, c^2 and its sum, the convergence test (2^n doubles by an addition): 6 and
+// 1 sqrt.
+constexpr RingOps kRingAgmFixed{1 + 4, 1, 4};
+constexpr RingOps kRingAgmStep{6, 1, 0};
 
 // The AGM of loop_elliptic.h in float over one work-item's lanes (those that take the series
 // evaluate the AGM at m = 0.25 when the lanes disagree): the steps until every lane has converged.
@@ -140,7 +141,10 @@ void add_cost_model_figures(std::map<std::string, double>& figures, const Machin
   for (const auto& [k, v] : cost_model_figures(limits))
     if (k.rfind("machine_", 0) == 0 || k.find("_bound_") != std::string::npos) figures[k] = v;
   for (const PathCost& c : field_path_costs()) {
-    const auto measured = figures.find(c.name + "_points_per_s_opencl");
+    // The path's fastest call when the benchmark gives it (as the limits are the bests of launches,
+    // so that neither side gains from a moment of lower load), else its mean.
+    auto measured = figures.find(c.name + "_points_per_s_opencl_best");
+    if (measured == figures.end()) measured = figures.find(c.name + "_points_per_s_opencl");
     if (measured != figures.end())
       figures[c.name + "_fraction_of_bound_opencl"] = measured->second / figures[c.name + "_bound_per_s_opencl"];
   }

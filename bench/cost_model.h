@@ -44,7 +44,8 @@ std::map<std::string, double> cost_model_figures(const MachineLimits& limits);
 
 // Adds to the field benchmark's figures (which must hold <name>_points_per_s_opencl): the measured
 // limits (machine_*) and per path
-// <name>_bound_per_s_opencl and <name>_fraction_of_bound_opencl (measured / bound).
+// <name>_bound_per_s_opencl and <name>_fraction_of_bound_opencl (<name>_points_per_s_opencl_best, the
+// fastest call, when given, else the mean, / bound).
 void add_cost_model_figures(std::map<std::string, double>& figures, const MachineLimits& limits);
 
 }  // namespace cm::bench

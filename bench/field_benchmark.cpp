@@ -88,17 +88,22 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Calls per second of `call`, repeated for at least min_seconds after one warm-up call.
-double calls_per_second(const std::function<void()>& call, double min_seconds) {
+// Calls per second of `call`, repeated for at least min_seconds after one warm-up call: the mean
+// over the calls and, if `best` is given, that of the fastest call.
+double calls_per_second(const std::function<void()>& call, double min_seconds, double* best = nullptr) {
   call();
   auto start = std::chrono::steady_clock::now();
   int calls = 0;
-  double elapsed = 0;
+  double elapsed = 0, fastest = 1e300;
   do {
+    const auto t0 = std::chrono::steady_clock::now();
     call();
     ++calls;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto t1 = std::chrono::steady_clock::now();
+    fastest = std::min(fastest, std::chrono::duration<double>(t1 - t0).count());
+    elapsed = std::chrono::duration<double>(t1 - start).count();
   } while (elapsed < min_seconds);
+  if (best) *best = 1.0 / fastest;
   return calls / elapsed;
 }
 
@@ -130,9 +135,15 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
     const double n = static_cast<double>(p.rows());
     const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
     auto run = [&](const coil::Coil& c) { return [&, cptr = &c] { coil_field(*cptr, p, I, req); }; };
-    r["segment_points_per_s_" + name] = n * seg.segments.size() * calls_per_second(run(seg), o.min_seconds);
-    r["ring_points_per_s_" + name] = n * ring.rings.size() * calls_per_second(run(ring), o.min_seconds);
-    r["dipole_points_per_s_" + name] = n * dip.dipoles.size() * calls_per_second(run(dip), o.min_seconds);
+    for (const auto& [path, coil, elements] :
+         {std::tuple{"segment", &seg, seg.segments.size()}, std::tuple{"ring", &ring, ring.rings.size()},
+          std::tuple{"dipole", &dip, dip.dipoles.size()}}) {
+      double best = 0;
+      r[std::string(path) + "_points_per_s_" + name] =
+          n * elements * calls_per_second(run(*coil), o.min_seconds, &best);
+      // The fastest call, as the machine limits are bests of launches: the fraction of the bound.
+      if (device == Device::OpenCL) r[std::string(path) + "_points_per_s_opencl_best"] = n * elements * best;
+    }
     {  // air and sphere on the same points, interleaved
       const PointMatrix sp = inside_benchmark_sphere(p);
       FieldRequest sreq = req;

@@ -23,8 +23,9 @@ struct FieldBenchmarkOptions {
 // n_dipoles, n_points. Back ends that are not measured are absent. The spherical head model:
 // dipole_points_per_s_{opencl,cpu}_sphere and, on the same points (inside the benchmark sphere),
 // dipole_sphere_cost_{opencl,cpu} = air throughput / sphere throughput, the medians of 5
-// interleaved air/sphere repeats. With OpenCL the cost model's machine_* limits and
-// <path>_bound_per_s_opencl, <path>_fraction_of_bound_opencl (bench/cost_model.h).
+// interleaved air/sphere repeats. With OpenCL <path>_points_per_s_opencl_best (the fastest call of
+// segment, ring, dipole), the cost model's machine_* limits and <path>_bound_per_s_opencl,
+// <path>_fraction_of_bound_opencl (fastest call / bound; bench/cost_model.h).
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& options);
 
 // The benchmark's cases (also read by the cost model, bench/cost_model.h): 2712 dipoles, 180 rings
