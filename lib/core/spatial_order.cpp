@@ -36,8 +36,10 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
   for (int i = 0; i < n; ++i) {
     std::uint32_t q[3];
     for (int k = 0; k < 3; ++k) {
-      const double c = std::floor((points(i, k) - lo[k]) / cell);
-      q[k] = static_cast<std::uint32_t>(std::clamp(std::isfinite(c) ? c : 0.0, 0.0, 1023.0));
+      // floor, clamped to [0, 1023], NaN to 0: c >= 0 (lo is the minimum), so the truncating cast is
+      // the floor, without the libm call std::floor costs on baseline x86-64.
+      const double c = (points(i, k) - lo[k]) / cell;
+      q[k] = c >= 0 && c < 1023 ? static_cast<std::uint32_t>(c) : c >= 1023 ? 1023u : 0u;
     }
     code[i] = morton_code(q[0], q[1], q[2]);
   }
