@@ -1,8 +1,8 @@
 #include "bench/field_benchmark.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <functional>
 #include <numeric>
 #include <random>
@@ -17,7 +17,6 @@
 namespace cm::bench {
 
 using namespace field;
-namespace {
 
 // Figure-of-eight of 2 wings x 9 turns x 128 straight segments (2304 segments).
 coil::Coil segment_benchmark_coil() {
@@ -28,7 +27,8 @@ coil::Coil segment_benchmark_coil() {
       for (int i = 0; i < 128; ++i) {
         double a0 = 2 * M_PI * i / 128, a1 = 2 * M_PI * (i + 1) / 128;
         c.segments.push_back({{cx + r * std::cos(a0), sense * r * std::sin(a0), 0},
-                              {cx + r * std::cos(a1), sense * r * std::sin(a1), 0}, 1.0});
+                              {cx + r * std::cos(a1), sense * r * std::sin(a1), 0},
+                              1.0});
       }
     }
   return c;
@@ -61,6 +61,8 @@ PointMatrix benchmark_points(int n) {
   return p;
 }
 
+namespace {
+
 // The benchmark sphere (coil frame): centre 200 mm deep, radius 195 mm, so the dipoles (z <= -4)
 // lie outside it; the benchmark points pulled radially inside it (at least 5 mm deep).
 HeadModel benchmark_sphere() {
@@ -86,17 +88,22 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Calls per second of `call`, repeated for at least min_seconds after one warm-up call.
-double calls_per_second(const std::function<void()>& call, double min_seconds) {
+// Calls per second of `call`, repeated for at least min_seconds after one warm-up call: the mean
+// over the calls and, if `best` is given, that of the fastest call.
+double calls_per_second(const std::function<void()>& call, double min_seconds, double* best = nullptr) {
   call();
   auto start = std::chrono::steady_clock::now();
   int calls = 0;
-  double elapsed = 0;
+  double elapsed = 0, fastest = 1e300;
   do {
+    const auto t0 = std::chrono::steady_clock::now();
     call();
     ++calls;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto t1 = std::chrono::steady_clock::now();
+    fastest = std::min(fastest, std::chrono::duration<double>(t1 - t0).count());
+    elapsed = std::chrono::duration<double>(t1 - start).count();
   } while (elapsed < min_seconds);
+  if (best) *best = 1.0 / fastest;
   return calls / elapsed;
 }
 
@@ -113,6 +120,11 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
   r["n_dipoles"] = dip.dipoles.size();
   r["n_points"] = o.points;
   GridSpec spec;  // the default mapping grid, 1.5 mm
+  // The device's limits are measured before and after the paths and the better of each kept, so that
+  // a load that changes during the run lowers the fractions of the bound rather than raising them.
+  const bool with_limits = o.opencl && opencl::available();
+  MachineLimits limits;
+  if (with_limits) limits = measure_machine_limits();
   std::vector<std::pair<std::string, Device>> devices;
   if (o.opencl && opencl::available()) devices.push_back({"opencl", Device::OpenCL});
   if (o.cpu) devices.push_back({"cpu", Device::Cpu});
@@ -123,9 +135,15 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
     const double n = static_cast<double>(p.rows());
     const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
     auto run = [&](const coil::Coil& c) { return [&, cptr = &c] { coil_field(*cptr, p, I, req); }; };
-    r["segment_points_per_s_" + name] = n * seg.segments.size() * calls_per_second(run(seg), o.min_seconds);
-    r["ring_points_per_s_" + name] = n * ring.rings.size() * calls_per_second(run(ring), o.min_seconds);
-    r["dipole_points_per_s_" + name] = n * dip.dipoles.size() * calls_per_second(run(dip), o.min_seconds);
+    for (const auto& [path, coil, elements] :
+         {std::tuple{"segment", &seg, seg.segments.size()}, std::tuple{"ring", &ring, ring.rings.size()},
+          std::tuple{"dipole", &dip, dip.dipoles.size()}}) {
+      double best = 0;
+      r[std::string(path) + "_points_per_s_" + name] =
+          n * elements * calls_per_second(run(*coil), o.min_seconds, &best);
+      // The fastest call, as the machine limits are bests of launches: the fraction of the bound.
+      if (device == Device::OpenCL) r[std::string(path) + "_points_per_s_opencl_best"] = n * elements * best;
+    }
     {  // air and sphere on the same points, interleaved
       const PointMatrix sp = inside_benchmark_sphere(p);
       FieldRequest sreq = req;
@@ -155,7 +173,7 @@ std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o
         gp.rows() * calls_per_second([&] { grid_field(grid, ring, gp, I, req); }, o.min_seconds);
   }
   // The device's limits and each path's share of its bound (bench/cost_model.h).
-  if (o.opencl && opencl::available()) add_cost_model_figures(r, measure_machine_limits());
+  if (with_limits) add_cost_model_figures(r, best_of(limits, measure_machine_limits()));
   return r;
 }
 
