@@ -28,6 +28,19 @@ def test_timing_keys_and_case_keys():
         assert not bench_suite.is_timing(k), k
 
 
+def test_reproduced_tests_each_median_against_the_other_runs_range():
+    def run(values):  # {key: list of repeats} as a result of run_suite
+        fig = {k: bench_suite.summarise(v) for k, v in values.items() if not k.endswith("_vs_numpy")}
+        rat = {k: bench_suite.summarise(v) for k, v in values.items() if k.endswith("_vs_numpy")}
+        return {"figures": fig, "ratios": rat}
+
+    earlier = run({"a_s": [1.0, 1.2, 1.1], "b_per_s": [5, 6, 7], "c_vs_numpy": [20, 30, 25], "only_here_s": [1]})
+    later = run({"a_s": [1.19, 1.2, 1.21], "b_per_s": [7.5, 8, 9], "c_vs_numpy": [19, 19.5, 40]})
+    r = bench_suite.reproduced(earlier, later)
+    assert r["inside"] == ["a_s"]  # 1.2 in [1.0, 1.2]; only_here_s is in one run only
+    assert r["outside"] == [("b_per_s", 8.0, 5.0, 7.0), ("c_vs_numpy", 19.5, 20.0, 30.0)]
+
+
 def test_section_rewrite_needs_its_markers(tmp_path):
     doc = tmp_path / "b.md"
     doc.write_text(f"head\n{bench_suite.BEGIN}\nold\n{bench_suite.END}\ntail\n")

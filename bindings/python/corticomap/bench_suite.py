@@ -51,6 +51,22 @@ def summarise(values):
             "rel_spread": (v[-1] - v[0]) / med if med else 0.0, "runs": [float(x) for x in values]}
 
 
+def reproduced(earlier, later):
+    """Which medians of one `make bench` result (`later`, the JSON of --out) fall inside the min-max of
+    another (`earlier`): {"inside": [keys], "outside": [(key, later median, earlier min, earlier max)]},
+    over the figures and ratios both hold (figures of the benchmark case are not timings and are skipped)."""
+    a = {**earlier["figures"], **earlier["ratios"]}
+    b = {**later["figures"], **later["ratios"]}
+    out = {"inside": [], "outside": []}
+    for k in sorted(a.keys() & b.keys()):
+        m = b[k]["median"]
+        if a[k]["min"] <= m <= a[k]["max"]:
+            out["inside"].append(k)
+        else:
+            out["outside"].append((k, m, a[k]["min"], a[k]["max"]))
+    return out
+
+
 def machine():
     """CPU model, cores, OpenCL device, OS, versions, commit."""
     from . import stats as _stats
