@@ -10,6 +10,17 @@
 
 namespace cm::coil {
 
+// The option table of a layered winding P (ConcentricParams, SpiralParams): its own options, then
+// the radii and layers both have.
+template <class P, class... Own>
+auto layered_winding_options(const char* name, Own... own) {
+  return option_table<P>(name, own..., option("inner_radius", &P::inner_radius, "mm"),
+                         option("outer_radius", &P::outer_radius, "mm"),
+                         option("layers", &P::layers, "number of layers"),
+                         option("layer_spacing", &P::layer_spacing, "mm between layers, layer k at z - k*spacing"),
+                         option("z", &P::z, "mm, plane of the first layer"));
+}
+
 // `layers` layers of `turns` concentric rings about the z axis, counter-clockwise about +z.
 // Radii equally spaced from inner_radius to outer_radius (turns == 1: inner_radius only);
 // layer k at z - k * layer_spacing ([Matthaeus2008] §4.4.2.1: layers at z = 0, -6, -12 mm).
@@ -22,12 +33,8 @@ struct ConcentricParams {
   double z = 0.0;
 };
 inline auto options(const ConcentricParams*) {
-  using P = ConcentricParams;
-  return option_table<P>("ConcentricParams", option("layers", &P::layers, "number of layers"),
-                         option("turns", &P::turns, "rings per layer"), option("inner_radius", &P::inner_radius, "mm"),
-                         option("outer_radius", &P::outer_radius, "mm"),
-                         option("layer_spacing", &P::layer_spacing, "mm between layers, layer k at z - k*spacing"),
-                         option("z", &P::z, "mm, plane of the first layer"));
+  return layered_winding_options<ConcentricParams>("ConcentricParams",
+                                                   option("turns", &ConcentricParams::turns, "rings per layer"));
 }
 Coil concentric_coil(const ConcentricParams& p);
 
@@ -45,12 +52,8 @@ struct SpiralParams {
 };
 inline auto options(const SpiralParams*) {
   using P = SpiralParams;
-  return option_table<P>("SpiralParams", option("turns", &P::turns, "spiral turns per layer"),
-                         option("inner_radius", &P::inner_radius, "mm"), option("outer_radius", &P::outer_radius, "mm"),
-                         option("points_per_turn", &P::points_per_turn, "polyline segments per turn"),
-                         option("layers", &P::layers, "number of layers"),
-                         option("layer_spacing", &P::layer_spacing, "mm between layers, layer k at z - k*spacing"),
-                         option("z", &P::z, "mm, plane of the first layer"));
+  return layered_winding_options<P>("SpiralParams", option("turns", &P::turns, "spiral turns per layer"),
+                                    option("points_per_turn", &P::points_per_turn, "polyline segments per turn"));
 }
 Coil spiral_coil(const SpiralParams& p);
 
