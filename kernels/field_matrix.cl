@@ -31,15 +31,9 @@ __kernel void field_matrix_grid(__global const float* grid_values, float4 grid_o
     float16 x = cm_grid_entry_lanes(g, grid_values, poses + i * CM_POSE_STRIDE, didt[i], p, n, kind, &inside);
     x = inside ? x : (float16)(NAN);
     any_outside |= inside == (CM_MASK)(0);
-    __global float* row = X + (long)i * n_vertices + v0;
-    if (count == CM_LANES)
-      vstore16(x, 0, row);
-    else
-      cm_scatter_lanes(row - v0, rows, count, x);
+    cm_store_consecutive_lanes(X + (long)i * n_vertices, v0, count, x);
   }
-  int flags[CM_LANES];
-  vstore16(any_outside & (CM_MASK)(1), 0, flags);
-  for (int k = 0; k < count; ++k) outside[v0 + k] = flags[k];
+  cm_store_consecutive_flags(outside, v0, count, any_outside);
 }
 
 /* The exact field for the entries field_matrix_grid left NaN (points outside the grid), at the

@@ -25,7 +25,7 @@ static inline void field_matrix_lanes(__global const float* segments, int n_segm
   cm_consecutive_rows(v0, n_vertices, rows);
   cm_vec3 p = cm_gather_points(vertices, rows);
   cm_vec3 n = cm_gather_points(normals, rows);
-  const int full = v0 + CM_LANES <= n_vertices;
+  const int count = min(CM_LANES, n_vertices - v0);
   for (int i = 0; i < n_pulses; ++i) {
     __global const float* pose = poses + i * CM_POSE_STRIDE;
     cm_vec3 q = cm_world_to_coil(pose, p);
@@ -34,11 +34,7 @@ static inline void field_matrix_lanes(__global const float* segments, int n_segm
                        : cm_coil_A_far_field(q, segments, n_segments, rings, n_rings, dipoles, n_dipoles,
                                              grouped_rings, groups, n_groups, far_field);
     float16 x = cm_field_quantity(cm_scale(a, (float16)(-didt[i])), cm_rotate_to_coil(pose, n), kind);
-    __global float* row = X + (long)i * n_vertices + v0;
-    if (full)
-      vstore16(x, 0, row);
-    else
-      cm_scatter_lanes(row - v0, rows, n_vertices - v0, x);
+    cm_store_consecutive_lanes(X + (long)i * n_vertices, v0, count, x);
   }
 }
 

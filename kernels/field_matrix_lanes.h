@@ -32,4 +32,22 @@ static inline void cm_consecutive_rows(int first, int n, __private int* rows) {
   for (int k = 0; k < CM_LANES; ++k) rows[k] = min(first + k, n - 1);
 }
 
+/* values[first + k] = lane k of x for the first `count` lanes (the lanes of cm_consecutive_rows). */
+static inline void cm_store_consecutive_lanes(__global float* values, int first, int count, float16 x) {
+  if (count == CM_LANES) {
+    vstore16(x, 0, values + first);
+    return;
+  }
+  float c[CM_LANES];
+  vstore16(x, 0, c);
+  for (int k = 0; k < count; ++k) values[first + k] = c[k];
+}
+
+/* flags[first + k] = 1 where lane k of mask is set, else 0, for the first `count` lanes. */
+static inline void cm_store_consecutive_flags(__global int* flags, int first, int count, CM_MASK mask) {
+  int c[CM_LANES];
+  vstore16(mask & (CM_MASK)(1), 0, c);
+  for (int k = 0; k < count; ++k) flags[first + k] = c[k];
+}
+
 #endif

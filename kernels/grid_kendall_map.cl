@@ -34,11 +34,6 @@ __kernel void grid_kendall_map(__global const float* grid_values, float4 grid_or
   }
   float16 tau = kendall_pairs_lanes(xs, group_start, n_pulses, n2, take_abs);
   tau = any_outside ? (float16)(0.0f) : tau;
-  if (count == CM_LANES)
-    vstore16(tau, 0, out + v0);
-  else
-    cm_scatter_lanes(out, rows, count, tau);
-  int flags[CM_LANES];
-  vstore16(any_outside & (CM_MASK)(1), 0, flags);
-  for (int k = 0; k < count; ++k) outside[v0 + k] = flags[k];
+  cm_store_consecutive_lanes(out, v0, count, tau);
+  cm_store_consecutive_flags(outside, v0, count, any_outside);
 }
