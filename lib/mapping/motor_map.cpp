@@ -220,11 +220,10 @@ MotorMap compute_motor_map(const TriangleMesh& cortex, const StimulationRecords&
   const std::unique_ptr<FieldMatrixSource> source = make_field_matrix_source(device, in, prepared, so, chunk);
   // One muscle, one field statistic and nothing else that reads the field matrix: the source may
   // map straight from the field (FieldMatrixSource::fused_map).
-  const size_t fused_layer =
-      std::find(o.statistics.begin(), o.statistics.end(), fstats.empty() ? stats::Statistic::CoG : fstats[0]) -
-      o.statistics.begin();
   const bool try_fused = n_muscles == 1 && fstats.size() == 1 && !stats::is_regression(fstats[0]) && perms.empty() &&
                          boots.empty() && !o.field_summary;
+  const size_t fused_layer =
+      try_fused ? size_t(std::find(o.statistics.begin(), o.statistics.end(), fstats[0]) - o.statistics.begin()) : 0;
   for (size_t v0 = 0; v0 < V; v0 += chunk) {
     const size_t cv = std::min(chunk, V - v0);
     if (try_fused && source->fused_map(fstats[0], 0, cortex.vertices.middleRows(v0, cv),
