@@ -45,18 +45,22 @@ FIELD_KEYS = ("segment_points_per_s_opencl", "ring_points_per_s_opencl", "dipole
               "machine_fma_gflop_s", "machine_sqrt_div_per_s")
 
 
-def field_only(a):
+def interleaved(a, one_repeat):
+    """a.repeats runs of one_repeat() (a dict), each with the 1-minute load average before and after it;
+    written to a.out (JSON) when given, the loads printed."""
     runs = []
     for _ in range(a.repeats):
-        run = {"load_before": os.getloadavg()[0]}
-        for side in ("before", "after"):
-            run[side] = python_field(getattr(a, side))
-        run["load_after"] = os.getloadavg()[0]
-        runs.append(run)
+        load_before = os.getloadavg()[0]
+        runs.append({"load_before": load_before, **one_repeat(), "load_after": os.getloadavg()[0]})
     if a.out:
         Path(a.out).write_text(json.dumps(runs, indent=1) + "\n")
     print("load average (1 min) before/after each repeat:",
           ", ".join(f"{r['load_before']:.1f}/{r['load_after']:.1f}" for r in runs))
+    return runs
+
+
+def field_only(a):
+    runs = interleaved(a, lambda: {side: python_field(getattr(a, side)) for side in ("before", "after")})
     for k in FIELD_KEYS:
         for side in ("before", "after"):
             if all(k in r[side] for r in runs):
@@ -87,22 +91,18 @@ def main():
     root = Path(a.after)
     X, y = bench_map.baseline_inputs(str(root / "meshes/cortex_327684.vtp"), str(root / "meshes/fsaverage_head.vtp"),
                                      str(root / "coils/MagStim-70.json"))
-    runs = []
-    for _ in range(a.repeats):
-        run = {"load_before": os.getloadavg()[0]}
-        for side in ("before", "after"):
-            run[side] = native(getattr(a, side), "map", "--no-cpu", "--no-n1000", "--no-uncertainty")
+
+    def one_repeat():
+        run = {side: native(getattr(a, side), "map", "--no-cpu", "--no-n1000", "--no-uncertainty")
+               for side in ("before", "after")}
         run["numpy_tau_s"] = bench_map.time_baseline(X, y)["tau_full_cortex_s_numpy_baseline"]
         if a.field:
             for side in ("before", "after"):
                 run[side + "_field"] = native(getattr(a, side), "field")
             run["numpy_segment"] = bench.field_baseline()["segment_points_per_s_numpy"]
-        run["load_after"] = os.getloadavg()[0]
-        runs.append(run)
-    if a.out:
-        Path(a.out).write_text(json.dumps(runs, indent=1) + "\n")
-    print("load average (1 min) before/after each repeat:",
-          ", ".join(f"{r['load_before']:.1f}/{r['load_after']:.1f}" for r in runs))
+        return run
+
+    runs = interleaved(a, one_repeat)
     grid, exact = "tau_full_cortex_s_opencl_grid", "tau_full_cortex_s_opencl_exact"
     rows = [(f"{side} {k}", [r[side][k] for r in runs]) for side in ("before", "after") for k in (grid, exact)]
     if all("tau_full_cortex_s_opencl_exact_direct" in r["after"] for r in runs):
