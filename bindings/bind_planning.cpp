@@ -1,16 +1,13 @@
 // corticomap.planning: joint-solution choice along trajectories ([Matthaeus2008] Sec. 3.4.3), motion
 // compensation (Sec. 3.4.4) and speed-monitor stop distances (Sec. 3.5.2). Degrees and mm.
-#include <variant>
-
 #include "bench/plan_benchmark.h"
 #include "convert.h"
-#include "core/validate.h"
 #include "planning/arc_trajectory.h"
-#include "planning/layered_path.h"
 #include "planning/orientation_change.h"
 #include "planning/planning_json.h"
 #include "planning/pose_average.h"
 #include "planning/stop_distance.h"
+#include "planning/weight_matrix_path.h"
 
 namespace cm::py_bindings {
 namespace {
@@ -70,30 +67,19 @@ void bind_planning(py::module_& m) {
   p.def(
       "layered_minmax_path",
       [](const std::vector<Eigen::MatrixXd>& weights, const std::string& solver) {
-        std::vector<int> sizes = {1};
-        for (size_t i = 0; i < weights.size(); ++i) {
-          const std::string name = "weights[" + std::to_string(i) + "]";
-          require_finite(weights[i], name);
-          if (weights[i].rows() != sizes.back())
-            throw py::value_error(name + " must have shape (K_i, K_{i+1}), K_0 = 1");
-          sizes.push_back(int(weights[i].cols()));
-        }
-        const EdgeWeight w = [&](int i, int a, int b) { return weights[size_t(i)](a, b); };
-        const LayeredPath r = solve_layered_path(parse_solver(solver), sizes, w, w);
+        const LayeredPath r = weight_matrix_path(weights, parse_solver(solver));
         return std::make_pair(r.value, r.vertex);
       },
       "weights"_a, "solver"_a = solver_name(PathRequest{}.solver),
-      "Min-max path through explicit layer-to-layer weight matrices; (value, vertex per layer).");
+      "Min-max path through explicit layer-to-layer weight matrices (K_i, K_{i+1}), K_0 = 1 "
+      "(planning/weight_matrix_path.h); (value, vertex per layer).");
   p.def(
       "thesis_like_example",
       [](const Robot& viper) {
         const PathRequest r = thesis_like_request(viper);
-        using Value = std::variant<Joints, std::vector<Pose>, Pose, std::vector<double>, std::vector<int>>;
-        return std::map<std::string, Value>{{"start", r.start_deg},
-                                            {"coil_poses", r.coil_poses},
-                                            {"tool", r.flange_to_coil},
-                                            {"head_distance", r.head_distance_mm},
-                                            {"configurations", std::vector<int>{0, 4}}};
+        return py::dict("start"_a = r.start_deg, "coil_poses"_a = r.coil_poses, "tool"_a = r.flange_to_coil,
+                        "head_distance"_a = r.head_distance_mm,
+                        "configurations"_a = py::cast(r).attr("configurations"));  // from configuration_mask
       },
       "viper"_a,
       "The left-to-right temporal example (Sec. 3.4.3.5) on the Viper s850, as keyword arguments of optimal_path.");
@@ -107,11 +93,10 @@ void bind_planning(py::module_& m) {
       "Eq. (3.29): ^R T_E = ^R T_T ^T T_H ^H T_C ^C T_E.");
   p.def("adjust_coil_target", &adjust_coil_target, "head_from_coil"_a, "dz_mm"_a = 0.0, "rotate_z_deg"_a = 0.0);
   p.def("compensation_step", &compensation_step, "robot"_a, "q"_a, "flange_pose"_a, "max_step_deg"_a, alpha);
+  p.def("average_rotation", &average_rotation, "rotations"_a,
+        "Markley et al. 2007 (k, 3, 3): eigenvector of sum q q^T.");
   p.def(
-      "average_rotation", [](const std::vector<Eigen::Matrix3d>& R) { return Eigen::Matrix3d(average_rotation(R)); },
-      "rotations"_a, "Markley et al. 2007 (k, 3, 3): eigenvector of sum q q^T.");
-  p.def(
-      "average_pose", [](const std::vector<Pose>& poses) { return Pose(average_pose(poses, "poses")); }, "poses"_a,
+      "average_pose", [](const std::vector<Pose>& poses) { return average_pose(poses); }, "poses"_a,
       "Mean translation and Markley rotation average of (k, 4, 4) poses.");
   p.def(
       "simulate_compensation",

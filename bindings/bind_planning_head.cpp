@@ -1,7 +1,6 @@
 // The head-surface parts of corticomap.planning: target ([Matthaeus2008] Sec. 3.4.1), grid (Sec. 5.1.1
 // method 3), trajectory (Sec. 3.4.2), casing collision checks and the plan_trajectory workflow
 // (trajectory -> collision check -> joint path -> FK). mm and degrees, image coordinates.
-#include <cmath>
 #include <variant>
 
 #include "convert.h"
@@ -15,30 +14,6 @@ namespace {
 using headsurface::HeadSurface;
 using namespace cm::planning;
 using V3 = Eigen::Vector3d;
-
-using headsurface::ClosestPoint;
-using headsurface::RayHit;
-
-// Per-query results of HeadSurface queries, bound as classes of columns (arrays).
-struct RayHits {
-  std::vector<RayHit> hits;
-};
-CM_DESCRIBE(RayHits, "first hits of rays; NaN distance and point, face -1 where a ray misses",
-            (hit, numbers(column(&RayHits::hits, &RayHit::hit)), "(N,) bool"),
-            (distance, column(&RayHits::hits, [](const RayHit& h) { return h.hit ? h.distance_mm : std::nan(""); }),
-             "(N,) mm"),
-            (point,
-             column(&RayHits::hits, [](const RayHit& h) { return h.hit ? h.point : V3(V3::Constant(std::nan(""))); }),
-             "(N, 3)"),
-            (face, numbers(column(&RayHits::hits, &RayHit::face)), "(N,)"))
-struct ClosestPoints {
-  std::vector<ClosestPoint> points;
-};
-CM_DESCRIBE(ClosestPoints, "closest surface points",
-            (point, column(&ClosestPoints::points, &ClosestPoint::point), "(N, 3)"),
-            (distance, column(&ClosestPoints::points, &ClosestPoint::distance_mm), "(N,) mm"),
-            (face, numbers(column(&ClosestPoints::points, &ClosestPoint::face)), "(N,)"))
-
 }  // namespace
 
 void bind_planning_head(py::module_& m) {
@@ -54,30 +29,16 @@ void bind_planning_head(py::module_& m) {
           "load", [](const std::string& path) { return std::make_unique<HeadSurface>(io::read_mesh(path), path); },
           "path"_a, "any mesh read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer)")
       .def_property_readonly("vertices", [](const HeadSurface& s) { return s.mesh().vertices; })
-      .def(
-          "ray_cast",
-          [](const HeadSurface& s, const PointMatrix& origins, const PointMatrix& directions) {
-            if (origins.rows() != directions.rows()) throw py::value_error("origins and directions differ in number");
-            return RayHits{s.ray_cast(origins, directions)};
-          },
-          "origins"_a, "directions"_a, "first hits (rtcIntersect16) as RayHits")
-      .def(
-          "closest_point",
-          [](const HeadSurface& s, const PointMatrix& points) {
-            return ClosestPoints{per_row(points, [&s](const V3& p) { return s.closest_point(p); })};
-          },
-          "points"_a, "closest surface points as ClosestPoints")
+      .def("ray_cast", py::overload_cast<const PointMatrix&, const PointMatrix&>(&HeadSurface::ray_cast, py::const_),
+           "origins"_a, "directions"_a, "first hits (rtcIntersect16) as RayHits")
+      .def("closest_point", &HeadSurface::closest_points, "points"_a, "closest surface points as ClosestPoints")
       .def("normal", &HeadSurface::normal, "point"_a, "radius"_a = 10.0,
            "unit outward normal from the faces within radius (mm)")
-      .def(
-          "signed_distance",
-          [](const HeadSurface& s, const PointMatrix& points) {
-            return per_row(points, [&s](const V3& p) { return s.signed_distance(p); });
-          },
-          "points"_a, "mm, + outside, - inside (ray parity: the mesh must be closed)")
+      .def("signed_distance", &HeadSurface::signed_distances, "points"_a,
+           "mm, + outside, - inside (ray parity: the mesh must be closed)")
       .def("centroid", &HeadSurface::centroid);
 
-  bind_results<RayHits, ClosestPoints>(hs);
+  bind_results<headsurface::RayHits, headsurface::ClosestPoints>(hs);
 
   auto pl = m.def_submodule("planning");
   bind_results<CoilTarget, GridTarget, TargetGrid, HeuristicTrajectory, PathCollision, TrajectoryPlan>(pl);
@@ -122,17 +83,14 @@ void bind_planning_head(py::module_& m) {
          const std::optional<std::variant<robot::Robot, std::string>>& robot,
          const std::optional<robot::Joints>& start_joints, const Pose& image_to_robot, const Pose& tool,
          TrajectoryRequest r) {
-        if (robot.has_value() == start.has_value() || robot.has_value() != start_joints.has_value())
-          throw py::value_error("give start (a coil pose) or robot and start_joints (the start follows by FK)");
-        r.start = start.value_or(Pose::Identity()), r.target = target;
-        r.start_joints = start_joints.value_or(robot::Joints::Zero());
+        r.start = start, r.start_joints = start_joints, r.target = target;
         std::optional<RobotPlacement> placement;
         if (robot)
           placement = RobotPlacement{std::holds_alternative<robot::Robot>(*robot)
                                          ? std::get<robot::Robot>(*robot)
                                          : robot::Robot::load(std::get<std::string>(*robot)),
                                      image_to_robot, tool};
-        return plan_trajectory(head, r, placement ? &*placement : nullptr);
+        return plan_trajectory(head, r, placement);
       },
       "The CLI's `plan trajectory` as one call (planning/plan_trajectory.h): lift-arc-lower trajectory from the "
       "start (a coil pose, or the FK of start_joints of robot, a Robot or a shipped name) to the target; without "

@@ -15,10 +15,9 @@ using namespace cm::planning;
 
 void bind_planning_safety(py::module_& m) {
   auto pl = m.def_submodule("planning");
-  pl.def(
-      "relax_pitch", [](const Pose& pose, double deg) { return Pose(relax_pitch(pose, deg)); }, "pose"_a, "deg"_a,
-      "Eq. (3.26): the coil pose (4x4) turned about its own x axis, the axis across the handle ([Matthaeus2008]'s "
-      "y axis, footnote 10), by deg; deg > 0 brings the handle end towards the head and raises the front rim.");
+  pl.def("relax_pitch", &relax_pitch, "pose"_a, "deg"_a,
+         "Eq. (3.26): the coil pose (4x4) turned about its own x axis, the axis across the handle ([Matthaeus2008]'s "
+         "y axis, footnote 10), by deg; deg > 0 brings the handle end towards the head and raises the front rim.");
 
   bind_result<LoopResult>(pl).def(
       "to_dict", [](const LoopResult& r, bool samples) { return to_json(r, samples); }, "samples"_a = true,

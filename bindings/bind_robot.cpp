@@ -33,9 +33,8 @@ void bind_robot(py::module_& m) {
           "T"_a, "Configuration index (bit 0 arm back, bit 1 elbow, bit 2 hand flip) of each inverse() row.")
       .def("unreachable_reason", &robot::unreachable_reason, "T"_a,
            "'' when reachable, else 'workspace: ...' or 'joint limit: ...'.")
-      .def(
-          "jacobian", [](const Robot& x, const Joints& q) { return Eigen::MatrixXd(robot::geometric_jacobian(x, q)); },
-          "q"_a, "Geometric Jacobian (6, 6): rows v (mm/rad), omega (rad/rad) in the base frame.")
+      .def("jacobian", &robot::geometric_jacobian, "q"_a,
+           "Geometric Jacobian (6, 6): rows v (mm/rad), omega (rad/rad) in the base frame.")
       .def("configuration", &robot::configuration_of, "q"_a)
       .def(
           "within_limits", [](const Robot& x, const Joints& q) { return robot::within_limits(x, q); }, "q"_a)

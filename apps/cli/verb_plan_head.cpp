@@ -196,20 +196,13 @@ int run_plan_trajectory(const std::vector<std::string>& args) {
     req.target = read_pose_file(vm["target-pose"].as<std::string>());
   else
     req.target = planning::coil_target(*head, spec_option(vm, "target-point"), frame).pose;
-  if (robot) {
-    if (!vm.count("start-joints") || vm.count("start-pose"))
-      throw InputError(
-          "with --robot give --start-joints (the start pose follows by forward kinematics), not --start-pose");
+  if (vm.count("start-joints")) {
     const auto q = option_numbers(vm, "start-joints", 6);
-    for (int i = 0; i < 6; ++i) req.start_joints[i] = q[i];
-  } else {
-    if (!vm.count("start-pose"))
-      throw InputError("give the start: --start-pose FILE (or --robot NAME --start-joints q)");
-    req.start = read_pose_file(vm["start-pose"].as<std::string>());
+    req.start_joints = robot::Joints(Eigen::Map<const robot::Joints>(q.data()));
   }
+  if (vm.count("start-pose")) req.start = read_pose_file(vm["start-pose"].as<std::string>());
   read_struct_options(vm, req);
-  if (req.check_collisions) planning::casing_samples(req.collision.casing);  // validates the boxes before any work
-  const auto plan = planning::plan_trajectory(*head, req, robot ? &*robot : nullptr);
+  const auto plan = planning::plan_trajectory(*head, req, robot);
   json out = planning::to_json(plan);
   out["head"] = vm["head"].as<std::string>();
   emit_plan(out, vm, outputs);

@@ -16,7 +16,9 @@
 namespace cm::headsurface {
 
 using meshquery::ClosestPoint;
+using meshquery::ClosestPoints;
 using meshquery::RayHit;
+using meshquery::RayHits;
 
 class HeadSurface : public meshquery::MeshQuery {
  public:

@@ -170,10 +170,11 @@ RayHit MeshQuery::ray_cast(const Eigen::Vector3d& origin, const Eigen::Vector3d&
   return best;
 }
 
-std::vector<RayHit> MeshQuery::ray_cast(const PointMatrix& origins, const PointMatrix& directions) const {
+RayHits MeshQuery::ray_cast(const PointMatrix& origins, const PointMatrix& directions) const {
   if (origins.rows() != directions.rows()) throw InputError("ray_cast: origins and directions differ in number");
   const long n = origins.rows();
-  std::vector<RayHit> out(n);
+  RayHits batch{std::vector<RayHit>(size_t(n))};
+  std::vector<RayHit>& out = batch.hits;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   for (long b = 0; b < n; b += 16)
@@ -210,7 +211,7 @@ std::vector<RayHit> MeshQuery::ray_cast(const PointMatrix& origins, const PointM
         if (!out[b + k].hit || h.distance_mm < out[b + k].distance_mm) out[b + k] = h;
       }
     }
-  return out;
+  return batch;
 }
 
 ClosestPoint MeshQuery::closest_point(const Eigen::Vector3d& p) const {
@@ -225,6 +226,12 @@ ClosestPoint MeshQuery::closest_point(const Eigen::Vector3d& p) const {
   rtcInitPointQueryContext(&ctx);
   rtcPointQuery(scene_->scene, &query, &ctx, nearest_callback, &q);
   return {q.point, q.best, q.face, q.barycentric.minCoeff() > 1e-6};
+}
+
+ClosestPoints MeshQuery::closest_points(const PointMatrix& points) const {
+  ClosestPoints out;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) out.points.push_back(closest_point(points.row(i).transpose()));
+  return out;
 }
 
 std::vector<int> MeshQuery::faces_within(const Eigen::Vector3d& p, double radius_mm) const {
@@ -275,6 +282,12 @@ double MeshQuery::signed_distance(const Eigen::Vector3d& p) const {
   if (c.in_face_interior && c.distance_mm > 1e-9)
     return face_normal(c.face).dot(p - c.point) > 0 ? c.distance_mm : -c.distance_mm;
   return inside(p) ? -c.distance_mm : c.distance_mm;
+}
+
+Eigen::VectorXd MeshQuery::signed_distances(const PointMatrix& points) const {
+  Eigen::VectorXd d(points.rows());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) d(i) = signed_distance(points.row(i).transpose());
+  return d;
 }
 
 }  // namespace cm::meshquery

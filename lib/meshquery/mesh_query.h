@@ -15,10 +15,12 @@
 // alternative closest-point backend. Throws cm::InputError for an invalid mesh (validate_mesh)
 // and when Embree cannot build the scene.
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/describe.h"
 #include "core/point_matrix.h"
 #include "core/triangle_mesh.h"
 
@@ -39,6 +41,27 @@ struct ClosestPoint {
   bool in_face_interior = false;  // all barycentric weights > 1e-6 (not on an edge or vertex)
 };
 
+// The batched queries' results, one record per query row, described as columns.
+struct RayHits {
+  std::vector<RayHit> hits;
+};
+CM_DESCRIBE(RayHits, "first hits of rays; NaN distance and point, face -1 where a ray misses",
+            (hit, numbers(column(&RayHits::hits, &RayHit::hit)), "(N,) bool"),
+            (distance, column(&RayHits::hits, [](const RayHit& h) { return h.hit ? h.distance_mm : std::nan(""); }),
+             "(N,) mm"),
+            (point,
+             column(&RayHits::hits,
+                    [](const RayHit& h) { return h.hit ? h.point : Eigen::Vector3d::Constant(std::nan("")).eval(); }),
+             "(N, 3)"),
+            (face, numbers(column(&RayHits::hits, &RayHit::face)), "(N,)"))
+struct ClosestPoints {
+  std::vector<ClosestPoint> points;
+};
+CM_DESCRIBE(ClosestPoints, "closest surface points",
+            (point, column(&ClosestPoints::points, &ClosestPoint::point), "(N, 3)"),
+            (distance, column(&ClosestPoints::points, &ClosestPoint::distance_mm), "(N,) mm"),
+            (face, numbers(column(&ClosestPoints::points, &ClosestPoint::face)), "(N,)"))
+
 class MeshQuery {
  public:
   // `source` names the mesh in error messages.
@@ -53,14 +76,19 @@ class MeshQuery {
   // reported distance is along the normalised direction).
   RayHit ray_cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min = 0,
                   double t_max = 1e30) const;
-  // Rows of origins and directions (N x 3), cast 16 at a time (rtcIntersect16).
-  std::vector<RayHit> ray_cast(const PointMatrix& origins, const PointMatrix& directions) const;
+  // Rows of origins and directions (N x 3), cast 16 at a time (rtcIntersect16); InputError when
+  // their numbers of rows differ.
+  RayHits ray_cast(const PointMatrix& origins, const PointMatrix& directions) const;
 
   ClosestPoint closest_point(const Eigen::Vector3d& p) const;
+  // closest_point of each row of points (N x 3).
+  ClosestPoints closest_points(const PointMatrix& points) const;
   // All faces with some point within radius_mm of p, ascending.
   std::vector<int> faces_within(const Eigen::Vector3d& p, double radius_mm) const;
   bool inside(const Eigen::Vector3d& p) const;
   double signed_distance(const Eigen::Vector3d& p) const;
+  // signed_distance of each row of points (N x 3), mm.
+  Eigen::VectorXd signed_distances(const PointMatrix& points) const;
 
   Eigen::Vector3d face_normal(int face) const;
 

@@ -17,15 +17,20 @@ void check_finite(const Pose& T, const char* what) {
 }  // namespace
 
 TrajectoryPlan plan_trajectory(const headsurface::HeadSurface& head, const TrajectoryRequest& req,
-                               const RobotPlacement* robot) {
+                               const std::optional<RobotPlacement>& robot) {
   check_finite(req.target, "target");
-  Pose start = req.start;
+  if (robot ? req.start || !req.start_joints : !req.start || req.start_joints)
+    throw InputError(robot ? "plan trajectory: with a robot give the start joints (start_joints, --start-joints; the "
+                             "start pose follows by forward kinematics), not a start pose"
+                           : "plan trajectory: give the start coil pose (start, --start-pose), or a robot and its "
+                             "start joints (start_joints, --start-joints)");
+  Pose start = req.start.value_or(Pose::Identity());
   if (robot) {
     check_finite(robot->image_to_robot, "image-to-robot");
     check_finite(robot->tool, "tool");
-    if (!req.start_joints.allFinite()) throw InputError("plan trajectory: the start joints are not finite");
+    if (!req.start_joints->allFinite()) throw InputError("plan trajectory: the start joints are not finite");
     start =
-        rigid_inverse(robot->image_to_robot) * robot::forward_kinematics(robot->robot, req.start_joints) * robot->tool;
+        rigid_inverse(robot->image_to_robot) * robot::forward_kinematics(robot->robot, *req.start_joints) * robot->tool;
   }
   check_finite(start, "start");
   const TrajectoryHeuristic& P = req.heuristic;
@@ -69,7 +74,7 @@ TrajectoryPlan plan_trajectory(const headsurface::HeadSurface& head, const Traje
   if (!robot) return out;
 
   PathRequest pr;
-  pr.start_deg = req.start_joints;
+  pr.start_deg = *req.start_joints;
   pr.flange_to_coil = robot->tool;
   pr.objective = req.objective;
   pr.solver = req.solver;
@@ -95,8 +100,8 @@ TrajectoryPlan plan_trajectory(const headsurface::HeadSurface& head, const Traje
     j.pitch_deg = out.path->poses[i].pitch_deg;
     j.robot_coil_pose = robot::forward_kinematics(robot->robot, out.path->poses[i].q_deg) * robot->tool;
   }
-  out.poses[0].joints_deg = req.start_joints;
-  out.poses[0].configuration = robot::configuration_of(robot->robot, req.start_joints);
+  out.poses[0].joints_deg = *req.start_joints;
+  out.poses[0].configuration = robot::configuration_of(robot->robot, *req.start_joints);
   out.robot_name = robot->robot.name;
   out.objective = objective_name(req.objective);
   return out;

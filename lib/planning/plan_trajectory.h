@@ -10,7 +10,8 @@
 //    joint-interpolated move between consecutive chosen poses is checked for the casing, the handle
 //    and the robot links (capsules), sampled <= 1 mm / 1 deg apart. The start is where the coil is:
 //    only the moves away from it must stay clear.
-// Throws InputError for bad input (non-finite poses, limits <= 0), an unreachable pose (naming it and
+// Throws InputError for bad input (non-finite poses, limits <= 0, a start pose with a robot or start
+// joints without one, or neither), an unreachable pose (naming it and
 // why) and when no collision-free path exists (naming the pose and the part). Units mm, degrees.
 #include <cmath>
 #include <optional>
@@ -36,10 +37,10 @@ struct RobotPlacement {
 };
 
 struct TrajectoryRequest {
-  Pose start = Pose::Identity();  // ^I T_C^s; with a robot: ignored (FK of start_joints)
-  robot::Joints start_joints = robot::Joints::Zero();
-  Pose target = Pose::Identity();         // ^I T_C^e
-  std::optional<Eigen::Vector3d> centre;  // head centre m; default: the surface's area centroid
+  std::optional<Pose> start;                  // ^I T_C^s, without a robot
+  std::optional<robot::Joints> start_joints;  // with a robot (the start pose follows by FK)
+  Pose target = Pose::Identity();             // ^I T_C^e
+  std::optional<Eigen::Vector3d> centre;      // head centre m; default: the surface's area centroid
   TrajectoryHeuristic heuristic;
   bool check_collisions = true;
   CollisionModel collision;
@@ -122,7 +123,7 @@ CM_DESCRIBE(TrajectoryPlan,
                 "objective value of the joint path (NaN without a robot)"))
 
 TrajectoryPlan plan_trajectory(const headsurface::HeadSurface& head, const TrajectoryRequest& request,
-                               const RobotPlacement* robot = nullptr);
+                               const std::optional<RobotPlacement>& robot = std::nullopt);
 
 // The JSON of `corticomap plan trajectory` (and Python's to_dict).
 nlohmann::json to_json(const TrajectoryPlan& plan);

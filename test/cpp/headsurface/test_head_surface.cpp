@@ -64,7 +64,7 @@ TEST(HeadSurface, RayHitsMatchClosedFormSphere) {
     O.row(i) = o.transpose();
     D.row(i) = (aim - o).normalized().transpose();
   }
-  const auto batch = s.ray_cast(O, D);
+  const auto batch = s.ray_cast(O, D).hits;
   for (int i = 0; i < 64; ++i) {
     const Eigen::Vector3d o = O.row(i).transpose(), d = D.row(i).transpose();
     // |o + t d|^2 = R^2, nearer root.
@@ -123,6 +123,27 @@ TEST(HeadSurface, ClosestPointsMatchBruteForce) {
     const ClosestPoint c = s.closest_point(p);
     EXPECT_NEAR(c.distance_mm, best, 1e-9) << k;
     EXPECT_LT((c.point - bp).norm(), 1e-9) << k;
+  }
+}
+
+TEST(HeadSurface, BatchedClosestPointsAndSignedDistancesAreThePerPointQueries) {
+  const HeadSurface s(test::icosphere(3, 80));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-160, 160);
+  PointMatrix P(40, 3);
+  for (long i = 0; i < P.rows(); ++i) P.row(i) = Eigen::RowVector3d(u(rng), u(rng), u(rng));
+  const ClosestPoints c = s.closest_points(P);
+  const Eigen::VectorXd d = s.signed_distances(P);
+  ASSERT_EQ(c.points.size(), size_t(P.rows()));
+  ASSERT_EQ(d.size(), P.rows());
+  for (long i = 0; i < P.rows(); ++i) {
+    const Eigen::Vector3d p = P.row(i).transpose();
+    const ClosestPoint one = s.closest_point(p);
+    EXPECT_EQ(c.points[size_t(i)].face, one.face) << i;
+    EXPECT_EQ(c.points[size_t(i)].point, one.point) << i;
+    EXPECT_EQ(c.points[size_t(i)].distance_mm, one.distance_mm) << i;
+    EXPECT_EQ(d(i), s.signed_distance(p)) << i;
+    EXPECT_NEAR(std::abs(d(i)), one.distance_mm, 1e-12) << i;
   }
 }
 

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <random>
 
+#include "core/input_error.h"
 #include "planning/layered_path.h"
+#include "planning/weight_matrix_path.h"
 
 using namespace cm::planning;
 
@@ -90,4 +92,37 @@ TEST(LayeredPath, SingleLayerAndBadSizes) {
   EXPECT_EQ(graph_algorithm_path({1}, w).vertex.size(), 1u);
   EXPECT_THROW(minmax_dp_path({2, 3}, w), std::invalid_argument);
   EXPECT_THROW(graph_algorithm_path({1, 0}, w), std::invalid_argument);
+}
+
+TEST(LayeredPath, WeightMatricesGiveTheBruteForceOptimumAndNameABadMatrix) {
+  std::mt19937_64 rng(13);
+  for (int trial = 0; trial < 100; ++trial) {
+    const auto g = random_graph(rng, 7, 5, trial % 2 == 0);
+    std::vector<Eigen::MatrixXd> weights;
+    for (size_t i = 0; i + 1 < g.sizes.size(); ++i) {
+      Eigen::MatrixXd m(g.sizes[i], g.sizes[i + 1]);
+      for (int a = 0; a < m.rows(); ++a)
+        for (int b = 0; b < m.cols(); ++b) m(a, b) = g.weight(int(i), a, b);
+      weights.push_back(m);
+    }
+    const double truth = brute_force(g, 0, 0, 0.0);
+    for (PathSolver s : {PathSolver::optimal, PathSolver::dp, PathSolver::graph}) {
+      const LayeredPath p = weight_matrix_path(weights, s);
+      EXPECT_EQ(p.value, truth) << trial;
+      EXPECT_EQ(p.vertex.size(), g.sizes.size()) << trial;
+      EXPECT_EQ(path_value(p.vertex, [&g](int i, int a, int b) { return g.weight(i, a, b); }), truth) << trial;
+    }
+    EXPECT_GE(weight_matrix_path(weights, PathSolver::greedy).value, truth);
+  }
+  const Eigen::MatrixXd first = Eigen::MatrixXd::Ones(1, 2);
+  try {
+    weight_matrix_path({first, Eigen::MatrixXd::Ones(3, 1)});
+    ADD_FAILURE() << "rows 3 after 2 columns accepted";
+  } catch (const cm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("weights[1] must have shape"), std::string::npos) << e.what();
+  }
+  Eigen::MatrixXd nan = Eigen::MatrixXd::Ones(2, 1);
+  nan(1, 0) = std::nan("");
+  EXPECT_THROW(weight_matrix_path({first, nan}), cm::InputError);
+  EXPECT_THROW(weight_matrix_path({Eigen::MatrixXd(1, 0)}), cm::InputError);
 }
