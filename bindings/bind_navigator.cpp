@@ -31,14 +31,9 @@ void bind_navigator(py::module_& m) {
   nv.attr("DEFAULT_LOCALITE_FRAME") = localite_frame_name(NO{}.localite_frame);  // for the CLI's --localite-frame
   def_options<NO>(nv, "read", &read_navigator,
                   "reads a Localite TriggerMarkers/InstrumentMarkers XML or a Brainsight text export", "path"_a);
-  nv.def(
-      "records",
-      [](const NS& s, const std::optional<Eigen::MatrixXd>& responses, const std::vector<std::string>& muscles) {
-        return tracked_records(s, responses.value_or(Eigen::MatrixXd()), muscles);
-      },
-      "session"_a, "responses"_a = py::none(), "muscles"_a = std::vector<std::string>{},
-      "the tracked pulses with responses (the session's own or the given (n, m) ones, e.g. MEPs), untracked and "
-      "incomplete pulses dropped and named");
+  nv.def("records", &tracked_records, "session"_a, "responses"_a = py::none(), "muscles"_a = std::vector<std::string>{},
+         "the tracked pulses with responses (the session's own or the given (n, m) ones, e.g. MEPs), untracked and "
+         "incomplete pulses dropped and named");
   nv.def(
       "write_targets",
       [](const std::string& path, const std::string& format, const std::vector<Pose>& poses,

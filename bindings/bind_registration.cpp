@@ -29,9 +29,7 @@ void bind_registration(py::module_& m) {
   reg.def(
       "landmark_transform",
       [](const PointMatrix& head, const PointMatrix& image, const Names& names) {
-        LandmarkTransform t = landmark_transform(head, image);
-        t.names = names;
-        return t;
+        return landmark_transform(head, image, names);
       },
       "head"_a, "image"_a, "names"_a = Names{},
       "^I T_H from >= 3 non-collinear landmark pairs and its FRE (mm); names label the residuals in to_dict().");
@@ -56,19 +54,14 @@ void bind_registration(py::module_& m) {
       [](const PointMatrix& vertices, const MeshFaces& faces, const PointMatrix& points,
          const PointMatrix& head_landmarks, const PointMatrix& image_landmarks, const Names& names,
          const IcpOptions& o) {
-        HeadRegistration r = register_head(SurfaceClosestPoint(mesh_from_numpy(vertices, faces)), points,
-                                           head_landmarks, image_landmarks, o);
-        r.landmarks.names = names;
-        return r;
+        return register_head(SurfaceClosestPoint(mesh_from_numpy(vertices, faces)), points, head_landmarks,
+                             image_landmarks, o, names);
       },
       "[Matthaeus2008] §3.3.3: landmark transform (Horn) then ICP with outlier deletion (CLI `register`).",
       "vertices"_a, "faces"_a, "points"_a, "head_landmarks"_a, "image_landmarks"_a, "landmark_names"_a = Names{});
   reg.def(
       "target_errors",
-      [](const Pose& T, const PointMatrix& head, const PointMatrix& image) {
-        require_rigid(T, "T");
-        return Eigen::VectorXd(target_errors(T, head, image));
-      },
+      [](const Pose& T, const PointMatrix& head, const PointMatrix& image) { return target_errors(T, head, image); },
       "T"_a, "head"_a, "image"_a, "|T head_i - image_i| (mm).");
   reg.def("read_fiducials", &read_fiducials, "path"_a,
           "meshes/fsaverage_fiducials.json: {name: (3,) mm} with nasion, lpa, rpa and the 10-20 positions.");

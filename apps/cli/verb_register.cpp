@@ -37,14 +37,11 @@ int run_register(const std::vector<std::string>& args) {
   const registration::NamedPointPairs lm = registration::read_named_point_pairs(lm_path);
   registration::IcpOptions o;
   read_struct_options(vm, o);
-  if (o.outlier_factor <= 0 || o.tolerance <= 0 || o.max_iterations < 1)
-    throw InputError("--outlier-factor and --tolerance must be > 0, --max-iterations >= 1");
 
   const auto t0 = std::chrono::steady_clock::now();
   registration::LandmarkTransform start;
   try {
-    start = registration::landmark_transform(lm.head, lm.image);
-    start.names = lm.names;
+    start = registration::landmark_transform(lm.head, lm.image, lm.names);
   } catch (const InputError& e) {
     throw_input_error(lm_path, 0, e.what());
   }

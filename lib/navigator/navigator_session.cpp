@@ -33,10 +33,11 @@ void to_json(nlohmann::json& j, const NavigatorSession& s) {
                      {"warnings", s.warnings}};
 }
 
-TrackedRecords tracked_records(const NavigatorSession& s, const Eigen::MatrixXd& responses,
+TrackedRecords tracked_records(const NavigatorSession& s, const std::optional<Eigen::MatrixXd>& given,
                                const std::vector<std::string>& muscles) {
   const size_t n = s.pulses.size();
-  const bool external = responses.size() > 0;
+  const bool external = given.has_value();
+  const Eigen::MatrixXd responses = given.value_or(Eigen::MatrixXd());
   if (external && static_cast<size_t>(responses.rows()) != n)
     throw InputError(located(s.path, 0,
                              "the navigator file has " + std::to_string(n) + " pulses but " +

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,8 +79,8 @@ void to_json(nlohmann::json& j, const NavigatorSession& s);
 
 // The pulses that can be mapped, as stimulation records: tracked ones with finite responses for
 // every muscle in `muscles` (all of the session's when empty; responses may also be given per pulse
-// in `responses`, pulses x muscles, e.g. MEPs from EMG). didt: the recorded value; when no pulse has
-// one, 1e6 A/s for all (a warning). kept[i] is the session pulse index of record i. A pulse that is
+// in `responses`, pulses x muscles, e.g. MEPs from EMG; none: the session's own). didt: the recorded value; when no
+// pulse has one, 1e6 A/s for all (a warning). kept[i] is the session pulse index of record i. A pulse that is
 // untracked, lacks didt while others have it, or has a missing response is dropped and named in
 // `dropped` (reason per pulse); nothing is dropped silently. The records are not checked for the
 // >= 3 pulses a map needs (mapping::make_stimulation_records does that).
@@ -100,7 +101,8 @@ CM_DESCRIBE(TrackedRecords, "The mappable pulses of a session",
                 responses, [](const TrackedRecords& t) { return t.records.responses; }, "(n, m)"),
             (kept, "session pulse index of each record"),
             (dropped, "(session pulse index, reason) of each pulse not mapped"), (warnings))
-TrackedRecords tracked_records(const NavigatorSession& session, const Eigen::MatrixXd& responses = {},
+TrackedRecords tracked_records(const NavigatorSession& session,
+                               const std::optional<Eigen::MatrixXd>& responses = std::nullopt,
                                const std::vector<std::string>& muscles = {});
 
 }  // namespace cm::navigator

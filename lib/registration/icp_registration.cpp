@@ -106,12 +106,17 @@ Eigen::Matrix4d icp_run(const SurfaceClosestPoint& surface, const PointMatrix& p
 
 }  // namespace
 
-LandmarkTransform landmark_transform(const PointsRef& head, const PointsRef& image) {
+LandmarkTransform landmark_transform(const PointsRef& head, const PointsRef& image,
+                                     const std::vector<std::string>& names) {
   if (head.rows() != image.rows())
     throw InputError("landmarks: " + std::to_string(head.rows()) + " head positions but " +
                      std::to_string(image.rows()) + " image positions");
   if (head.rows() < 3) throw InputError("landmarks: need at least 3 landmarks, got " + std::to_string(head.rows()));
+  if (!names.empty() && names.size() != size_t(head.rows()))
+    throw InputError("landmarks: " + std::to_string(names.size()) + " names for " + std::to_string(head.rows()) +
+                     " landmarks");
   LandmarkTransform r;
+  r.names = names;
   try {
     r.T = horn_absolute_orientation(columns(head), columns(image));
   } catch (const InputError&) {
@@ -128,6 +133,10 @@ IcpResult icp(const SurfaceClosestPoint& surface, const PointsRef& points, const
               const IcpOptions& o) {
   const Eigen::Index n = points.rows();
   if (n < 3) throw InputError("icp: need at least 3 digitised points, got " + std::to_string(n));
+  if (!(o.outlier_factor > 0) || !(o.tolerance > 0) || o.max_iterations < 1 || o.max_rounds < 1)
+    throw InputError(
+        "icp: outlier_factor (--outlier-factor) and tolerance (--tolerance) must be > 0, max_iterations "
+        "(--max-iterations) and max_rounds >= 1");
   require_finite(points.data(), size_t(n), 3, "icp: points");
   require_rigid(start, "icp: start");
   IcpResult r;
@@ -173,14 +182,15 @@ IcpResult icp(const SurfaceClosestPoint& surface, const PointsRef& points, const
 
 HeadRegistration register_head(const SurfaceClosestPoint& surface, const PointsRef& points,
                                const PointsRef& head_landmarks, const PointsRef& image_landmarks,
-                               const IcpOptions& options) {
+                               const IcpOptions& options, const std::vector<std::string>& landmark_names) {
   HeadRegistration r;
-  r.landmarks = landmark_transform(head_landmarks, image_landmarks);
+  r.landmarks = landmark_transform(head_landmarks, image_landmarks, landmark_names);
   r.icp = icp(surface, points, r.landmarks.T, options);
   return r;
 }
 
 Eigen::VectorXd target_errors(const Eigen::Matrix4d& T, const PointsRef& head, const PointsRef& image) {
+  require_rigid(T, "target errors: T");
   if (head.rows() != image.rows()) throw InputError("targets: head and image positions differ in number");
   return (transformed(T, head) - image).rowwise().norm();
 }

@@ -28,8 +28,10 @@ CM_DESCRIBE(LandmarkTransform, "^I T_H from landmark pairs, minimising sum |imag
             (fre_rms, "RMS of the residuals (fiducial registration error), mm"),
             (names, "of the landmarks, for reports (empty: '1', '2', ...)"))
 
-// Throws InputError for fewer than 3 landmarks, different counts, or collinear landmarks.
-LandmarkTransform landmark_transform(const PointsRef& head, const PointsRef& image);
+// Throws InputError for fewer than 3 landmarks, different counts, collinear landmarks, or names
+// (optional, for reports) that are not one per landmark.
+LandmarkTransform landmark_transform(const PointsRef& head, const PointsRef& image,
+                                     const std::vector<std::string>& names = {});
 
 struct IcpOptions {
   int max_iterations = 500;     // per ICP run
@@ -65,7 +67,8 @@ CM_DESCRIBE(IcpResult, "point-to-point ICP with 3 x RMS outlier deletion", (T, "
             (iterations, "ICP iterations over all runs"), (rounds, "ICP runs"), (outliers, "deleted points"),
             (rms, "of the distances of the kept points, mm"), (mean, "mm"), (max, "mm"))
 
-// ICP from `start`; points (N x 3, head frame) must be non-empty (else InputError).
+// ICP from `start`; points (N x 3, head frame) must be at least 3 and finite, start rigid, the
+// options' factor and tolerance > 0 and their counts >= 1 (else InputError).
 IcpResult icp(const SurfaceClosestPoint& surface, const PointsRef& points, const Eigen::Matrix4d& start,
               const IcpOptions& options = {});
 
@@ -76,12 +79,13 @@ struct HeadRegistration {
 CM_DESCRIBE(HeadRegistration, "CLI `register`: landmark transform, then ICP", (landmarks, "the LandmarkTransform"),
             (icp, "the IcpResult"))
 
-// landmark_transform(head_landmarks, image_landmarks), then icp from it.
+// landmark_transform(head_landmarks, image_landmarks, landmark_names), then icp from it.
 HeadRegistration register_head(const SurfaceClosestPoint& surface, const PointsRef& points,
                                const PointsRef& head_landmarks, const PointsRef& image_landmarks,
-                               const IcpOptions& options = {});
+                               const IcpOptions& options = {}, const std::vector<std::string>& landmark_names = {});
 
 // |T head_i - image_i| per target (mm): the target registration error when both are true positions.
+// Throws InputError when T is not rigid or the counts differ.
 Eigen::VectorXd target_errors(const Eigen::Matrix4d& T, const PointsRef& head, const PointsRef& image);
 
 // The one JSON form of each result (CLI `register`, Python to_dict()); mm.

@@ -6,6 +6,7 @@ import pytest
 
 import corticomap
 from corticomap import calibration, headmodel, planning, registration
+from corticomap.headsurface import HeadSurface
 from corticomap.robot import Robot
 
 NAN = float("nan")
@@ -174,3 +175,28 @@ def test_layered_minmax_path_rejects_nan_weights():
         planning.layered_minmax_path(w)
     value, vertex = planning.layered_minmax_path([np.array([[1.0, 2.0]]), np.array([[3.0], [1.0]])])
     assert value == 2.0 and list(vertex) == [0, 1, 0]
+
+
+def test_plan_trajectory_names_the_start_it_needs():
+    head = HeadSurface(*octahedron())
+    with pytest.raises(ValueError, match=r"give the start coil pose \(start, --start-pose\)"):
+        planning.plan_trajectory(head, pose())
+    with pytest.raises(ValueError, match="give the start coil pose"):  # start joints without a robot
+        planning.plan_trajectory(head, pose(), start=pose(), start_joints=np.zeros(6))
+    with pytest.raises(ValueError, match="with a robot give the start joints"):
+        planning.plan_trajectory(head, pose(), start=pose(), robot="kuka-kr6-r700", start_joints=np.zeros(6))
+
+
+def test_registration_checks_landmark_names_target_transform_and_icp_options():
+    P = np.random.default_rng(2).normal(size=(5, 3)) * 50
+    with pytest.raises(ValueError, match="2 names for 5 landmarks"):
+        registration.landmark_transform(P, P, names=["a", "b"])
+    assert registration.landmark_transform(P, P, names=list("abcde")).names == list("abcde")
+    T = np.eye(4)
+    T[:3, :3] *= 2
+    with pytest.raises(ValueError, match="target errors: T"):
+        registration.target_errors(T, P, P)
+    v, f = octahedron()
+    for bad in ({"tolerance": 0.0}, {"outlier_factor": -1.0}, {"max_iterations": 0}, {"max_rounds": 0}):
+        with pytest.raises(ValueError, match="icp: outlier_factor"):
+            registration.icp(v, f, v * 1.01, np.eye(4), **bad)
