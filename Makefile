@@ -47,11 +47,16 @@ test-python:
 demo: build
 	bash scripts/demo.sh $(BUILD)
 
-# The whole benchmark (field, map, plan), 5 interleaved repeats with the baselines: medians and spreads,
-# machine and load; writes out/bench/bench.json and the generated section of docs/benchmarks.md.
+# The whole benchmark (field, map, plan), 11 interleaved repeats with the baselines: medians and spreads,
+# machine and load; writes out/bench/bench.json and the generated section of docs/benchmarks.md, which
+# also says which medians lie outside the previous run's min-max (the previous bench.json, kept as
+# out/bench/bench-previous.json).
 bench: build
 	@mkdir -p out/bench
-	$(PYTHON) -m corticomap.bench all --repeats 5 --out out/bench/bench.json --doc docs/benchmarks.md
+	@prev=; if [ -f out/bench/bench.json ]; then cp out/bench/bench.json out/bench/bench-previous.json; \
+	  prev="--previous out/bench/bench-previous.json"; fi; \
+	echo "$(PYTHON) -m corticomap.bench all --repeats 11 --out out/bench/bench.json --doc docs/benchmarks.md $$prev"; \
+	$(PYTHON) -m corticomap.bench all --repeats 11 --out out/bench/bench.json --doc docs/benchmarks.md $$prev
 
 # Static checks: formatting (clang-format), clang-tidy over lib/ (.clang-tidy; needs the build's
 # compile_commands.json; files unchanged since their last clean check are skipped), ruff over the

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bindings" / "python"))
-from corticomap.bench_suite import reproduced  # noqa: E402
+from corticomap.bench_suite import previous_run  # noqa: E402
 
 
 def main():
@@ -27,12 +27,12 @@ def main():
         except (OSError, json.JSONDecodeError) as e:
             print(f"bench_reproducibility: {path}: {e}", file=sys.stderr)
             return 2
-    r = reproduced(*runs)
+    r = previous_run(*runs)
     n = len(r["inside"]) + len(r["outside"])
     print(f"{len(r['inside'])} of {n} medians of {a.later} fall inside the min-max of {a.earlier}")
-    for key, median, lo, hi in r["outside"]:
-        ref = hi if median > hi else lo
-        print(f"  {key:45s} {median:.4g} outside {lo:.4g} - {hi:.4g} ({(median / ref - 1) * 100:+.1f} %)")
+    for key, median, lo, hi, distance in r["outside"]:
+        moved = f"{distance * 100:+.1f} %" if distance is not None else "from 0"
+        print(f"  {key:45s} {median:.4g} outside {lo:.4g} - {hi:.4g} ({moved})")
     return 0
 
 

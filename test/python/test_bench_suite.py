@@ -99,3 +99,36 @@ def test_machine_bounds_follow_the_documented_cost_model():
         t_divider = n_pairs / pairs + (n_sqrt - n_pairs) / sqrt + (n_div - n_pairs) / div
         bound = 1.0 / max(n_fma / fma, t_divider, nbytes / bw)
         assert f[f"{name}_bound_per_s_opencl"] == pytest.approx(bound, rel=1e-12)
+
+
+def test_previous_run_reports_the_distance_from_the_range_and_its_table():
+    def run(values, cpu="X"):
+        return {"machine": {"commit": "abc1234", "date": "d", "cpu": cpu},
+                "figures": {k: bench_suite.summarise(v) for k, v in values.items()}, "ratios": {}}
+
+    earlier = run({"a_s": [1.0, 1.2, 1.1], "b_per_s": [5, 6, 7], "z_s": [0.0, 0.0, 0.0]})
+    later = run({"a_s": [1.19, 1.2, 1.21], "b_per_s": [7.5, 8, 9], "z_s": [1, 1, 1]}, cpu="Y")
+    p = bench_suite.previous_run(earlier, later)
+    assert p["inside"] == ["a_s"] and not p["same_cpu"] and p["commit"] == "abc1234"
+    (kb, mb, lob, hib, db), (kz, mz, _, _, dz) = p["outside"]
+    assert (kb, mb, lob, hib) == ("b_per_s", 8.0, 5.0, 7.0) and abs(db - (8.0 / 7.0 - 1)) < 1e-12
+    assert kz == "z_s" and mz == 1.0 and dz is None  # a range ending at 0 has no relative distance
+    text = "\n".join(bench_suite.previous_run_markdown(p))
+    assert "1 of 3 medians" in text and "another CPU: X" in text and "| `b_per_s` | 8 | 5 – 7 | +14.3 % |" in text
+    result = {"machine": {"date": "d", "commit": "c", "cpu": "Y", "cores": 2, "opencl_device": "none", "os": "o",
+                          "python": "3", "numpy": "2"}, "repeats": 3, "seconds": 1.0,
+              "load_average_before": (0, 0, 0), "load_average_after": (0, 0, 0), "ratios": {},
+              "figures": later["figures"], "case": {}, "previous": p}
+    assert text in bench_suite.markdown(result, "cmd")
+
+
+def test_previous_run_that_is_not_an_earlier_result_is_exit_2_before_any_benchmark(tmp_path, capsys):
+    bad = tmp_path / "prev.json"
+    for text in ("{not json", '{"figures": {"a_s": 3}, "ratios": {}}', "[1, 2]"):
+        bad.write_text(text)
+        assert bench_suite.main(["--previous", str(bad), "--parts", "plan", "--repeats", "1"]) == 2
+        err = capsys.readouterr().err
+        assert str(bad) in err and "expected the JSON of an earlier --out" in err
+    missing = tmp_path / "none.json"
+    assert bench_suite.main(["--previous", str(missing), "--repeats", "1"]) == 2
+    assert str(missing) in capsys.readouterr().err

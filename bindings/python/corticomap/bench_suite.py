@@ -23,6 +23,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[3]
+# 11 repeats: with 5, the median of a second run falls inside the first run's min-max with probability
+# 0.83 per figure even when every repeat is an independent draw of one distribution (0.97 with 9, 0.988 with
+# 11), so 5 repeats cannot show that ~60 figures reproduce (docs/benchmarks.md, reproducibility).
+DEFAULT_REPEATS = 11
 # Speed-ups, formed per repeat: (name, numerator key, denominator key), so that > 1 means the measured
 # path is faster than its baseline (rates: measured / baseline; times: baseline / measured).
 RATIOS = (
@@ -92,7 +96,7 @@ def machine():
             "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
 
 
-def run_suite(repeats=5, parts=("field", "map", "plan"), field_seconds=0.5, map_cpu=True, progress=None):
+def run_suite(repeats=DEFAULT_REPEATS, parts=("field", "map", "plan"), field_seconds=0.5, map_cpu=True, progress=None):
     """The benchmark figures over `repeats` interleaved repeats (see the module doc). Returns a dict
     {"machine", "repeats", "load_average_before", "load_average_after", "figures": {key: summary},
     "ratios": {name: summary}, "seconds"}."""
@@ -163,7 +167,39 @@ def markdown(result, command):
     lines += ["", "Spread = (max − min) / median over the repeats of this run. Units: `_s` seconds, `_ms` "
               "milliseconds, `_per_s` per second, `_mb` MB.", "",
               "Benchmark case: " + ", ".join(f"`{k}` = {v:g}" for k, v in result["case"].items()) + "."]
+    if "previous" in result:
+        lines += ["", *previous_run_markdown(result["previous"])]
     return "\n".join(lines)
+
+
+def previous_run(earlier, later):
+    """How `later` (a run_suite result) reproduces `earlier`: {"commit", "date", "cpu", "same_cpu", "inside",
+    "outside"}, where inside and outside are those of reproduced(earlier, later) (figures whose median in
+    `later` falls inside or outside `earlier`'s min-max) and outside's entries gain the relative distance of
+    the median from the nearer end of that range."""
+    r = reproduced(earlier, later)
+    m = earlier.get("machine", {})
+    outside = []
+    for k, med, lo, hi in r["outside"]:
+        end = hi if med > hi else lo
+        outside.append((k, med, lo, hi, med / end - 1 if end else None))
+    return {"commit": m.get("commit", "unknown"), "date": m.get("date", "unknown"), "cpu": m.get("cpu", "unknown"),
+            "same_cpu": m.get("cpu") == later.get("machine", {}).get("cpu"), "inside": r["inside"],
+            "outside": outside}
+
+
+def previous_run_markdown(p):
+    """The generated section's paragraph and table on how this run reproduces the previous one."""
+    n = len(p["inside"]) + len(p["outside"])
+    lines = [f"**Against the previous run** (commit {p['commit']}, {p['date']}"
+             + ("" if p["same_cpu"] else f", another CPU: {p['cpu']}") + f"): {len(p['inside'])} of {n} medians "
+             "of this run lie inside the previous run's min – max."]
+    if p["outside"]:
+        lines += ["", "| outside the previous run's min – max | this run's median | previous min – max | "
+                  "distance from the range |", "|---|---|---|---|"]
+        lines += [f"| `{k}` | {med:.4g} | {lo:.4g} – {hi:.4g} | " + (f"{100 * d:+.1f} %" if d is not None else "–")
+                  + " |" for k, med, lo, hi, d in p["outside"]]
+    return lines
 
 
 def main(argv):
@@ -172,14 +208,26 @@ def main(argv):
 
     p = argparse.ArgumentParser(prog="python -m corticomap.bench all", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--repeats", type=int, default=DEFAULT_REPEATS)
     p.add_argument("--parts", default="field,map,plan", help="comma list of field, map, plan")
     p.add_argument("--json", action="store_true", help="print the result as JSON (else the markdown tables)")
     p.add_argument("--out", help="also write the JSON result here")
     p.add_argument("--doc", help="also replace the generated section of this markdown file (docs/benchmarks.md: "
                    "between <!-- bench:begin --> and <!-- bench:end -->)")
     p.add_argument("--no-cpu", action="store_true", help="skip the CPU reference in the mapping benchmark")
+    p.add_argument("--previous", help="an earlier run's JSON (--out): report which medians of this run lie inside "
+                   "its min - max (make bench: the previous out/bench/bench.json, kept as bench-previous.json)")
     a = p.parse_args(argv)
+    earlier = None
+    if a.previous:
+        try:
+            with open(a.previous, encoding="utf-8") as f:
+                earlier = json.load(f)
+            reproduced(earlier, earlier)  # checked before the run: a figure without min, median, max fails here
+        except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+            print(f"python -m corticomap.bench all: --previous {a.previous}: {e!r}; expected the JSON of an earlier "
+                  "--out, with 'figures' and 'ratios' of median, min and max", file=sys.stderr)
+            return 2
     command = "python -m corticomap.bench all " + " ".join(argv)
 
     def progress(done, total):
@@ -187,6 +235,8 @@ def main(argv):
 
     result = run_suite(a.repeats, a.parts.split(","), map_cpu=not a.no_cpu, progress=progress)
     result["command"] = command.strip()
+    if earlier is not None:
+        result["previous"] = previous_run(earlier, result)
     text = json.dumps(result, indent=2)
     if a.out:
         tmp = f"{a.out}.tmp-{os.getpid()}"
