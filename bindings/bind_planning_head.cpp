@@ -18,6 +18,7 @@ using V3 = Eigen::Vector3d;
 
 void bind_planning_head(py::module_& m) {
   auto hs = m.def_submodule("headsurface", "Embree queries on a closed head surface (mm)");
+  bind_results<headsurface::RayHits, headsurface::ClosestPoints>(hs);  // first: the signatures name them
   py::class_<HeadSurface>(hs, "HeadSurface",
                           "Embree scene over a closed triangle mesh: ray casts, closest points, neighbourhood normals, "
                           "signed distance (+ outside)")
@@ -37,8 +38,6 @@ void bind_planning_head(py::module_& m) {
       .def("signed_distance", &HeadSurface::signed_distances, "points"_a,
            "mm, + outside, - inside (ray parity: the mesh must be closed)")
       .def("centroid", &HeadSurface::centroid);
-
-  bind_results<headsurface::RayHits, headsurface::ClosestPoints>(hs);
 
   auto pl = m.def_submodule("planning");
   bind_results<CoilTarget, GridTarget, TargetGrid, HeuristicTrajectory, PathCollision, TrajectoryPlan>(pl);

@@ -99,10 +99,8 @@ int plan_ik(const std::vector<std::string>& args) {
   const auto robot = robot::Robot::load(vm["robot"].as<std::string>());
   std::optional<robot::Joints> start;
   if (vm.count("start")) start = joints_option(vm, "start");
-  const auto a = option_numbers(vm, "alpha", 6);
-  robot::Joints alpha;
-  for (int i = 0; i < 6; ++i) alpha[i] = a[i];
-  const planning::InverseReport r = planning::inverse_report(robot, pose_option(vm), tool_option(vm), start, alpha);
+  const planning::InverseReport r =
+      planning::inverse_report(robot, pose_option(vm), tool_option(vm), start, joints_option(vm, "alpha"));
   emit_plan(r, vm, outputs);
   if (r.solutions.empty()) std::cerr << "corticomap plan ik: unreachable: " << r.unreachable << "\n";
   return r.solutions.empty() ? 3 : 0;
@@ -142,7 +140,6 @@ int plan_path(const std::vector<std::string>& args) {
     }
     if (!in.eof() || req.configuration_mask == 0) throw InputError("--configurations: expected indices 0..7");
   }
-  if (!(req.alpha.array() > 0).all()) throw InputError("--alpha: weights must be positive (Eq. 3.6)");
   std::optional<double> two_step;
   if (vm.count("two-step")) two_step = vm["two-step"].as<double>();
   emit_plan(planning::plan_robot_path(robot, req, two_step), vm, outputs);

@@ -60,7 +60,6 @@ void add_robot_options(po::options_description& o) {
 planning::TargetFrame frame_option(const po::variables_map& vm) {
   planning::TargetFrame f;
   read_struct_options(vm, f);
-  if (f.anterior.norm() == 0 || f.superior.norm() == 0) throw InputError("--anterior/--superior: zero vector");
   return f;
 }
 

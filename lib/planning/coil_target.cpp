@@ -49,6 +49,11 @@ CoilTarget tangential_pose(const Eigen::Vector3d& p, const Eigen::Vector3d& n_in
 CoilTarget coil_target(const headsurface::HeadSurface& head, const TargetSpec& spec, const TargetFrame& frame) {
   if (!spec.point.allFinite()) throw InputError("coil target: the marked point is not finite");
   if (!(frame.normal_radius_mm > 0)) throw InputError("coil target: the normal radius must be > 0 mm");
+  if (!(frame.anterior.norm() > 0) || !(frame.superior.norm() > 0) || !frame.anterior.allFinite() ||
+      !frame.superior.allFinite())
+    throw InputError(
+        "coil target: the anterior and superior directions (--anterior/--superior) must be finite "
+        "non-zero vectors");
   const Eigen::Vector3d p = head.closest_point(spec.point).point;
   return tangential_pose(p, head.normal(p, frame.normal_radius_mm), spec, frame);
 }

@@ -76,6 +76,8 @@ CoilTarget tangential_pose(const Eigen::Vector3d& p, const Eigen::Vector3d& n, c
                            const TargetFrame& frame = {});
 
 // Sec. 3.4.1 in full: the closest head point to spec.point, its neighbourhood normal, then tangential_pose.
+// Throws InputError for a non-finite point, a normal radius <= 0, or a zero or non-finite anterior or
+// superior direction.
 CoilTarget coil_target(const headsurface::HeadSurface& head, const TargetSpec& spec, const TargetFrame& frame = {});
 
 // The yaw (deg, in (-180, 180]) of a coil pose whose +z is anti-parallel to n, measured as above.

@@ -200,3 +200,10 @@ def test_registration_checks_landmark_names_target_transform_and_icp_options():
     for bad in ({"tolerance": 0.0}, {"outlier_factor": -1.0}, {"max_iterations": 0}, {"max_rounds": 0}):
         with pytest.raises(ValueError, match="icp: outlier_factor"):
             registration.icp(v, f, v * 1.01, np.eye(4), **bad)
+
+
+def test_target_refuses_a_zero_anterior_or_superior_direction():
+    head = HeadSurface(*octahedron())
+    for frame in ({"anterior": (0.0, 0.0, 0.0)}, {"superior": (0.0, 0.0, 0.0)}, {"anterior": (NAN, 1.0, 0.0)}):
+        with pytest.raises(ValueError, match="anterior and superior directions"):
+            planning.target(head, [0, 0, 60], **frame)
