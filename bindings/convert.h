@@ -137,14 +137,6 @@ void bind_results(py::handle scope) {
   (bind_result<T>(scope), ...);
 }
 
-// f(p) for each row p (3,) of points (N, 3).
-template <class F>
-auto per_row(const PointMatrix& points, F f) {
-  std::vector<std::decay_t<decltype(f(Eigen::Vector3d()))>> out;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) out.push_back(f(points.row(i).transpose()));
-  return out;
-}
-
 // Option structs as keyword arguments, from their lib tables (core/option_table.h). An option
 // struct T is bound once as a Python class (bind_options) whose read-write attributes are its
 // options, named and documented as the table says (the CLI's names, '-' as '_'); a function takes
