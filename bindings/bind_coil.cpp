@@ -19,64 +19,44 @@ constexpr auto kSegment = std::tuple(&Segment::a, &Segment::b, &Segment::weight)
 constexpr auto kRing = std::tuple(&Ring::centre, &Ring::normal, &Ring::radius, &Ring::weight);
 constexpr auto kDipole = std::tuple(&Dipole::position, &Dipole::moment);
 
-// The columns of an element member: 3 for a Vector3d, 1 for a number.
-template <class M>
-constexpr long width = std::is_same_v<M, Eigen::Vector3d> ? 3 : 1;
+// An element member as its numbers in place: 3 for a Vector3d, 1 for a number.
+inline Eigen::Map<Eigen::VectorXd> numbers_of(Eigen::Vector3d& v) { return {v.data(), 3}; }
+inline Eigen::Map<Eigen::VectorXd> numbers_of(double& x) { return {&x, 1}; }
 
-// An element member as a column of numbers.
-inline const Eigen::Vector3d& as_column(const Eigen::Vector3d& v) { return v; }
-inline Eigen::Matrix<double, 1, 1> as_column(double x) { return Eigen::Matrix<double, 1, 1>(x); }
-
-// Elements as a read-only (n, cols) array, one member after another along a row.
+// The columns of an element: its members' numbers, one member after another along a row.
 template <class E, class... M>
-py::array to_rows(const std::vector<E>& elements, std::tuple<M E::*...> members) {
-  RowMatrix a(long(elements.size()), (width<M> + ...));
-  for (size_t i = 0; i < elements.size(); ++i) {
-    long col = 0;
-    std::apply(
-        [&](auto... m) {
-          ((a.row(long(i)).segment(col, width<M>) = as_column(elements[i].*m).transpose(), col += width<M>), ...);
-        },
-        members);
-  }
+constexpr long width(std::tuple<M E::*...>) {
+  return ((std::is_same_v<M, double> ? 1 : 3) + ...);
+}
+
+// f(numbers, first column) for each member of element e.
+template <class E, class... M, class F>
+void for_each_member(E& e, std::tuple<M E::*...> members, F f) {
+  long col = 0;
+  std::apply([&](auto... m) { ((f(numbers_of(e.*m), col), col += long(numbers_of(e.*m).size())), ...); }, members);
+}
+
+// Elements as a read-only (n, width) array.
+template <class E, class... M>
+py::array to_rows(std::vector<E> elements, std::tuple<M E::*...> members) {
+  RowMatrix a(long(elements.size()), width(members));
+  for (size_t i = 0; i < elements.size(); ++i)
+    for_each_member(elements[i], members,
+                    [&](auto x, long col) { a.row(long(i)).segment(col, x.size()) = x.transpose(); });
   py::array out = py::cast(a);
   out.attr("setflags")("write"_a = false);
   return out;
 }
 
-// One element member from its columns of a row.
-template <class R>
-void to_member(Eigen::Vector3d& v, const R& row) {
-  v = row.transpose();
-}
-template <class R>
-void to_member(double& v, const R& row) {
-  v = row(0);
-}
-
-// Elements from the rows of an (n, cols) array (None: none), named `name` in a wrong-shape error.
+// Elements from the rows of an (n, width) array (None: none), named `name` in a wrong-shape error.
 template <class E, class... M>
 std::vector<E> from_rows(const OptRows& a, std::tuple<M E::*...> members, const char* name) {
-  constexpr long cols = (width<M> + ...);
-  if (a && a->size() && a->cols() != cols)
-    throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(cols) + ")");
+  if (a && a->size() && a->cols() != width(members))
+    throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(width(members)) + ")");
   std::vector<E> out(a ? size_t(a->size() ? a->rows() : 0) : 0);
-  for (size_t i = 0; i < out.size(); ++i) {
-    long col = 0;
-    std::apply(
-        [&](auto... m) { ((to_member(out[i].*m, a->row(long(i)).segment(col, width<M>)), col += width<M>), ...); },
-        members);
-  }
+  for (size_t i = 0; i < out.size(); ++i)
+    for_each_member(out[i], members, [&](auto x, long col) { x = a->row(long(i)).segment(col, x.size()).transpose(); });
   return out;
-}
-// Name, source and dI/dt overrides shared by from_elements and the generators.
-Coil finish(Coil c, const std::optional<std::string>& name, const std::optional<std::string>& source,
-            std::optional<double> didt_max) {
-  if (name) c.name = *name;
-  if (source) c.source = *source;
-  if (didt_max && !(*didt_max > 0)) throw py::value_error("didt_max must be a positive dI/dt in A/s");
-  if (didt_max) c.didt_max = didt_max;
-  return c;
 }
 
 Coil from_elements(const OptRows& segments, const OptRows& rings, const OptRows& dipoles, const std::string& name,
@@ -87,7 +67,7 @@ Coil from_elements(const OptRows& segments, const OptRows& rings, const OptRows&
   c.dipoles = from_rows(dipoles, kDipole, "dipoles");
   validate_coil(c, "Coil.from_elements");
   for (auto& r : c.rings) r.normal.normalize();
-  return finish(c, name, source, didt_max);
+  return labelled(c, name, source, didt_max);
 }
 
 // A generator: the naming overrides and the keyword options of its parameter struct P (and of P's bases).
@@ -97,7 +77,7 @@ auto generator(F make) {
                 std::optional<double> didt_max, const py::kwargs& kw) {
     P p;
     set_options(kw, static_cast<Bases&>(p)..., p);
-    return finish(make(p), name, source, didt_max);
+    return labelled(make(p), name, source, didt_max);
   };
 }
 #define CM_NAMING "name"_a = py::none(), "source"_a = py::none(), "didt_max"_a = py::none()

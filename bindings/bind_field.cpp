@@ -3,10 +3,9 @@
 
 #include "bench/field_benchmark.h"
 #include "convert.h"
-#include "field/coil_field.h"
+#include "field/field_at_points.h"
 #include "field/head_model.h"
 #include "field/head_model_args.h"
-#include "field/sampled_grid.h"
 #include "mapping/field_matrix.h"
 
 namespace cm::py_bindings {
@@ -22,9 +21,8 @@ PointMatrix evaluate(field::Quantity q, const coil::Coil& coil, const PointMatri
   (q == field::Quantity::E ? r.didt : r.current) = scale;
   r.device = field::parse_device(device);
   r.head_model = head_model;
-  const Pose T = pose.value_or(Pose::Identity());
-  if (mapping::parse_field_mode(mode) == mapping::FieldMode::Exact) return field::coil_field(coil, points, T, r);
-  return field::grid_field(field::sample_coil_grid(coil, field::GridSpec{}, q, r.device), coil, points, T, r);
+  const bool tabulated = mapping::parse_field_mode(mode) == mapping::FieldMode::Grid;
+  return field::field_at_points(coil, points, pose.value_or(Pose::Identity()), r, tabulated);
 }
 auto evaluate(field::Quantity q) {
   return [q](const coil::Coil& coil, const PointMatrix& points, const std::optional<Pose>& pose, double scale,
@@ -41,7 +39,6 @@ void bind_field(py::module_& m) {
 #define CM_FIELD_ARGS "coil"_a, "points"_a, "pose"_a = py::none()
 #define CM_FIELD_WHERE "device"_a = field::device_name(d.device), "field"_a = "exact"
   using field::HeadModelArgs;
-  bind_option_classes<HeadModelArgs>(f);
   def_options<HeadModelArgs>(
       f, "efield",
       [](const coil::Coil& c, const PointMatrix& p, const std::optional<Pose>& pose, double didt,
@@ -54,7 +51,6 @@ void bind_field(py::module_& m) {
   f.def("afield", evaluate(field::Quantity::A), CM_FIELD_ARGS, "current"_a = d.current, CM_FIELD_WHERE, nogil,
         "A (T*m) at points for the coil current (A).");
   using FB = bench::FieldBenchmarkOptions;
-  bind_option_classes<FB>(f);
   def_options<FB>(f, "benchmark", &bench::run_field_benchmark, "native field throughput figures (see bench field)");
   f.def("opencl_available", [] { return field::resolve_device(field::Device::Auto) == field::Device::OpenCL; });
 }

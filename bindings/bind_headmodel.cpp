@@ -17,7 +17,6 @@ MeshTuple mesh_tuple(const TriangleMesh& m) { return {m.vertices, m.faces, m.nor
 void bind_headmodel(py::module_& m) {
   auto hm = m.def_submodule("headmodel", "virtual head surface from an MRI or from digitised scalp points");
   bind_results<MriHead, EdgeCounts>(hm);
-  bind_option_classes<MriHeadOptions, PointsHeadOptions>(hm);
   def_options<MriHeadOptions>(
       hm, "from_mri", &head_from_mri,
       "NIfTI -> median -> threshold (Otsu when None) -> flying edges -> largest surface -> smoothing/decimation.",

@@ -30,7 +30,7 @@ void bind_io(py::module_& m) {
           if (a.rows() != vertices.rows() || !(a.cols() == 1 || a.cols() == 3))
             throw py::value_error("array \"" + name +
                                   "\" must have shape (N,) or (N, 3) with N = " + std::to_string(vertices.rows()));
-          const Eigen::Matrix<double, -1, -1, Eigen::RowMajor> r = a;
+          const RowMatrix r = a;
           point_arrays[name].assign(r.data(), r.data() + r.size());
         }
         io::write_vtp(path, t, point_arrays);
@@ -41,14 +41,13 @@ void bind_io(py::module_& m) {
       "read_vtp_arrays",
       [](const std::string& path) {
         long n = 0;
-        using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-        std::map<std::string, std::variant<std::vector<double>, Rows>> out;
+        std::map<std::string, std::variant<std::vector<double>, RowMatrix>> out;
         for (auto& [name, values] : io::read_vtp_arrays(path, &n)) {
           const Eigen::Index rows = n > 0 ? n : Eigen::Index(values.size()), cols = Eigen::Index(values.size()) / rows;
           if (cols == 1)
             out[name] = std::move(values);
           else
-            out[name] = Rows(Eigen::Map<const Rows>(values.data(), rows, cols));
+            out[name] = RowMatrix(Eigen::Map<const RowMatrix>(values.data(), rows, cols));
         }
         return out;
       },

@@ -7,6 +7,7 @@
 #include "field/head_model_args.h"
 #include "mapping/map_options.h"
 #include "mapping/map_outputs.h"
+#include "mapping/session_field_matrix.h"
 #include "mapping/simulate_mapping.h"
 #include "mapping/stimulation_records.h"
 
@@ -37,7 +38,6 @@ void bind_mapping(py::module_& m) {
   bind_results<StimulationRecords, Hotspot, ArtificialZeros, MapResult>(mp);
 
   using MO = MapOptions;
-  bind_option_classes<MO, MappingSimulation>(mp);
   def_options<MO, field::HeadModelArgs>(
       mp, "map",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,
@@ -54,31 +54,22 @@ void bind_mapping(py::module_& m) {
       "normals"_a = py::none());
   mp.def(
       "field_matrix",
-      [](const PointMatrix& vertices, const PointMatrix& normals, const std::vector<Pose>& poses,
-         const coil::Coil& coil, const Floats& didt, const std::string& quantity, const std::string& field,
-         double grid_spacing, const std::string& far_field) {
-        if (normals.rows() != vertices.rows()) throw py::value_error("normals must match vertices");
-        const std::vector<double> d1(poses.size(), field::FieldRequest{}.didt);  // 1 A/us
-        FieldMatrixInput in{
-            &coil, nullptr, poses, didt.value_or(d1), parse_field_quantity(quantity), {}, parse_far_field(far_field)};
-        if (in.didt.size() != in.poses.size()) throw py::value_error("didt needs one value per pose");
-        const bool grid = parse_field_mode(field) == FieldMode::Grid;
+      [](const PointMatrix& vertices, const PointMatrix& normals, const Stack& poses, const coil::Coil& coil,
+         const Floats& didt, const std::string& quantity, const std::string& field, double grid_spacing,
+         const std::string& far_field) {
+        MO o;
+        o.quantity = parse_field_quantity(quantity);
+        o.field = parse_field_mode(field);
+        o.grid_spacing = grid_spacing;
+        o.far_field = parse_far_field(far_field);
         py::gil_scoped_release release;
-        std::unique_ptr<field::SampledGrid> g;
-        if (grid)
-          g = std::make_unique<field::SampledGrid>(field::sample_coil_grid(
-              coil, mapping_grid_spec(vertices, in.poses, grid_spacing), field::Quantity::E, field::Device::Cpu));
-        in.grid = g.get();
-        Eigen::MatrixXd X(vertices.rows(), Eigen::Index(poses.size()));  // column-major = pulse-major
-        field_matrix_cpu(in, vertices, normals, X.data());
-        return X;
+        return session_field_matrix(vertices, normals, poses, didt.value_or(std::vector<double>{}), coil, o);
       },
       "vertices"_a, "normals"_a, "poses"_a, "coil"_a, "didt"_a = py::none(),
       "quantity"_a = field_quantity_name(MO{}.quantity), "field"_a = field_mode_name(MO{}.field),
       "grid_spacing"_a = MO{}.grid_spacing, "far_field"_a = far_field_name(MO{}.far_field),
       "x_i(p): the (n_vertices, n_pulses) field-quantity matrix of a session (CPU, double); same defaults as map");
   using MB = bench::MapBenchmarkOptions;
-  bind_option_classes<MB>(mp);
   def_options<MB>(
       mp, "benchmark",
       [](const std::string& cortex, const std::string& head, const std::string& coil, MB o) {

@@ -1,7 +1,5 @@
 // corticomap.mapping.next_site: the adaptive next coil site (mapping/next_site.h), and the criterion on given
 // field profiles. Poses (n, 4, 4) ^M T_C, mm, A/s; same names and defaults as `corticomap next-site`.
-#include <algorithm>
-
 #include "convert.h"
 #include "mapping/map_options.h"
 #include "mapping/next_site.h"
@@ -17,7 +15,6 @@ void bind_next_site(py::module_& m) {
   bind_results<RankedSite, NextSiteResult>(mp);
 
   using NO = NextSiteOptions;
-  bind_option_classes<NO>(mp);
   def_options<NO>(
       mp, "next_site",
       [](const PointMatrix& vertices, const MeshFaces& faces, const std::vector<Pose>& poses,
@@ -39,12 +36,7 @@ void bind_next_site(py::module_& m) {
   mp.def(
       "site_concordance",
       [](const Eigen::MatrixXd& so_far, const Eigen::MatrixXd& candidates, const Floats& weights) {
-        if (so_far.rows() != candidates.rows())
-          throw py::value_error("so_far and candidates need one row per leading vertex (" +
-                                std::to_string(so_far.rows()) + " and " + std::to_string(candidates.rows()) + ")");
-        const std::vector<double> w = weights.value_or(std::vector<double>(size_t(so_far.rows()), 1.0));
-        if (w.size() != size_t(so_far.rows())) throw py::value_error("weights: one per leading vertex (row)");
-        return site_concordance(so_far, candidates, w);
+        return site_concordance(so_far, candidates, weights.value_or(std::vector<double>{}));
       },
       "so_far"_a, "candidates"_a, "weights"_a = py::none(),
       "The criterion C(p) (n_candidates,) from field profiles: so_far (n_leading, n_pulses) and candidates "

@@ -7,9 +7,7 @@
 #include "convert.h"
 #include "field/field_request.h"
 #include "stats/centre_of_gravity.h"
-#include "stats/regression.h"
-#include "stats/stats_cpu.h"
-#include "stats/stats_opencl.h"
+#include "stats/map_on_device.h"
 
 namespace cm::py_bindings {
 namespace {
@@ -19,17 +17,16 @@ void warn_if(bool constant) {
   if (constant) PyErr_WarnEx(PyExc_RuntimeWarning, "responses are constant: the map is all zeros", 1);
 }
 
-// run(prepared y, vertex-major X, opencl?) without the GIL on a validated field matrix X and responses y.
+// run(prepared y, vertex-major X) without the GIL on the checked field matrix X and responses y, then the
+// constant-responses warning.
 template <class F>
-auto on_device(const RowMatrix& X, const std::vector<double>& y, const std::string& device, F run) {
-  require_field_matrix(X, y.size());
-  const bool cl = field::resolve_device(field::parse_device(device)) == field::Device::OpenCL;
+auto without_gil(const RowMatrix& X, const std::vector<double>& y, F run) {
+  const HostMatrix hm = checked_vertex_major(X.data(), size_t(X.rows()), size_t(X.cols()), y.size(), "X");
   const PreparedResponses p = prepare_responses(y, "y");
-  const HostMatrix hm = vertex_major(X.data(), size_t(X.rows()), y.size());
-  decltype(run(p, hm, cl)) out;
+  decltype(run(p, hm)) out;
   {
     py::gil_scoped_release release;
-    out = run(p, hm, cl);
+    out = run(p, hm);
   }
   warn_if(p.constant);
   return out;
@@ -43,13 +40,12 @@ CentreOfGravity warned_cog(const PointMatrix& vertices, const PointMatrix& coil_
   return g;
 }
 
-Eigen::VectorXd map_statistic(Statistic s, const RowMatrix& X, const std::vector<double>& y, const std::string& device,
-                              const std::string& kind, const std::string& method) {
+std::vector<double> map_statistic(Statistic s, const RowMatrix& X, const std::vector<double>& y,
+                                  const std::string& device, const std::string& kind, const std::string& method) {
   const StatOptions o{parse_response_kind(kind), parse_kendall_method(method)};
-  std::vector<double> out = on_device(X, y, device, [&](const PreparedResponses& p, const HostMatrix& hm, bool cl) {
-    return cl ? statistic_map_opencl(s, p, hm, o) : statistic_map_cpu(s, p, hm, o);
-  });
-  return Eigen::Map<Eigen::VectorXd>(out.data(), Eigen::Index(out.size()));
+  const field::Device on = field::parse_device(device);
+  return without_gil(
+      X, y, [&](const PreparedResponses& p, const HostMatrix& hm) { return statistic_map_on(s, p, hm, o, on); });
 }
 
 }  // namespace
@@ -107,9 +103,9 @@ void bind_stats(py::module_& m) {
       "regression",
       [](const RowMatrix& X, const std::vector<double>& y, const std::string& model, const std::string& device) {
         const RegressionModel kind = parse_regression_model(model);
-        return on_device(X, y, device, [kind](const PreparedResponses& p, const HostMatrix& hm, bool cl) {
-          return cl ? regression_map_opencl(kind, p, hm) : regression_map_cpu(kind, p, hm);
-        });
+        const field::Device on = field::parse_device(device);
+        return without_gil(
+            X, y, [&](const PreparedResponses& p, const HostMatrix& hm) { return regression_map_on(kind, p, hm, on); });
       },
       "X"_a, "y"_a, "model"_a = regression_model_name(RegressionModel::Sigmoid4),
       "device"_a = field::device_name(field::Device::Auto),

@@ -51,11 +51,8 @@ std::string shape_text(bool stack = false) {
   return s + dim(T::RowsAtCompileTime, "N") + ", " + dim(T::ColsAtCompileTime, "3") + ")";
 }
 
-inline std::string shape_of(const py::array& a) {
-  std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
-  return s + (a.ndim() == 1 ? ",)" : ")");
-}
+// numpy's shape tuple as text: "(2, 3)", "(5,)".
+inline std::string shape_of(const py::array& a) { return py::str(a.attr("shape")); }
 
 // Row-major storage of one T (column vectors stay column-major, Eigen's rule).
 template <class T>
@@ -226,7 +223,8 @@ std::string options_doc(const std::string& doc) {
 }
 
 // def_options<O...>(scope, name, f, doc, "a"_a, ...) binds f(a, ..., const O&...) as
-// name(a, ..., **options): the options O... from the keywords, f called without the GIL.
+// name(a, ..., **options): the options O... from the keywords, f called without the GIL; the
+// classes of O... are bound in scope (bind_options) unless they are already.
 template <class... T>
 struct types {};
 template <class A, size_t... I>
@@ -234,13 +232,11 @@ types<std::tuple_element_t<I, A>...> first_types(std::index_sequence<I...>) {
   return {};
 }
 template <class F>
-struct signature : signature<decltype(&F::operator())> {};
+struct signature;
 template <class R, class... A>
-struct signature<R (*)(A...)> {
+struct signature<R(A...)> {  // of pybind11's function_signature_t: a function, pointer or lambda
   using args = std::tuple<A...>;
 };
-template <class R, class C, class... A>
-struct signature<R (C::*)(A...) const> : signature<R (*)(A...)> {};
 
 template <class... O, class F, class... L>
 auto with_options(F f, types<L...>) {
@@ -253,16 +249,16 @@ auto with_options(F f, types<L...>) {
 }
 template <class... O, class S, class F, class... Args>
 void def_options(S& scope, const char* name, F f, const std::string& doc, const Args&... args) {
-  using A = typename signature<std::decay_t<F>>::args;
+  using A = typename signature<py::detail::function_signature_t<std::decay_t<F>>>::args;
   const auto lead = first_types<A>(std::make_index_sequence<std::tuple_size_v<A> - sizeof...(O)>{});
+  (bind_options<O>(scope), ...);
   scope.def(name, with_options<O...>(f, lead), args..., options_doc<O...>(doc).c_str());
 }
 
 // Validators shared by the bindings: ValueError naming the arguments.
 void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what);
-// A field matrix X (n_vertices, n_pulses), finite, with one column per response.
+// A row-major matrix: a field matrix X (n_vertices, n_pulses), a table of rows.
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-void require_field_matrix(const RowMatrix& X, size_t n_responses);
 // A rigid transform T with target ~ T source (Horn), from (N, 3) point arrays.
 Pose horn_points(const PointMatrix& source, const PointMatrix& target);
 
@@ -358,25 +354,17 @@ struct cm_stack_caster {
   PYBIND11_TYPE_CASTER(V, const_name("numpy.ndarray"));
 };
 
-// std::vector<double>: a 1-D float64 array both ways (lists and tuples are accepted).
+// std::vector<double>: a float64 array (n,) both ways (lists and tuples are accepted).
 template <>
 struct type_caster<std::vector<double>> {
   bool load(handle src, bool convert) {
-    using A = array_t<double, array::c_style | array::forcecast>;
-    if (!convert && !A::check_(src)) return false;
-    A a = A::ensure(src);
-    if (!a) return false;
-    if (a.ndim() != 1) {
-      if (!convert) return false;
-      throw value_error("expected a 1-D array (n,), got shape " + cm::py_bindings::shape_of(a));
-    }
-    value.assign(a.data(), a.data() + a.size());
-    return true;
+    const auto a = cm::py_bindings::load_array<Eigen::VectorXd>(src, convert, false);
+    if (a) value.assign(a.data(), a.data() + a.size());
+    return bool(a);
   }
-  static handle cast(const std::vector<double>& v, return_value_policy policy, handle) {
-    array_t<double> a(ssize_t(v.size()));
-    std::copy(v.begin(), v.end(), a.mutable_data());
-    return finish_array(a, policy);
+  static handle cast(const std::vector<double>& v, return_value_policy policy, handle parent) {
+    const Eigen::Map<const Eigen::VectorXd> column(v.data(), Eigen::Index(v.size()));
+    return cm_matrix_caster<Eigen::VectorXd>::cast(column, policy, parent);
   }
   PYBIND11_TYPE_CASTER(std::vector<double>, const_name("numpy.ndarray"));
 };

@@ -22,13 +22,6 @@ void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what) {
   if (a != b) throw py::value_error(std::string(what) + " need the same number of rows");
 }
 
-void require_field_matrix(const RowMatrix& X, size_t n_responses) {
-  if (size_t(X.cols()) != n_responses)
-    throw py::value_error("X has " + std::to_string(X.cols()) + " pulses (columns) but y has " +
-                          std::to_string(n_responses) + " responses");
-  if (!X.allFinite()) throw py::value_error("X contains a non-finite value");
-}
-
 Pose horn_points(const PointMatrix& source, const PointMatrix& target) {
   require_same_rows(source.rows(), target.rows(), "source and target");
   require_finite(source, "source"), require_finite(target, "target");

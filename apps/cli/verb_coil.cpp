@@ -7,6 +7,7 @@
 // Parameter names and defaults are those of lib/coil/generators.h (and corticomap.coil.*).
 #include <algorithm>
 #include <iostream>
+#include <optional>
 
 #include "coil/coil_info.h"
 #include "coil/generators.h"
@@ -189,13 +190,12 @@ int run_generate(const std::vector<std::string>& args) {
   } else {
     throw InputError("--kind must be concentric, spiral, figure8 or angled-figure8 (got '" + kind + "')");
   }
-  if (vm.count("name")) c.name = vm["name"].as<std::string>();
-  if (vm.count("source")) c.source = vm["source"].as<std::string>();
-  if (vm.count("didt-max")) {
-    double d = vm["didt-max"].as<double>();
-    if (!(d > 0)) throw InputError("--didt-max must be a positive dI/dt in A/s");
-    c.didt_max = d;
-  }
+  auto text = [&vm](const char* name) {
+    return vm.count(name) ? std::optional(vm[name].as<std::string>()) : std::nullopt;
+  };
+  std::optional<double> didt_max;
+  if (vm.count("didt-max")) didt_max = vm["didt-max"].as<double>();
+  c = coil::labelled(c, text("name"), text("source"), didt_max, "--didt-max");
   const std::string out = vm["out"].as<std::string>();
   if (coil::coil_file_extension(out) != ".json") throw InputError("--out must name a .json file (got '" + out + "')");
   coil::save_coil(out, c);

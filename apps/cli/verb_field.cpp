@@ -5,9 +5,8 @@
 #include "core/csv_table.h"
 #include "core/input_error.h"
 #include "core/rigid_transform.h"
-#include "field/coil_field.h"
+#include "field/field_at_points.h"
 #include "field/read_points.h"
-#include "field/sampled_grid.h"
 #include "head_model_options.h"
 #include "verbs.h"
 
@@ -47,13 +46,7 @@ int run_field(const std::vector<std::string>& args) {
   coil::Coil coil = coil::load_coil(vm["coil"].as<std::string>());
   PointMatrix points = field::read_points_csv(vm["points"].as<std::string>());
   Eigen::Matrix4d pose = vm.count("pose") ? read_pose_file(vm["pose"].as<std::string>()) : Eigen::Matrix4d::Identity();
-  PointMatrix f;
-  if (mode == "grid") {
-    field::SampledGrid grid = field::sample_coil_grid(coil, field::GridSpec{}, request.quantity, request.device);
-    f = field::grid_field(grid, coil, points, pose, request);
-  } else {
-    f = field::coil_field(coil, points, pose, request);
-  }
+  const PointMatrix f = field::field_at_points(coil, points, pose, request, mode == "grid");
   const std::string q = field::quantity_name(request.quantity);
   std::vector<std::vector<double>> rows(points.rows());
   for (int i = 0; i < points.rows(); ++i)

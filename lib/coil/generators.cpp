@@ -248,4 +248,13 @@ Coil angled_figure8_coil(const AngledFigure8Params& p) {
   return c;
 }
 
+Coil labelled(Coil coil, const std::optional<std::string>& name, const std::optional<std::string>& source,
+              std::optional<double> didt_max, const std::string& didt_what) {
+  if (name) coil.name = *name;
+  if (source) coil.source = *source;
+  if (didt_max && !(*didt_max > 0)) throw InputError(didt_what + " must be a positive dI/dt in A/s");
+  if (didt_max) coil.didt_max = didt_max;
+  return coil;
+}
+
 }  // namespace cm::coil

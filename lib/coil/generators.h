@@ -3,6 +3,7 @@
 // the plane z (default 0) and below, +z towards the head. Positive weight = 1 ampere-turn per
 // ampere. Parameters are checked; bad values throw InputError naming the parameter.
 // Used for the coils of [Matthaeus2008] §4.4.2 (MCF-75, MCF-B65, MagStim-70, MC-B70; coils/*.json).
+#include <optional>
 #include <string>
 
 #include "coil/coil.h"
@@ -106,5 +107,11 @@ Coil angled_figure8_coil(const AngledFigure8Params& p);
 // The mirror image x -> -x (positions reflected; ring normals and dipole moments, which are
 // axial vectors, become (nx, -ny, -nz)): the current circulates the other way round.
 Coil mirrored_x(const Coil& coil);
+
+// The coil with the name, source and maximal dI/dt (A/s) that are given: the overrides of a generated coil's
+// labels (CLI `coil generate --name --source --didt-max`, Python's name, source, didt_max). Throws InputError
+// naming `didt_what` when didt_max is not a positive dI/dt.
+Coil labelled(Coil coil, const std::optional<std::string>& name, const std::optional<std::string>& source,
+              std::optional<double> didt_max, const std::string& didt_what = "didt_max");
 
 }  // namespace cm::coil

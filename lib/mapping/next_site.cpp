@@ -72,10 +72,13 @@ LeadingCandidates bootstrap_leading(const std::vector<int>& bootstrap_hotspots) 
 }
 
 std::vector<double> site_concordance(const Eigen::MatrixXd& so_far, const Eigen::MatrixXd& candidates,
-                                     const std::vector<double>& weights) {
+                                     std::vector<double> weights) {
   const Eigen::Index K = so_far.rows(), n = so_far.cols(), P = candidates.cols();
-  if (candidates.rows() != K || Eigen::Index(weights.size()) != K)
-    throw std::logic_error("site_concordance: leading vertex counts differ");
+  if (candidates.rows() != K)
+    throw InputError("so_far and candidates need one row per leading vertex (" + std::to_string(K) + " and " +
+                     std::to_string(candidates.rows()) + ")");
+  if (weights.empty()) weights.assign(size_t(K), 1.0);
+  if (Eigen::Index(weights.size()) != K) throw InputError("weights: one per leading vertex (row)");
   std::vector<double> score(size_t(P), 0.0);
   // Pair normaliser sum_{a<b} w_a w_b = ((sum w)^2 - sum w^2) / 2.
   double sw = 0, sw2 = 0;

@@ -72,10 +72,11 @@ LeadingCandidates leading_vertices(const std::vector<double>& values, bool best_
 LeadingCandidates bootstrap_leading(const std::vector<int>& bootstrap_hotspots);
 
 // C(p) for every candidate p (see above). so_far: leading x n fields of the pulses so far; candidates:
-// leading x P fields of the candidates; weights: one per leading vertex (>= 0). With fewer than two
-// leading vertices (no pairs) every score is 0.
+// leading x P fields of the candidates; weights: one per leading vertex (>= 0; empty: 1 each). With fewer
+// than two leading vertices (no pairs) every score is 0. Throws InputError naming so_far and candidates, or
+// weights, when their row counts differ.
 std::vector<double> site_concordance(const Eigen::MatrixXd& so_far, const Eigen::MatrixXd& candidates,
-                                     const std::vector<double>& weights);
+                                     std::vector<double> weights);
 // Candidate indices by ascending score (ties: lower index first), candidates marked visited after all others,
 // the first `count`.
 std::vector<int> best_sites(const std::vector<double>& scores, int count, const std::vector<char>& visited = {});

@@ -171,6 +171,22 @@ TEST(Generators, BadParametersAreInputErrors) {
   test::expect_input_error([&] { angled_figure8_coil(a); }, {"inclination"});
 }
 
+TEST(Generators, LabelsAreOverriddenWhereGiven) {
+  const Coil c = concentric_coil({});
+  const Coil same = labelled(c, std::nullopt, std::nullopt, std::nullopt);
+  EXPECT_EQ(same.name, c.name);
+  EXPECT_EQ(same.source, c.source);
+  EXPECT_FALSE(same.didt_max);
+  const Coil named = labelled(c, "mine", "data sheet", 1.5e8);
+  EXPECT_EQ(named.name, "mine");
+  EXPECT_EQ(named.source, "data sheet");
+  EXPECT_EQ(named.didt_max, 1.5e8);
+  EXPECT_EQ(named.rings.size(), c.rings.size());
+  test::expect_input_error([&] { labelled(c, std::nullopt, std::nullopt, 0.0, "--didt-max"); },
+                           {"--didt-max must be a positive dI/dt in A/s"});
+  test::expect_input_error([&] { labelled(c, std::nullopt, std::nullopt, std::nan("")); }, {"didt_max"});
+}
+
 TEST(Generators, MirrorReversesTheCirculation) {
   Coil c;
   c.rings.push_back({{3, 1, 2}, Eigen::Vector3d(0.6, 0.0, 0.8), 2.0, 1.0});

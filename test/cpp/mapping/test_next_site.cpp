@@ -63,6 +63,16 @@ TEST(NextSite, ConcordanceOfExtremeAndSeparatingPulses) {
   EXPECT_EQ(best_sites(one, 5), (std::vector<int>{0, 1, 2}));
 }
 
+TEST(NextSite, ConcordanceWeightsDefaultToOneAndSizesAreChecked) {
+  Eigen::MatrixXd S(3, 2), C(3, 4);
+  S << 1, 5, 2, 4, 3, 3;
+  C << 0, 2, 6, 1, 3, 1, 5, 2, 2, 4, 0, 6;
+  EXPECT_EQ(site_concordance(S, C, {}), site_concordance(S, C, {1, 1, 1}));
+  test::expect_input_error([&] { site_concordance(S, C.topRows(2), {}); },
+                           {"so_far and candidates", "leading vertex", "(3 and 2)"});
+  test::expect_input_error([&] { site_concordance(S, C, {1, 1}); }, {"weights", "leading vertex"});
+}
+
 TEST(NextSite, VisitedCandidatesRankLast) {
   Eigen::Matrix4d a = Eigen::Matrix4d::Identity(), b = a, c = a, turned = a;
   b(0, 3) = 1.5;                     // 1.5 mm from a
