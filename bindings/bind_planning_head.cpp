@@ -5,7 +5,6 @@
 
 #include "convert.h"
 #include "headsurface/head_surface.h"
-#include "io/read_mesh.h"
 #include "planning/plan_trajectory.h"
 #include "planning/planning_json.h"
 
@@ -26,9 +25,8 @@ void bind_planning_head(py::module_& m) {
              return std::make_unique<HeadSurface>(mesh_from_numpy(vertices, faces, "mesh arrays"), "mesh arrays");
            }),
            "vertices"_a, "faces"_a)
-      .def_static(
-          "load", [](const std::string& path) { return std::make_unique<HeadSurface>(io::read_mesh(path), path); },
-          "path"_a, "any mesh read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer)")
+      .def_static("load", &HeadSurface::load, "path"_a,
+                  "any mesh read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer)")
       .def_property_readonly("vertices", [](const HeadSurface& s) { return s.mesh().vertices; })
       .def("ray_cast", py::overload_cast<const PointMatrix&, const PointMatrix&>(&HeadSurface::ray_cast, py::const_),
            "origins"_a, "directions"_a, "first hits (rtcIntersect16) as RayHits")

@@ -17,7 +17,6 @@
 #include "core/json_eigen.h"
 #include "core/output_files.h"
 #include "headsurface/head_surface.h"
-#include "io/read_mesh.h"
 #include "planning/plan_trajectory.h"
 #include "planning/planning_json.h"
 #include "robot/forward_kinematics.h"
@@ -72,8 +71,7 @@ planning::TargetSpec spec_option(const po::variables_map& vm, const std::string&
 }
 
 std::unique_ptr<headsurface::HeadSurface> load_head(const po::variables_map& vm) {
-  const std::string path = vm["head"].as<std::string>();
-  return std::make_unique<headsurface::HeadSurface>(io::read_mesh(path), path);
+  return headsurface::HeadSurface::load(vm["head"].as<std::string>());
 }
 
 using RobotSetup = planning::RobotPlacement;

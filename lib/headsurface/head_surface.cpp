@@ -1,9 +1,15 @@
 #include "headsurface/head_surface.h"
 
+#include "io/read_mesh.h"
+
 namespace cm::headsurface {
 namespace {
 Eigen::Vector3d vertex(const TriangleMesh& m, int i) { return m.vertices.row(i).transpose(); }
 }  // namespace
+
+std::unique_ptr<HeadSurface> HeadSurface::load(const std::string& path) {
+  return std::make_unique<HeadSurface>(io::read_mesh(path), path);
+}
 
 Eigen::Vector3d HeadSurface::normal(const Eigen::Vector3d& p, double radius_mm) const {
   const TriangleMesh& m = mesh();

@@ -8,6 +8,7 @@
 //  - the area-weighted centroid (a default head centre for the trajectory heuristic).
 // Throws cm::InputError for an invalid mesh (validate_mesh) and when Embree cannot build the scene.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "core/triangle_mesh.h"
@@ -25,6 +26,8 @@ class HeadSurface : public meshquery::MeshQuery {
   // `source` names the mesh in error messages.
   explicit HeadSurface(TriangleMesh mesh, const std::string& source = "head mesh")
       : MeshQuery(std::move(mesh), source) {}
+  // Any mesh io::read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer), named by its path.
+  static std::unique_ptr<HeadSurface> load(const std::string& path);
 
   // Unit outward normal at p from the faces within radius_mm (see above).
   Eigen::Vector3d normal(const Eigen::Vector3d& p, double radius_mm = 10) const;

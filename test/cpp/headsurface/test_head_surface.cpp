@@ -12,7 +12,9 @@
 #include "core/input_error.h"
 #include "headsurface/head_surface.h"
 #include "io/io_fixtures.h"
+#include "io/write_mesh.h"
 #include "meshquery/triangle_closest_point.h"
+#include "support/temp_files.h"
 
 namespace cm::headsurface {
 namespace {
@@ -144,6 +146,22 @@ TEST(HeadSurface, BatchedClosestPointsAndSignedDistancesAreThePerPointQueries) {
     EXPECT_EQ(c.points[size_t(i)].distance_mm, one.distance_mm) << i;
     EXPECT_EQ(d(i), s.signed_distance(p)) << i;
     EXPECT_NEAR(std::abs(d(i)), one.distance_mm, 1e-12) << i;
+  }
+}
+
+TEST(HeadSurface, LoadReadsTheMeshAndNamesAMissingFile) {
+  const TriangleMesh mesh = test::icosphere(2, 80);
+  const std::string path = test::temp_dir() + "/head.stl";
+  io::write_mesh(path, mesh);
+  const auto s = HeadSurface::load(path);
+  ASSERT_EQ(s->mesh().faces.rows(), mesh.faces.rows());
+  EXPECT_NEAR(s->signed_distance(Eigen::Vector3d::Zero()), HeadSurface(mesh).signed_distance(Eigen::Vector3d::Zero()),
+              1e-4);  // STL stores float vertices
+  try {
+    HeadSurface::load(path + ".missing.stl");
+    ADD_FAILURE() << "a missing file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("head.stl.missing.stl"), std::string::npos) << e.what();
   }
 }
 
