@@ -94,10 +94,7 @@ void bind_coil(py::module_& m) {
       .def_static(
           "load",
           [](const std::string& path, std::optional<int> stimulator) {
-            if (stimulator && *stimulator < 0) throw py::value_error("stimulator must be >= 0");
-            TcdOptions t;
-            if (stimulator) t.stimulator = *stimulator;
-            return load_coil(path, t);
+            return load_coil(path, tcd_options(stimulator));
           },
           "path"_a, "stimulator"_a = py::none(),
           "Loads .json (corticomap), .ccd, .tcd or .nii[.gz] A field (SimNIBS); stimulator selects one .tcd "

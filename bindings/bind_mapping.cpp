@@ -14,18 +14,8 @@
 namespace cm::py_bindings {
 namespace {
 using namespace cm::mapping;
-using Floats = std::optional<std::vector<double>>;
 using Muscles = std::vector<std::string>;
 using Stack = std::vector<Pose>;
-
-TriangleMesh cortex_mesh(const PointMatrix& vertices, const MeshFaces& faces,
-                         const std::optional<PointMatrix>& normals) {
-  TriangleMesh m = mesh_from_numpy(vertices, faces, "vertices/faces");
-  if (normals && normals->rows() != m.vertices.rows()) throw py::value_error("normals must match vertices");
-  if (normals) m.normals = *normals;
-  return m;
-}
-
 }  // namespace
 
 StimulationRecords stimulation_records(const Stack& poses, const Eigen::MatrixXd& responses,
@@ -44,8 +34,8 @@ void bind_mapping(py::module_& m) {
          const Eigen::MatrixXd& responses, const coil::Coil& coil, const std::optional<Muscles>& muscles,
          const Floats& didt, const std::optional<PointMatrix>& normals, MO o, const field::HeadModelArgs& h) {
         o.head_model = h.model();
-        return run_map(cortex_mesh(vertices, faces, normals), stimulation_records(poses, responses, muscles, didt),
-                       coil, o);
+        return run_map(mesh_from_numpy(vertices, faces, "vertices/faces", normals),
+                       stimulation_records(poses, responses, muscles, didt), coil, o);
       },
       "Maps of every muscle (response column) and statistic over the cortex (vertices (N, 3) mm, faces (F, 3)) from "
       "coil poses (n, 4, 4) ^M T_C and responses (n,) or (n, m); same names and defaults as `corticomap map`; head "
@@ -100,7 +90,8 @@ void bind_mapping(py::module_& m) {
       [](const PointMatrix& cv, const MeshFaces& cf, const PointMatrix& sv, const MeshFaces& sf, const coil::Coil& coil,
          int hotspot_vertex, MS s) {
         s.hotspot_vertex = hotspot_vertex;
-        return simulate_mapping(cortex_mesh(cv, cf, std::nullopt), cortex_mesh(sv, sf, std::nullopt), coil, s);
+        return simulate_mapping(mesh_from_numpy(cv, cf, "vertices/faces"), mesh_from_numpy(sv, sf, "vertices/faces"),
+                                coil, s);
       },
       "a synthetic mapping session (see corticomap simulate mapping) as StimulationRecords", "cortex_vertices"_a,
       "cortex_faces"_a, "scalp_vertices"_a, "scalp_faces"_a, "coil"_a, "hotspot_vertex"_a);

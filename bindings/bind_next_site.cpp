@@ -5,10 +5,7 @@
 #include "mapping/next_site.h"
 
 namespace cm::py_bindings {
-namespace {
 using namespace cm::mapping;
-using Floats = std::optional<std::vector<double>>;
-}  // namespace
 
 void bind_next_site(py::module_& m) {
   py::module_ mp = m.attr("mapping").cast<py::module_>();

@@ -15,7 +15,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -101,11 +100,6 @@ template <class T, class = void>
 struct returns_json : std::false_type {};
 template <class T>
 struct returns_json<T, std::void_t<decltype(to_json(std::declval<const T&>()))>> : std::true_type {};
-template <class T, class = void>
-struct fills_json : std::false_type {};
-template <class T>
-struct fills_json<T, std::void_t<decltype(to_json(std::declval<nlohmann::json&>(), std::declval<const T&>()))>>
-    : std::true_type {};
 
 template <class T>
 py::class_<T> bind_result(py::handle scope) {
@@ -124,7 +118,7 @@ py::class_<T> bind_result(py::handle scope) {
   if constexpr (returns_json<T>::value)
     c.def(
         "to_dict", [](const T& r) { return nlohmann::json(to_json(r)); }, to_dict_doc);
-  else if constexpr (fills_json<T>::value)
+  else if constexpr (std::is_constructible_v<nlohmann::json, const T&>)  // to_json(json&, const T&)
     c.def(
         "to_dict", [](const T& r) { return nlohmann::json(r); }, to_dict_doc);
   return c;
@@ -263,13 +257,16 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 Pose horn_points(const PointMatrix& source, const PointMatrix& target);
 
 // A mesh from numpy vertices (N, 3) mm and faces (F, 3), validated (cm::InputError naming `what`),
-// with area-weighted vertex normals.
-TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces, const char* what = "surface");
+// with the given normals (N, 3) or else area-weighted vertex normals.
+TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces, const char* what = "surface",
+                             const std::optional<PointMatrix>& normals = std::nullopt);
+// Optional per-pulse numbers (None: the library's default).
+using Floats = std::optional<std::vector<double>>;
 // Stimulation records from arrays (bind_mapping.cpp): poses (n, 4, 4), responses (n,) or (n, m);
 // None muscles or didt: make_stimulation_records' defaults.
 mapping::StimulationRecords stimulation_records(const std::vector<Pose>& poses, const Eigen::MatrixXd& responses,
                                                 const std::optional<std::vector<std::string>>& muscles,
-                                                const std::optional<std::vector<double>>& didt);
+                                                const Floats& didt);
 
 void bind_core(py::module_& m);
 void bind_io(py::module_& m);
@@ -371,8 +368,9 @@ struct type_caster<std::vector<double>> {
 
 // MeshFaces (F, 3): any integer dtype, or floats holding whole numbers, checked before narrowing to
 // int (an int64 index 2^32 + 1 must not wrap to 1); the range [0, n_vertices) is validate_mesh's.
+// Out as any matrix: an int32 array (F, 3).
 template <>
-struct type_caster<cm::MeshFaces> {
+struct type_caster<cm::MeshFaces> : cm_matrix_caster<cm::MeshFaces> {
   bool load(handle src, bool convert) {
     if (!convert && !isinstance<array>(src)) return false;
     const array a = module_::import("numpy").attr("asarray")(src);  // lists of lists too
@@ -399,12 +397,6 @@ struct type_caster<cm::MeshFaces> {
     }
     return true;
   }
-  static handle cast(const cm::MeshFaces& v, return_value_policy policy, handle) {
-    array_t<int> a({ssize_t(v.rows()), ssize_t(3)});
-    Eigen::Map<cm::MeshFaces>(a.mutable_data(), v.rows(), 3) = v;
-    return finish_array(a, policy);
-  }
-  PYBIND11_TYPE_CASTER(cm::MeshFaces, const_name("numpy.ndarray"));
 };
 
 #define CM_MATRIX_CASTER(T) \

@@ -9,12 +9,14 @@ namespace cm::py_bindings {
 
 py::object json_to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
-TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces, const char* what) {
+TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces, const char* what,
+                             const std::optional<PointMatrix>& normals) {
   TriangleMesh m;
   m.vertices = vertices;
   m.faces = faces;
   validate_mesh(m, what);
-  m.normals = io::per_vertex_normals(m.vertices, m.faces);
+  if (normals && normals->rows() != m.vertices.rows()) throw py::value_error("normals must match vertices");
+  m.normals = normals ? *normals : io::per_vertex_normals(m.vertices, m.faces);
   return m;
 }
 

@@ -25,12 +25,8 @@ namespace {
 namespace po = boost::program_options;
 
 coil::TcdOptions tcd_options(const po::variables_map& vm) {
-  coil::TcdOptions t;
-  if (vm.count("stimulator")) {
-    t.stimulator = vm["stimulator"].as<int>();
-    if (t.stimulator < 0) throw InputError("--stimulator must be >= 0 (an index into the .tcd stimulatorList)");
-  }
-  return t;
+  return coil::tcd_options(vm.count("stimulator") ? std::optional(vm["stimulator"].as<int>()) : std::nullopt,
+                           "--stimulator");
 }
 
 int run_info(const std::vector<std::string>& args) {

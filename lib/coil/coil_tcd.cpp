@@ -338,6 +338,11 @@ Coil parse_tcd(const std::string& text, const std::string& path, const TcdOption
   return coil;
 }
 
+TcdOptions tcd_options(std::optional<int> stimulator, const std::string& what) {
+  if (stimulator && *stimulator < 0) throw InputError(what + " must be >= 0 (an index into the .tcd stimulatorList)");
+  return TcdOptions{stimulator.value_or(-1)};
+}
+
 Coil read_tcd(const std::string& path, const TcdOptions& options) {
   return parse_tcd(read_text_file(path), path, options);
 }

@@ -10,6 +10,7 @@
 // Segment p - v/2 -> p + v/2, evaluated exactly; SimNIBS sums v / |r - p| instead (the
 // difference is quantified in docs/coil-format.md). Casing models are ignored (noted).
 // Type 3 (sampled-grid A field) has no currents and is rejected.
+#include <optional>
 #include <string>
 
 #include "coil/coil.h"
@@ -19,6 +20,9 @@ namespace cm::coil {
 struct TcdOptions {
   int stimulator = -1;  // -1: elements of all stimulators; k >= 0: only those driven by stimulator k
 };
+// The options selecting stimulator k (none: all), as `coil info/convert --stimulator` and Python's
+// Coil.load(stimulator=) give it; throws InputError naming `what` when k < 0.
+TcdOptions tcd_options(std::optional<int> stimulator, const std::string& what = "stimulator");
 
 Coil read_tcd(const std::string& path, const TcdOptions& options = {});
 Coil parse_tcd(const std::string& text, const std::string& path, const TcdOptions& options = {});

@@ -153,6 +153,13 @@ TEST(CoilTcd, SeveralStimulators) {
                      {"two.tcd", "stimulator 2", "2 entries"});
 }
 
+TEST(CoilTcd, StimulatorOptionsAreCheckedAndDefaultToAll) {
+  EXPECT_EQ(tcd_options(std::nullopt).stimulator, -1);
+  EXPECT_EQ(tcd_options(1).stimulator, 1);
+  EXPECT_EQ(parse_tcd(two_stimulator_tcd(2e8).dump(), "two.tcd", tcd_options(1)).dipoles.size(), 2u);
+  expect_input_error([] { tcd_options(-1, "--stimulator"); }, {"--stimulator must be >= 0", "stimulatorList"});
+}
+
 TEST(CoilTcd, MalformedFilesNameTheElementAndKey) {
   auto err = [](json doc, std::initializer_list<const char*> parts) {
     std::string path = write_temp("bad.tcd", doc.dump());
