@@ -95,10 +95,12 @@ std::vector<PathCost> field_path_costs() {
       {"ring", ring.fma, ring.sqrt, ring.div, 0,
        "kernels/ring_field.h + loop_elliptic.h, the lanes' series/AGM choices and AGM steps counted on the benchmark "
        "points"},
-      // The far-side path every benchmark lane takes (kernels/segment_field.h): d2, |d2|^2 (3, 1 sqrt),
-      // d1.d2 (3), R1 R2, the numerator (2), s = num / (2 den + num) (1, 1 div), 2 atanh(s) (7), the
-      // scaled accumulation (3); per work-item and segment one scalar division (1/16 per lane).
-      {"segment", 20, 1, 1.0 + 1.0 / 16, 0, "kernels/segment_field.h far-side path: 20 mul/FMA, 1 sqrt, 1.06 div"},
+      // The far form every benchmark lane takes (coil_field_sum.h cm_coil_segments_A_far, segment_field.h
+      // cm_segment_far_log_ratio_per_length), per segment: |r - b|^2 (3, 1 sqrt); 1 / (R1 + R2) (1 div),
+      // s = L / (R1 + R2), s^2, the series (3), its product with 1 / (R1 + R2), the accumulation f * that
+      // (3): 12; per polyline (128 segments on the benchmark) the start point's |r - a| (3, 1 sqrt).
+      {"segment", 12 + 3.0 / 128, 1 + 1.0 / 128, 1, 0,
+       "kernels/coil_field_sum.h far form: 12 mul/FMA, 1 sqrt, 1 div per segment, + 3 mul/FMA, 1 sqrt per 128"},
       // One lookup per point: world->coil (9), cell position (3 + 1 reciprocal), the 8 trilinear
       // weights (~12) and 8 nodes x 3 components (24), coil->world vector (9): ~57; 8 nodes of 16
       // bytes uncached + the point in, field out.

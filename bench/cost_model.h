@@ -6,8 +6,8 @@
 // their own), and `bytes` of memory traffic per element * point; the resources work in parallel, so
 // the attainable rate is at most 1 / max(fma_ops / FMA rate, sqrt and div time, bytes / bandwidth).
 // Counts are per lane of what the compiled kernels execute on the benchmark's case (dipole: the
-// loop's instructions; segment: the far-side path all benchmark lanes take; ring: the elliptic forms
-// the lanes need, counted on the benchmark points; grid: an estimate from the source).
+// loop's instructions; segment: the far form (cm_coil_segments_A_far) all benchmark lanes take; ring: the elliptic
+// forms the lanes need, counted on the benchmark points; grid: an estimate from the source).
 #include <map>
 #include <string>
 #include <vector>

@@ -1,12 +1,17 @@
 /* Memory layout of coil elements, shared by the host packing code and the OpenCL kernels.
-   Each element is CM_ELEMENT_STRIDE consecutive reals in the coil frame: positions in mm,
-   weights in ampere-turns per ampere of coil current, dipole moments in A*m^2 per ampere. */
+   Each ring and dipole is CM_ELEMENT_STRIDE consecutive reals (a segment CM_SEG_STRIDE) in the coil frame: positions in
+   mm, weights in ampere-turns per ampere of coil current, dipole moments in A*m^2 per ampere. */
 #ifndef CM_COIL_LAYOUT_H
 #define CM_COIL_LAYOUT_H
 
 #define CM_ELEMENT_STRIDE 8
 
-/* Straight segment from a to b carrying weight w; L = |b - a| (precomputed by the packer). */
+/* Straight segment from a to b carrying weight w, CM_SEG_STRIDE reals; precomputed by the packer:
+   L = |b - a|, the A factor f = 1e-7 w (b - a) (T*m per ampere per mm of log-ratio-per-length, see
+   cm_segment_far_log_ratio_per_length), and run = how many segments from this one on form a polyline
+   (each starts exactly where the previous one ends; at least 1), so that the kernels chain them
+   without comparing end points. */
+#define CM_SEG_STRIDE 12
 #define CM_SEG_AX 0
 #define CM_SEG_AY 1
 #define CM_SEG_AZ 2
@@ -15,6 +20,10 @@
 #define CM_SEG_BZ 5
 #define CM_SEG_W 6
 #define CM_SEG_L 7
+#define CM_SEG_FX 8
+#define CM_SEG_FY 9
+#define CM_SEG_FZ 10
+#define CM_SEG_RUN 11
 
 /* Circular loop: centre c, unit normal n (current counter-clockwise about n for w > 0), radius. */
 #define CM_RING_CX 0

@@ -92,6 +92,33 @@ static inline CM_REAL cm_segment_log_ratio(CM_REAL num, CM_REAL den) {
   return cm_log1p(num / den);
 }
 
+/* Far from the segment: with s = L / (R1 + R2), ln((R1 + R2 + L) / (R1 + R2 - L)) = 2 atanh(s) (the
+   logarithm of [HansonHirshman2002] Eq. (5), divided through by R1 + R2), and for s < CM_SEGMENT_FAR_S
+   = 0.16 (R1 + R2 > 6.25 L: the point is farther than about 2.6 L from the segment) the series
+   2 (s + s^3/3 + s^5/5 + s^7/7) has a relative truncation error of about s^8 / 9 (1 + s^2), below 5e-8,
+   under float's half ulp. Returns that logarithm divided by L, (2 + 2/3 s^2 + 2/5 s^4 + 2/7 s^6) / (R1 + R2) (one
+   division, no cancellation), so that the segment's A is f times it with f = 1e-7 w (b - a)
+   (CM_SEG_FX); far: s < CM_SEGMENT_FAR_S (false for NaN, for on-wire and near points: those need
+   cm_segment_A_from). Inputs R1 = |r - a|, R2 = |r - b| (mm), L = |b - a| (mm); result in 1/mm. */
+#define CM_SEGMENT_FAR_S 0.16
+typedef struct {
+  CM_REAL per_length;
+  CM_MASK far;
+} cm_segment_far_log;
+
+static inline cm_segment_far_log cm_segment_far_log_ratio_per_length(CM_REAL R1, CM_REAL R2, CM_SCALAR L) {
+  cm_segment_far_log out;
+  CM_REAL inv = CM_C(1) / (R1 + R2);
+  CM_REAL s = (CM_REAL)(L)*inv;
+  out.far = s < CM_C(CM_SEGMENT_FAR_S);
+  CM_REAL w = s * s;
+  CM_REAL p = fma(w, CM_C(2.0 / 7.0), CM_C(2.0 / 5.0));
+  p = fma(w, p, CM_C(2.0 / 3.0));
+  p = fma(w, p, CM_C(2.0));
+  out.per_length = p * inv;
+  return out;
+}
+
 /* A in T*m per ampere of the segment with geometry g and factor cm_segment_A_factor. Branch-free
    per lane (the on-wire case is masked, not returned early) so that OpenCL compilers vectorise the
    loop over points. */

@@ -69,7 +69,7 @@ def test_short_run_of_the_planning_part():
 # The cost model's counts as docs/benchmarks.md states them: multiplies + FMAs, square roots, divisions and
 # bytes per element * point (the ring's are counted on the benchmark's points: checked against the documented
 # values to 2 %).
-DOCUMENTED_COSTS = {"dipole": (13, 1, 1, 0), "ring": (70.6, 7.75, 7, 0), "segment": (20, 1, 1.0625, 0),
+DOCUMENTED_COSTS = {"dipole": (13, 1, 1, 0), "ring": (70.6, 7.75, 7, 0), "segment": (12 + 3 / 128, 1 + 1 / 128, 1, 0),
                     "grid": (57, 0, 1, 152)}
 
 

@@ -16,7 +16,7 @@ namespace cm::field {
 
 template <class Real>
 struct PackedCoil {
-  std::vector<Real> segments, rings, dipoles;  // CM_ELEMENT_STRIDE reals per element
+  std::vector<Real> segments, rings, dipoles;  // CM_SEG_STRIDE reals per segment, CM_ELEMENT_STRIDE per ring, dipole
   int n_segments = 0, n_rings = 0, n_dipoles = 0;
 };
 
@@ -27,18 +27,25 @@ PackedCoil<Real> pack_coil(const coil::Coil& c) {
   p.n_rings = static_cast<int>(c.rings.size());
   p.n_dipoles = static_cast<int>(c.dipoles.size());
   // One zero element keeps every buffer non-empty (OpenCL forbids zero-sized buffers).
-  p.segments.assign(CM_ELEMENT_STRIDE * (p.n_segments + 1), Real(0));
+  p.segments.assign(CM_SEG_STRIDE * (p.n_segments + 1), Real(0));
   p.rings.assign(CM_ELEMENT_STRIDE * (p.n_rings + 1), Real(0));
   p.dipoles.assign(CM_ELEMENT_STRIDE * (p.n_dipoles + 1), Real(0));
-  for (int i = 0; i < p.n_segments; ++i) {
-    Real* e = &p.segments[CM_ELEMENT_STRIDE * i];
+  for (int i = p.n_segments - 1; i >= 0; --i) {  // backwards: a segment's run extends the next one's
+    Real* e = &p.segments[CM_SEG_STRIDE * i];
     const auto& s = c.segments[i];
     for (int k = 0; k < 3; ++k) {
       e[CM_SEG_AX + k] = Real(s.a[k]);
       e[CM_SEG_BX + k] = Real(s.b[k]);
+      e[CM_SEG_FX + k] = Real(1e-7 * s.weight * (s.b[k] - s.a[k]));
     }
     e[CM_SEG_W] = Real(s.weight);
     e[CM_SEG_L] = Real((s.b - s.a).norm());
+    // Chained when the next segment starts exactly (in Real) where this one ends; runs stop at 2^24
+    // segments, which float counts exactly.
+    const Real* next = e + CM_SEG_STRIDE;
+    const bool chained = i + 1 < p.n_segments && next[CM_SEG_AX] == e[CM_SEG_BX] && next[CM_SEG_AY] == e[CM_SEG_BY] &&
+                         next[CM_SEG_AZ] == e[CM_SEG_BZ] && next[CM_SEG_RUN] < Real(1 << 24);
+    e[CM_SEG_RUN] = chained ? next[CM_SEG_RUN] + Real(1) : Real(1);
   }
   for (int i = 0; i < p.n_rings; ++i) {
     Real* e = &p.rings[CM_ELEMENT_STRIDE * i];

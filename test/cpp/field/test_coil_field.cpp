@@ -199,3 +199,27 @@ TEST(SampledGrid, OutsideTheBoxFallsBackToTheExactField) {
   PointMatrix sampled = grid_field(g, c, p, Eigen::Matrix4d::Identity(), request(Quantity::E, Device::Cpu));
   EXPECT_LE(max_relative_difference(sampled, exact), 1e-15);
 }
+
+TEST(CoilField, OpenClSegmentPotentialMatchesCpuFarAndNearTheWindings) {
+  // The device's far form of the segments' A (every lane of a work-item farther than 6.25 segment
+  // lengths, in R1 + R2, from every segment) and its general form (work-items with a lane near a
+  // winding) against the double reference: points 25-90 mm in front (far form), 1-3 mm (general),
+  // and the two interleaved so that work-items mix them. Differences relative to max(|A|, 1 % of the
+  // set's largest |A|): where the wings' potentials cancel, |A| is small and float's rounding of the
+  // terms (~1e-7 of each) dominates any relative measure.
+  if (!cm::opencl::available()) GTEST_SKIP() << "no OpenCL platform";
+  const Coil c = segment_coil();
+  const PointMatrix far = sample_points(2000, 70, 25, 90, 8), near = sample_points(2000, 30, 1, 3, 9);
+  PointMatrix mixed(4000, 3);
+  for (int i = 0; i < 2000; ++i) mixed.row(2 * i) = far.row(i), mixed.row(2 * i + 1) = near.row(i);
+  const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
+  for (const PointMatrix* p : std::vector<const PointMatrix*>{&far, &near, &mixed}) {
+    const PointMatrix cpu = coil_field_cpu(c, *p, I, request(Quantity::A, Device::Cpu));
+    const PointMatrix gpu = coil_field_opencl(c, *p, I, request(Quantity::A, Device::OpenCL));
+    const double floor = 0.01 * cpu.rowwise().norm().maxCoeff();
+    double worst = 0;
+    for (int i = 0; i < cpu.rows(); ++i)
+      worst = std::max(worst, (gpu.row(i) - cpu.row(i)).norm() / std::max(cpu.row(i).norm(), floor));
+    EXPECT_LE(worst, 3e-5) << (p == &far ? "far" : p == &near ? "near" : "mixed");
+  }
+}
