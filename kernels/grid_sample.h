@@ -78,9 +78,12 @@ static inline int cm_grid_sample(cm_grid g, CM_GLOBAL const float* values, cm_ve
 }
 
 #else
-/* cm_grid_sample_clamped for CM_LANES points in float16 lanes: the cell positions and the 8 trilinear
-   weights are computed across lanes, then each lane sums its 8 nodes (float4) with its weights (the
-   same trilinear interpolation as the nested mixes, in 8 multiply-adds); inside: -1 / 0 per lane. */
+/* cm_grid_sample_clamped for CM_LANES points in float16 lanes: the cell positions and weights are
+   computed across lanes, then each lane reads its cell's 8 nodes as 4 float8 (a node and its +x
+   neighbour are adjacent in the table), interpolates them in y and z with the 4 weights
+   (1-ty)(1-tz), ty(1-tz), (1-ty)tz, ty tz (two independent multiply-add pairs: a short dependency
+   chain), then in x (mix with tx): the same trilinear interpolation as the nested mixes;
+   inside: -1 / 0 per lane. */
 static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* values, cm_vec3 p, CM_MASK* inside) {
   const float inv_h = 1.0f / g.h.s0;
   CM_REAL fx = (p.x - g.ox) * inv_h, fy = (p.y - g.oy) * inv_h, fz = (p.z - g.oz) * inv_h;
@@ -93,32 +96,23 @@ static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* valu
          iz = min(convert_int16(fz), g.nz - 2);
   const int sx = CM_GRID_NODE_STRIDE, sy = sx * g.nx, sz = sy * g.ny;
   CM_REAL tx = fx - convert_float16(ix), ty = fy - convert_float16(iy), tz = fz - convert_float16(iz);
-  CM_REAL ux = 1.0f - tx, uy = 1.0f - ty, uz = 1.0f - tz;
-  CM_REAL w00 = uy * uz, w10 = ty * uz, w01 = uy * tz, w11 = ty * tz;
+  CM_REAL uy = 1.0f - ty, uz = 1.0f - tz;
   int base[CM_LANES];
-  float w[8][CM_LANES], r[3][CM_LANES];
+  float w[4][CM_LANES], t[CM_LANES], r[3][CM_LANES];
   vstore16(ix * sx + iy * sy + iz * sz, 0, base);
-  vstore16(ux * w00, 0, w[0]); /* node (0,0,0) */
-  vstore16(tx * w00, 0, w[1]); /* (1,0,0) */
-  vstore16(ux * w10, 0, w[2]); /* (0,1,0) */
-  vstore16(tx * w10, 0, w[3]); /* (1,1,0) */
-  vstore16(ux * w01, 0, w[4]); /* (0,0,1) */
-  vstore16(tx * w01, 0, w[5]); /* (1,0,1) */
-  vstore16(ux * w11, 0, w[6]); /* (0,1,1) */
-  vstore16(tx * w11, 0, w[7]); /* (1,1,1) */
+  vstore16(uy * uz, 0, w[0]); /* nodes (0,0,0), (1,0,0) */
+  vstore16(ty * uz, 0, w[1]); /* (0,1,0), (1,1,0) */
+  vstore16(uy * tz, 0, w[2]); /* (0,0,1), (1,0,1) */
+  vstore16(ty * tz, 0, w[3]); /* (0,1,1), (1,1,1) */
+  vstore16(tx, 0, t);
   for (int k = 0; k < CM_LANES; ++k) {
     __global const float* v = values + base[k];
-    float4 c = w[0][k] * vload4(0, v);
-    c += w[1][k] * vload4(0, v + sx);
-    c += w[2][k] * vload4(0, v + sy);
-    c += w[3][k] * vload4(0, v + sy + sx);
-    c += w[4][k] * vload4(0, v + sz);
-    c += w[5][k] * vload4(0, v + sz + sx);
-    c += w[6][k] * vload4(0, v + sz + sy);
-    c += w[7][k] * vload4(0, v + sz + sy + sx);
-    r[0][k] = c.x;
-    r[1][k] = c.y;
-    r[2][k] = c.z;
+    const float8 c = (w[0][k] * vload8(0, v) + w[1][k] * vload8(0, v + sy)) +
+                     (w[2][k] * vload8(0, v + sz) + w[3][k] * vload8(0, v + sz + sy));
+    const float4 e = mix(c.lo, c.hi, t[k]);
+    r[0][k] = e.x;
+    r[1][k] = e.y;
+    r[2][k] = e.z;
   }
   return cm_v(vload16(0, r[0]), vload16(0, r[1]), vload16(0, r[2]));
 }
