@@ -122,6 +122,34 @@ TEST_F(StatsOpenCL, TiesInResponsesAndConstantCases) {
   EXPECT_TRUE(std::all_of(zero.begin(), zero.end(), [](double v) { return v == 0.0; }));
 }
 
+// The lane pair kernel counts a pair with two compares when no lane of its 16 vertices holds a NaN, and
+// with three otherwise (kernels/stats_kendall_lanes.h): both give the CPU pair counts, with ties in x
+// and y, a NaN in some vertices (neither less, greater nor equal: not a tie) and none in others.
+TEST_F(StatsOpenCL, PairCountsWithTiesAndNaNEqualTheCpu) {
+  std::mt19937_64 rng(11);
+  const int V = 96, n = 34;
+  Field f{V, n, std::vector<double>(size_t(V) * n)};
+  std::uniform_int_distribution<int> level(0, 5);
+  for (double& v : f.x) v = 0.5 * level(rng);                      // six levels: many ties in x
+  for (int v : {1, 20, 21, 70}) f.x[size_t(v) * n + v % n] = NAN;  // work-items 0, 1 and 4; 2, 3, 5 have none
+  f.x[size_t(40) * n + 3] = f.x[size_t(40) * n + 9] = NAN;
+  const std::vector<double> y = test_stats::sample(n, rng, 5);  // ties in y
+  for (ResponseKind kind : {ResponseKind::Amplitude, ResponseKind::Threshold}) {
+    StatOptions o;
+    o.kind = kind;
+    o.kendall = KendallMethod::Pairs;
+    const PreparedResponses r = prepare_responses(y);
+    const auto cpu = statistic_map_cpu(Statistic::Kendall, r, vertex_major(f.x.data(), V, n), o);
+    const auto gpu = statistic_map_opencl(Statistic::Kendall, r, vertex_major(f.x.data(), V, n), o);
+    int nonzero = 0;
+    for (int v = 0; v < V; ++v) {
+      EXPECT_NEAR(gpu[v], cpu[v], 1e-6) << "vertex " << v;
+      nonzero += cpu[v] != 0;
+    }
+    EXPECT_GT(nonzero, V / 2);
+  }
+}
+
 // The chunk interface writes at an offset inside a larger output buffer and leaves the rest alone.
 TEST_F(StatsOpenCL, DeviceChunkWithOffset) {
   std::mt19937_64 rng(2);
