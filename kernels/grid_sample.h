@@ -78,15 +78,14 @@ static inline int cm_grid_sample(cm_grid g, CM_GLOBAL const float* values, cm_ve
 }
 
 #else
-/* cm_grid_sample_clamped for CM_LANES points in float16 lanes: the cell positions and weights are
-   computed across lanes, then each lane reads its cell's 8 nodes as 4 float8 (a node and its +x
-   neighbour are adjacent in the table), interpolates them in y and z with the 4 weights
-   (1-ty)(1-tz), ty(1-tz), (1-ty)tz, ty tz (two independent multiply-add pairs: a short dependency
-   chain), then in x (mix with tx): the same trilinear interpolation as the nested mixes;
-   inside: -1 / 0 per lane. */
-static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* values, cm_vec3 p, CM_MASK* inside) {
-  const float inv_h = 1.0f / g.h.s0;
-  CM_REAL fx = (p.x - g.ox) * inv_h, fy = (p.y - g.oy) * inv_h, fz = (p.z - g.oz) * inv_h;
+/* cm_grid_sample_clamped for CM_LANES points in float16 lanes, given in grid units: f = (p - origin) / h
+   (the caller folds that into its transform). The cell positions and weights are computed across
+   lanes, then each lane reads its cell's 8 nodes as 4 float8 (a node and its +x neighbour are adjacent
+   in the table), interpolates them in y and z with the 4 weights (1-ty)(1-tz), ty(1-tz), (1-ty)tz,
+   ty tz (two independent multiply-add pairs: a short dependency chain), then in x: the same trilinear
+   interpolation as the nested mixes; inside: -1 / 0 per lane. */
+static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* values, cm_vec3 f, CM_MASK* inside) {
+  CM_REAL fx = f.x, fy = f.y, fz = f.z;
   const float mx = (float)(g.nx - 1), my = (float)(g.ny - 1), mz = (float)(g.nz - 1);
   *inside = fx >= 0.0f & fy >= 0.0f & fz >= 0.0f & fx <= mx & fy <= my & fz <= mz;
   fx = fmin(fmax(fx, 0.0f), mx);
@@ -109,7 +108,7 @@ static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* valu
     __global const float* v = values + base[k];
     const float8 c = (w[0][k] * vload8(0, v) + w[1][k] * vload8(0, v + sy)) +
                      (w[2][k] * vload8(0, v + sz) + w[3][k] * vload8(0, v + sz + sy));
-    const float4 e = mix(c.lo, c.hi, t[k]);
+    const float4 e = fma(t[k], c.hi - c.lo, c.lo);
     r[0][k] = e.x;
     r[1][k] = e.y;
     r[2][k] = e.z;
