@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace cm {
 
@@ -32,7 +33,9 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
   const double extent = (hi - lo).maxCoeff();
   const double cell = std::max(cell_mm, extent / 1023.0);
   if (!(cell > 0) || !std::isfinite(cell)) return order;  // all points equal, or not finite: keep the input order
-  std::vector<std::uint32_t> code(n);
+  // (code, row) pairs, the code in the high half; `used` has every bit some code sets.
+  std::vector<std::uint64_t> key(n), next(n);
+  std::uint32_t used = 0;
   for (int i = 0; i < n; ++i) {
     std::uint32_t q[3];
     for (int k = 0; k < 3; ++k) {
@@ -41,18 +44,32 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
       const double c = (points(i, k) - lo[k]) / cell;
       q[k] = c >= 0 && c < 1023 ? static_cast<std::uint32_t>(c) : c >= 1023 ? 1023u : 0u;
     }
-    code[i] = morton_code(q[0], q[1], q[2]);
+    const std::uint32_t code = morton_code(q[0], q[1], q[2]);
+    used |= code;
+    key[i] = std::uint64_t(code) << 32 | static_cast<std::uint32_t>(i);
   }
-  // LSD radix sort of the 30-bit codes, 3 passes of 10 bits; each pass is stable, so ties keep input order.
-  std::vector<int> next(n);
-  std::vector<int> count(1025);
-  for (int shift = 0; shift < 30; shift += 10) {
-    std::fill(count.begin(), count.end(), 0);
-    for (int i : order) ++count[((code[i] >> shift) & 1023u) + 1];
-    for (int b = 0; b < 1024; ++b) count[b + 1] += count[b];
-    for (int i : order) next[count[(code[i] >> shift) & 1023u]++] = i;
-    order.swap(next);
+  // LSD radix sort of the pairs by code, over the code's used bits only, in as few passes of at most
+  // 12 bits as they need (a brain at 1 mm cells: 24 bits, 2 passes; at most 30 bits, 3). Each pass is
+  // stable, so ties keep input order; the pairs carry their code, so each pass reads them in sequence.
+  int bits = 0;
+  while (bits < 30 && (used >> bits) != 0) ++bits;
+  const int passes = (bits + 11) / 12, width = passes > 0 ? (bits + passes - 1) / passes : 0;
+  const std::uint64_t mask = (std::uint64_t(1) << width) - 1;
+  std::vector<int> count(std::size_t(passes) << width, 0);  // all passes' histograms, in one read of the keys
+  for (int i = 0; i < n; ++i)
+    for (int p = 0; p < passes; ++p) ++count[(std::size_t(p) << width) + ((key[i] >> (32 + p * width)) & mask)];
+  for (int p = 0; p < passes; ++p) {
+    int* c = count.data() + (std::size_t(p) << width);
+    for (int b = 0, start = 0; b < (1 << width); ++b) {
+      const int m = c[b];
+      c[b] = start;
+      start += m;
+    }
+    const int shift = 32 + p * width;
+    for (int k = 0; k < n; ++k) next[c[(key[k] >> shift) & mask]++] = key[k];
+    key.swap(next);
   }
+  for (int k = 0; k < n; ++k) order[k] = static_cast<int>(key[k] & 0xffffffffu);
   return order;
 }
 

@@ -31,29 +31,31 @@ TEST(SpatialOrder, MortonCodeInterleavesBits) {
   EXPECT_EQ(morton_code(1023, 1023, 1023), (1u << 30) - 1);
 }
 
+// Boxes of ±8, ±80 and ±400 mm in 2 mm cells: codes of 8, 20 and 26 bits, sorted in 1, 2 and 3 passes.
 TEST(SpatialOrder, IsTheStableSortByCellCode) {
   std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> U(-80, 80);
-  for (int n : {0, 1, 2, 7, 5000}) {
-    PointMatrix p(n, 3);
-    for (int i = 0; i < n; ++i) p.row(i) << U(rng), U(rng), 0.25 * U(rng);
-    if (n > 10) p.row(3) = p.row(9);  // a tie: input order kept
-    const std::vector<int> order = spatial_order(p, 2.0);
-    ASSERT_EQ(order.size(), static_cast<size_t>(n));
-    if (n < 2) continue;
-    const Eigen::RowVector3d lo = p.colwise().minCoeff();
-    const double cell = std::max(2.0, (p.colwise().maxCoeff() - lo).maxCoeff() / 1023.0);
-    std::vector<std::uint32_t> code(n);
-    for (int i = 0; i < n; ++i) {
-      std::uint32_t q[3];
-      for (int k = 0; k < 3; ++k) q[k] = static_cast<std::uint32_t>(std::floor((p(i, k) - lo[k]) / cell));
-      code[i] = morton_by_bits(q[0], q[1], q[2]);
+  for (double half : {8.0, 80.0, 400.0})
+    for (int n : {0, 1, 2, 7, 5000}) {
+      std::uniform_real_distribution<double> U(-half, half);
+      PointMatrix p(n, 3);
+      for (int i = 0; i < n; ++i) p.row(i) << U(rng), U(rng), 0.25 * U(rng);
+      if (n > 10) p.row(3) = p.row(9);  // a tie: input order kept
+      const std::vector<int> order = spatial_order(p, 2.0);
+      ASSERT_EQ(order.size(), static_cast<size_t>(n));
+      if (n < 2) continue;
+      const Eigen::RowVector3d lo = p.colwise().minCoeff();
+      const double cell = std::max(2.0, (p.colwise().maxCoeff() - lo).maxCoeff() / 1023.0);
+      std::vector<std::uint32_t> code(n);
+      for (int i = 0; i < n; ++i) {
+        std::uint32_t q[3];
+        for (int k = 0; k < 3; ++k) q[k] = static_cast<std::uint32_t>(std::floor((p(i, k) - lo[k]) / cell));
+        code[i] = morton_by_bits(q[0], q[1], q[2]);
+      }
+      std::vector<int> expected(n);
+      std::iota(expected.begin(), expected.end(), 0);
+      std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return code[a] < code[b]; });
+      EXPECT_EQ(order, expected) << n << " points, box " << half << " mm";
     }
-    std::vector<int> expected(n);
-    std::iota(expected.begin(), expected.end(), 0);
-    std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return code[a] < code[b]; });
-    EXPECT_EQ(order, expected);
-  }
 }
 
 TEST(SpatialOrder, CoarsensCellsForLargeBoxesAndKeepsDegenerateInput) {
