@@ -152,6 +152,8 @@ class OpenCLSource : public FieldMatrixSource {
     kind_ = static_cast<cl_int>(in.quantity);
     for (const auto& r : y) y_.push_back(stats::upload_responses(r));
     X_ = opencl::device_buffer<float>(chunk * n_ + stats::kRegressionPadding);
+    vertices_ = opencl::device_buffer<float>(3 * chunk, CL_MEM_READ_ONLY | CL_MEM_ALLOC_HOST_PTR);
+    normals_ = opencl::device_buffer<float>(3 * chunk, CL_MEM_READ_ONLY | CL_MEM_ALLOC_HOST_PTR);
     map_ = opencl::device_buffer<float>(chunk, CL_MEM_WRITE_ONLY);
     if (grid_) {
       outside_ = opencl::device_buffer<cl_int>(chunk);
@@ -257,42 +259,55 @@ class OpenCLSource : public FieldMatrixSource {
 
  private:
   // Row `row` (cv_ values from row * cv_) of a device buffer in the computed order, into out in the
-  // caller's order.
+  // caller's order (through the buffer's host mapping).
   void read_map(const cl::Buffer& buffer, size_t row, double* out, const std::string& what) {
     if (cv_ == 0) return;
-    std::vector<float> host(cv_);
-    opencl::check(opencl::runtime().queue.enqueueReadBuffer(buffer, CL_TRUE, sizeof(float) * row * cv_,
-                                                            sizeof(float) * cv_, host.data()),
-                  what);
+    const float* host = map_region<const float>(buffer, CL_MAP_READ, sizeof(float) * row * cv_, cv_, what);
     for (size_t k = 0; k < cv_; ++k) out[order_[k]] = host[k];
+    unmap(buffer, host, what);
+  }
+  // `count` elements of T of a buffer from byte `offset`, mapped for the host (blocking; zero-copy on
+  // CPU devices); unmap when done.
+  template <class T>
+  T* map_region(const cl::Buffer& buffer, cl_map_flags flags, size_t offset, size_t count, const std::string& what) {
+    cl_int err = CL_SUCCESS;
+    void* p = opencl::runtime().queue.enqueueMapBuffer(buffer, CL_TRUE, flags, offset, sizeof(T) * count, nullptr,
+                                                       nullptr, &err);
+    opencl::check(err, "mapping " + what);
+    return static_cast<T*>(p);
+  }
+  void unmap(const cl::Buffer& buffer, const void* p, const std::string& what) {
+    opencl::check(opencl::runtime().queue.enqueueUnmapMemObject(buffer, const_cast<void*>(p)), "unmapping " + what);
   }
 
   // The chunk in a spatially coherent order (core/spatial_order.h) on the device: work-groups and
   // 16-lane vectors then get neighbouring vertices, whose grid lookups share cache lines and whose
   // lanes agree on a ring group's multipole test. X and the maps on the device are in that order;
-  // everything read back is returned in the caller's order (order_).
+  // everything read back is returned in the caller's order (order_). The vertices and normals are
+  // gathered as floats straight into the host mapping of the source's two point buffers (no copy on
+  // CPU devices).
   PulseArgs upload_chunk(const PointsRef& vertices, const PointsRef& normals) {
     cv_ = static_cast<size_t>(vertices.rows());
     if (cv_ == 0) return {};
     order_ = spatial_order(vertices);
-    std::vector<float> sv(3 * cv_), sn(3 * cv_);  // the device's floats, gathered in one pass
+    float* sv = map_region<float>(vertices_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's vertices");
+    float* sn = map_region<float>(normals_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's normals");
     for (size_t k = 0; k < cv_; ++k)
       for (int j = 0; j < 3; ++j) {
         sv[3 * k + j] = static_cast<float>(vertices(order_[k], j));
         sn[3 * k + j] = static_cast<float>(normals(order_[k], j));
       }
-    return PulseArgs{
-        poses_, didt_, static_cast<cl_int>(n_), opencl::upload(sv), opencl::upload(sn), static_cast<cl_int>(cv_),
-        kind_,  X_};
+    unmap(vertices_, sv, "the chunk's vertices");
+    unmap(normals_, sn, "the chunk's normals");
+    return PulseArgs{poses_, didt_, static_cast<cl_int>(n_), vertices_, normals_, static_cast<cl_int>(cv_), kind_, X_};
   }
   // The vertices (computed order) that the last grid kernel flagged as having a pulse outside the grid.
   std::vector<cl_int> flagged_vertices() {
-    std::vector<cl_int> flags(cv_);
-    opencl::check(opencl::runtime().queue.enqueueReadBuffer(outside_, CL_TRUE, 0, sizeof(cl_int) * cv_, flags.data()),
-                  "reading the grid's outside flags");
+    const cl_int* flags = map_region<const cl_int>(outside_, CL_MAP_READ, 0, cv_, "the grid's outside flags");
     std::vector<cl_int> list;
     for (size_t v = 0; v < cv_; ++v)
       if (flags[v]) list.push_back(static_cast<cl_int>(v));
+    unmap(outside_, flags, "the grid's outside flags");
     return list;
   }
 
@@ -302,7 +317,7 @@ class OpenCLSource : public FieldMatrixSource {
   field::DeviceCoil coil_;
   field::DeviceRingGroups groups_;
   std::vector<int> order_;  // of the last chunk: its k-th computed vertex is vertex order_[k]
-  cl::Buffer poses_, didt_, X_, map_, centres_, params_, gathered_, outside_;
+  cl::Buffer poses_, didt_, X_, map_, centres_, params_, gathered_, outside_, vertices_, normals_;
   bool sphere_ = false;
   cl_int kind_ = 0;
   std::vector<stats::DeviceResponses> y_;
