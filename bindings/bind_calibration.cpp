@@ -48,17 +48,12 @@ void bind_calibration(py::module_& m) {
       },
       "A"_a, "B"_a, "C"_a = py::none(), "X"_a, "Y"_a = py::none(), "Z"_a, "Z_probe"_a = py::none(),
       "Mean errors of Eqs 8-13 on test poses (mm, degrees); Z_probe: the probe's own Z (QR24).");
-  cal.def(
-      "refined",
-      [](const Stack& A, const Stack& B, const Stack& C, const std::optional<Pose>& X0, const std::optional<Pose>& Y0,
-         const std::optional<Pose>& Z0, int max_iterations) {
-        py::gil_scoped_release release;
-        if (X0 && Y0 && Z0) return refine_calibration(A, B, C, *X0, *Y0, *Z0, {}, max_iterations);
-        const LinearSolution s = solve_qr36(A, B, C);
-        return refine_calibration(A, B, C, s.X, s.Y, s.Z, {}, max_iterations);
-      },
-      "A"_a, "B"_a, "C"_a, "X0"_a = py::none(), "Y0"_a = py::none(), "Z0"_a = py::none(), "max_iterations"_a = 100,
-      "Levenberg-Marquardt over rigid X, Y, Z minimising the squared Eq. 7 residual; starts from QR36 by default.");
+  cal.def("refined",
+          py::overload_cast<const Stack&, const Stack&, const Stack&, const std::optional<Pose>&,
+                            const std::optional<Pose>&, const std::optional<Pose>&, int>(&refine_calibration),
+          "A"_a, "B"_a, "C"_a, "X0"_a = py::none(), "Y0"_a = py::none(), "Z0"_a = py::none(), "max_iterations"_a = 100,
+          nogil,
+          "Levenberg-Marquardt over rigid X, Y, Z minimising the squared Eq. 7 residual; starts from QR36 by default.");
   bind_option_classes<RobustOptions, CalibrationSimulationOptions>(cal);
   def_options<RobustOptions>(cal, "robust", &solve_qr36_robust,
                              "IRLS-robust QR36 (Tukey weights per pose); outliers are 0-based pose indices.", "A"_a,

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "calibration/linear_calibration.h"
 #include "core/input_error.h"
 
 namespace cm::calibration {
@@ -121,6 +122,15 @@ RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector
     if (s.converged) break;
   }
   return s;
+}
+
+RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
+                                   const std::optional<Pose>& X0, const std::optional<Pose>& Y0,
+                                   const std::optional<Pose>& Z0, int max_iterations) {
+  if (X0 && Y0 && Z0) return refine_calibration(A, B, C, *X0, *Y0, *Z0, {}, max_iterations);
+  if (X0 || Y0 || Z0) throw InputError("refined calibration: give all of X0, Y0 and Z0, or none (start from QR36)");
+  const LinearSolution s = solve_qr36(A, B, C);
+  return refine_calibration(A, B, C, s.X, s.Y, s.Z, {}, max_iterations);
 }
 
 }  // namespace cm::calibration

@@ -5,6 +5,7 @@
 // the squared residual of the paper's Eq. 7, which is also what QR36's least squares minimises
 // over unconstrained 3x4 matrices (|A^-1 M|_F = |M|_F for rigid A and M with a zero last row).
 // The Jacobian is analytic. Inputs mm; start from orthonormalised matrices.
+#include <optional>
 #include <vector>
 
 #include "core/describe.h"
@@ -27,6 +28,11 @@ RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector
                                    const Pose& X0, const Pose& Y0, const Pose& Z0,
                                    const std::vector<double>& weights = {}, int max_iterations = 100);
 
+// From X0, Y0, Z0 when all three are given, from QR36's orthonormalised solution (linear_calibration.h)
+// when none is; InputError when only some are.
+RefinedSolution refine_calibration(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
+                                   const std::optional<Pose>& X0, const std::optional<Pose>& Y0,
+                                   const std::optional<Pose>& Z0, int max_iterations = 100);
 // The objective above, for tests and reports.
 double calibration_cost(const std::vector<Pose>& A, const std::vector<Pose>& B, const std::vector<Pose>& C,
                         const Pose& X, const Pose& Y, const Pose& Z, const std::vector<double>& weights = {});

@@ -207,3 +207,10 @@ def test_target_refuses_a_zero_anterior_or_superior_direction():
     for frame in ({"anterior": (0.0, 0.0, 0.0)}, {"superior": (0.0, 0.0, 0.0)}, {"anterior": (NAN, 1.0, 0.0)}):
         with pytest.raises(ValueError, match="anterior and superior directions"):
             planning.target(head, [0, 0, 60], **frame)
+
+
+def test_refined_calibration_takes_all_of_its_start_or_none():
+    s = calibration.simulate(12, seed=3)
+    with pytest.raises(ValueError, match="give all of X0, Y0 and Z0, or none"):
+        calibration.refined(s.A, s.B, s.C, X0=np.eye(4))
+    assert calibration.refined(s.A, s.B, s.C).converged

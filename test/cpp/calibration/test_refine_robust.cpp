@@ -8,6 +8,7 @@
 #include "calibration/nonlinear_refinement.h"
 #include "calibration/robust_calibration.h"
 #include "calibration_fixtures.h"
+#include "core/input_error.h"
 
 namespace cm::calibration {
 namespace {
@@ -32,6 +33,22 @@ TEST(Refinement, ConvergesToTheTruthFromAFarStart) {
   EXPECT_LT(max_abs_diff(r.Y, s.Y), 1e-8);
   EXPECT_LT(max_abs_diff(r.Z, s.Z), 1e-8);
   EXPECT_LT(r.final_cost, 1e-12);
+}
+
+TEST(Refinement, WithoutAStartItStartsFromQr36AndRefusesAPartialStart) {
+  const auto s = test::noisy(20, 33);
+  const auto& d = s.data;
+  const LinearSolution L = solve_qr36(d.A, d.B, d.C);
+  const RefinedSolution from_qr36 = refine_calibration(d.A, d.B, d.C, L.X, L.Y, L.Z, {}, 50);
+  const RefinedSolution r = refine_calibration(d.A, d.B, d.C, std::nullopt, std::nullopt, std::nullopt, 50);
+  EXPECT_EQ(r.X, from_qr36.X);
+  EXPECT_EQ(r.Z, from_qr36.Z);
+  EXPECT_EQ(r.final_cost, from_qr36.final_cost);
+  EXPECT_EQ(r.iterations, from_qr36.iterations);
+  const RefinedSolution given = refine_calibration(d.A, d.B, d.C, std::optional<Pose>(s.X), s.Y, s.Z);
+  EXPECT_EQ(given.initial_cost, calibration_cost(d.A, d.B, d.C, s.X, s.Y, s.Z));
+  EXPECT_THROW(refine_calibration(d.A, d.B, d.C, std::optional<Pose>(L.X), std::nullopt, std::optional<Pose>(L.Z)),
+               cm::InputError);
 }
 
 TEST(Refinement, IsALocalMinimumNoWorseThanOrthonormalisedQr36) {
