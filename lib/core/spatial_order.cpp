@@ -18,11 +18,14 @@ std::uint32_t spread3(std::uint32_t v) {
   return v;
 }
 
-}  // namespace
-
-std::uint32_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+// morton_code, inlined into spatial_order's loop.
+std::uint32_t interleave3(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   return spread3(x) | (spread3(y) << 1) | (spread3(z) << 2);
 }
+
+}  // namespace
+
+std::uint32_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) { return interleave3(x, y, z); }
 
 std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
   const int n = static_cast<int>(points.rows());
@@ -33,6 +36,11 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
   const double extent = (hi - lo).maxCoeff();
   const double cell = std::max(cell_mm, extent / 1023.0);
   if (!(cell > 0) || !std::isfinite(cell)) return order;  // all points equal, or not finite: keep the input order
+  // A power-of-two cell (1 mm, the default, unless the box is coarsened) has an exact reciprocal: the
+  // product is then the correctly rounded quotient, the same double as the division.
+  int exponent = 0;
+  const bool exact_reciprocal = std::frexp(cell, &exponent) == 0.5;
+  const double inv_cell = 1.0 / cell;
   // (code, row) pairs, the code in the high half; `used` has every bit some code sets.
   std::vector<std::uint64_t> key(n), next(n);
   std::uint32_t used = 0;
@@ -41,10 +49,10 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
     for (int k = 0; k < 3; ++k) {
       // floor, clamped to [0, 1023], NaN to 0: c >= 0 (lo is the minimum), so the truncating cast is
       // the floor, without the libm call std::floor costs on baseline x86-64.
-      const double c = (points(i, k) - lo[k]) / cell;
+      const double d = points(i, k) - lo[k], c = exact_reciprocal ? d * inv_cell : d / cell;
       q[k] = c >= 0 && c < 1023 ? static_cast<std::uint32_t>(c) : c >= 1023 ? 1023u : 0u;
     }
-    const std::uint32_t code = morton_code(q[0], q[1], q[2]);
+    const std::uint32_t code = interleave3(q[0], q[1], q[2]);
     used |= code;
     key[i] = std::uint64_t(code) << 32 | static_cast<std::uint32_t>(i);
   }

@@ -31,31 +31,40 @@ TEST(SpatialOrder, MortonCodeInterleavesBits) {
   EXPECT_EQ(morton_code(1023, 1023, 1023), (1u << 30) - 1);
 }
 
-// Boxes of ±8, ±80 and ±400 mm in 2 mm cells: codes of 8, 20 and 26 bits, sorted in 1, 2 and 3 passes.
+// Boxes of ±8, ±80 and ±400 mm in 2 mm cells: codes of 8, 20 and 26 bits, sorted in 1, 2 and 3 passes;
+// 2 mm cells are scaled by their exact reciprocal, 1.3 mm cells divided: points at lo + 1.3 m for these
+// m would floor one cell low with the rounded reciprocal.
 TEST(SpatialOrder, IsTheStableSortByCellCode) {
   std::mt19937_64 rng(2);
-  for (double half : {8.0, 80.0, 400.0})
-    for (int n : {0, 1, 2, 7, 5000}) {
-      std::uniform_real_distribution<double> U(-half, half);
-      PointMatrix p(n, 3);
-      for (int i = 0; i < n; ++i) p.row(i) << U(rng), U(rng), 0.25 * U(rng);
-      if (n > 10) p.row(3) = p.row(9);  // a tie: input order kept
-      const std::vector<int> order = spatial_order(p, 2.0);
-      ASSERT_EQ(order.size(), static_cast<size_t>(n));
-      if (n < 2) continue;
-      const Eigen::RowVector3d lo = p.colwise().minCoeff();
-      const double cell = std::max(2.0, (p.colwise().maxCoeff() - lo).maxCoeff() / 1023.0);
-      std::vector<std::uint32_t> code(n);
-      for (int i = 0; i < n; ++i) {
-        std::uint32_t q[3];
-        for (int k = 0; k < 3; ++k) q[k] = static_cast<std::uint32_t>(std::floor((p(i, k) - lo[k]) / cell));
-        code[i] = morton_by_bits(q[0], q[1], q[2]);
+  for (double cell_mm : {2.0, 1.3})
+    for (double half : {8.0, 80.0, 400.0})
+      for (int n : {0, 1, 2, 7, 5000}) {
+        std::uniform_real_distribution<double> U(-half, half);
+        PointMatrix p(n, 3);
+        for (int i = 0; i < n; ++i) p.row(i) << U(rng), U(rng), 0.25 * U(rng);
+        if (n > 10) p.row(3) = p.row(9);  // a tie: input order kept
+        if (n > 100) {  // points exactly on cell boundaries, where a rounded reciprocal would floor one cell low
+          const double lo = -half - 1;  // the box's corner, an integer
+          p.row(0).setConstant(lo);
+          const int m[] = {15, 25, 30, 45, 50, 55, 60};
+          for (int i = 20; i < 60; ++i) p.row(i).setConstant(lo + cell_mm * m[i % 7]);
+        }
+        const std::vector<int> order = spatial_order(p, cell_mm);
+        ASSERT_EQ(order.size(), static_cast<size_t>(n));
+        if (n < 2) continue;
+        const Eigen::RowVector3d lo = p.colwise().minCoeff();
+        const double cell = std::max(cell_mm, (p.colwise().maxCoeff() - lo).maxCoeff() / 1023.0);
+        std::vector<std::uint32_t> code(n);
+        for (int i = 0; i < n; ++i) {
+          std::uint32_t q[3];
+          for (int k = 0; k < 3; ++k) q[k] = static_cast<std::uint32_t>(std::floor((p(i, k) - lo[k]) / cell));
+          code[i] = morton_by_bits(q[0], q[1], q[2]);
+        }
+        std::vector<int> expected(n);
+        std::iota(expected.begin(), expected.end(), 0);
+        std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return code[a] < code[b]; });
+        EXPECT_EQ(order, expected) << n << " points, box " << half << " mm, cells " << cell_mm << " mm";
       }
-      std::vector<int> expected(n);
-      std::iota(expected.begin(), expected.end(), 0);
-      std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return code[a] < code[b]; });
-      EXPECT_EQ(order, expected) << n << " points, box " << half << " mm";
-    }
 }
 
 TEST(SpatialOrder, CoarsensCellsForLargeBoxesAndKeepsDegenerateInput) {
