@@ -128,14 +128,6 @@ void bind_results(py::handle scope) {
   (bind_result<T>(scope), ...);
 }
 
-// f(p) for each row p (3,) of points (N, 3).
-template <class F>
-auto per_row(const PointMatrix& points, F f) {
-  std::vector<std::decay_t<decltype(f(Eigen::Vector3d()))>> out;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) out.push_back(f(points.row(i).transpose()));
-  return out;
-}
-
 // Option structs as keyword arguments, from their lib tables (core/option_table.h). An option
 // struct T is bound once as a Python class (bind_options) whose read-write attributes are its
 // options, named and documented as the table says (the CLI's names, '-' as '_'); a function takes
@@ -249,8 +241,6 @@ void def_options(S& scope, const char* name, F f, const std::string& doc, const 
   scope.def(name, with_options<O...>(f, lead), args..., options_doc<O...>(doc).c_str());
 }
 
-// Validators shared by the bindings: ValueError naming the arguments.
-void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what);
 // A row-major matrix: a field matrix X (n_vertices, n_pulses), a table of rows.
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 // A rigid transform T with target ~ T source (Horn), from (N, 3) point arrays.

@@ -20,12 +20,8 @@ TriangleMesh mesh_from_numpy(const PointMatrix& vertices, const MeshFaces& faces
   return m;
 }
 
-void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what) {
-  if (a != b) throw py::value_error(std::string(what) + " need the same number of rows");
-}
-
 Pose horn_points(const PointMatrix& source, const PointMatrix& target) {
-  require_same_rows(source.rows(), target.rows(), "source and target");
+  if (source.rows() != target.rows()) throw py::value_error("source and target need the same number of rows");
   require_finite(source, "source"), require_finite(target, "target");
   return horn_absolute_orientation(source.transpose(), target.transpose());
 }
