@@ -5,7 +5,6 @@
 
 #include "convert.h"
 #include "headsurface/head_surface.h"
-#include "io/read_mesh.h"
 #include "planning/plan_trajectory.h"
 #include "planning/planning_json.h"
 
@@ -18,6 +17,7 @@ using V3 = Eigen::Vector3d;
 
 void bind_planning_head(py::module_& m) {
   auto hs = m.def_submodule("headsurface", "Embree queries on a closed head surface (mm)");
+  bind_results<headsurface::RayHits, headsurface::ClosestPoints>(hs);  // first: the signatures name them
   py::class_<HeadSurface>(hs, "HeadSurface",
                           "Embree scene over a closed triangle mesh: ray casts, closest points, neighbourhood normals, "
                           "signed distance (+ outside)")
@@ -25,9 +25,8 @@ void bind_planning_head(py::module_& m) {
              return std::make_unique<HeadSurface>(mesh_from_numpy(vertices, faces, "mesh arrays"), "mesh arrays");
            }),
            "vertices"_a, "faces"_a)
-      .def_static(
-          "load", [](const std::string& path) { return std::make_unique<HeadSurface>(io::read_mesh(path), path); },
-          "path"_a, "any mesh read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer)")
+      .def_static("load", &HeadSurface::load, "path"_a,
+                  "any mesh read_mesh reads (.vtp, .stl, .ply, .obj, .gii, FreeSurfer)")
       .def_property_readonly("vertices", [](const HeadSurface& s) { return s.mesh().vertices; })
       .def("ray_cast", py::overload_cast<const PointMatrix&, const PointMatrix&>(&HeadSurface::ray_cast, py::const_),
            "origins"_a, "directions"_a, "first hits (rtcIntersect16) as RayHits")
@@ -37,8 +36,6 @@ void bind_planning_head(py::module_& m) {
       .def("signed_distance", &HeadSurface::signed_distances, "points"_a,
            "mm, + outside, - inside (ray parity: the mesh must be closed)")
       .def("centroid", &HeadSurface::centroid);
-
-  bind_results<headsurface::RayHits, headsurface::ClosestPoints>(hs);
 
   auto pl = m.def_submodule("planning");
   bind_results<CoilTarget, GridTarget, TargetGrid, HeuristicTrajectory, PathCollision, TrajectoryPlan>(pl);
