@@ -241,8 +241,6 @@ void def_options(S& scope, const char* name, F f, const std::string& doc, const 
   scope.def(name, with_options<O...>(f, lead), args..., options_doc<O...>(doc).c_str());
 }
 
-// Validators shared by the bindings: ValueError naming the arguments.
-void require_same_rows(Eigen::Index a, Eigen::Index b, const char* what);
 // A row-major matrix: a field matrix X (n_vertices, n_pulses), a table of rows.
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 // A rigid transform T with target ~ T source (Horn), from (N, 3) point arrays.
