@@ -87,9 +87,10 @@ std::vector<PathCost> field_path_costs() {
   const RingOps ring = ring_benchmark_ops(16384);
   return {
       // The dipole loop as PoCL compiles it (scripts/kernel_loop_ops.py on coil_field_A: per lane
-      // 13 multiplies/FMAs, 6 additions, 6 compares/logic, 1 vsqrtps, 1 vdivps): d, d.d, d^2 sqrt(d^2),
-      // 0.1 / (...), m x d, the scaled accumulation.
-      {"dipole", 13, 1, 1, 0, "the compiled loop (kernels/dipole_field.h cm_dipole_A): 13 mul/FMA, 1 sqrt, 1 div"},
+      // 13 multiplies/FMAs, 3 additions, 2 compares/selects, 1 vsqrtps, 1 vdivps): d, d.d, d^2 sqrt(d^2),
+      // 0.1 / (...), m x d, the accumulation (FMAs).
+      {"dipole", 13, 1, 1, 0,
+       "the compiled loop (kernels/coil_field_sum.h cm_coil_dipoles_A): 13 mul/FMA, 1 sqrt, 1 div"},
       // ring_benchmark_ops: geometry and A, plus the elliptic forms the lanes need, counted on the
       // benchmark's points.
       {"ring", ring.fma, ring.sqrt, ring.div, 0,

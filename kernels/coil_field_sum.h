@@ -65,6 +65,32 @@ static inline cm_vec3 cm_coil_segments_A_far(cm_vec3 r, CM_GLOBAL const CM_SCALA
 }
 #endif
 
+#ifdef CM_LANES
+/* A (T*m per ampere) of all dipoles at the lanes r, as cm_dipole_A, with each dipole's factor computed
+   one dipole ahead of its accumulation (program order), so that the out-of-order window holds the next
+   square root and division instead of additions waiting on the current ones (1.65e9 -> 1.9e9 dipole *
+   points per CPU-second on the benchmark's case). Device code (CM_LANES). */
+static inline cm_vec3 cm_coil_dipoles_A(cm_vec3 r, CM_GLOBAL const CM_SCALAR* dipoles, int n_dipoles) {
+  cm_vec3 sum = cm_zero3();
+  if (n_dipoles <= 0) return sum;
+  cm_vec3 d = cm_sub(r, cm_element_vec(dipoles, CM_DIP_PX));
+  CM_REAL f = cm_dipole_A_factor(cm_dot(d, d));
+  for (int i = 0; i < n_dipoles; ++i) {
+    CM_GLOBAL const CM_SCALAR* e = dipoles + i * CM_ELEMENT_STRIDE;
+    /* the next dipole (the last one again at the end: its factor is then not used) */
+    cm_vec3 dn = cm_sub(r, cm_element_vec(e + (i + 1 < n_dipoles ? CM_ELEMENT_STRIDE : 0), CM_DIP_PX));
+    CM_REAL fn = cm_dipole_A_factor(cm_dot(dn, dn));
+    cm_vec3 mxd = cm_cross(cm_element_vec(e, CM_DIP_MX), d);
+    sum.x = fma(mxd.x, f, sum.x);
+    sum.y = fma(mxd.y, f, sum.y);
+    sum.z = fma(mxd.z, f, sum.z);
+    d = dn;
+    f = fn;
+  }
+  return sum;
+}
+#endif
+
 /* r in the coil frame (mm); quantity CM_QUANTITY_A (T*m/A) or CM_QUANTITY_B (T/A). On the device, A
    of the segments by cm_coil_segments_A_far when every lane is far from every segment. */
 static inline cm_vec3 cm_coil_field_at(cm_vec3 r, CM_GLOBAL const CM_SCALAR* segments, int n_segments,
@@ -105,6 +131,12 @@ static inline cm_vec3 cm_coil_field_at(cm_vec3 r, CM_GLOBAL const CM_SCALAR* seg
     CM_REAL radius = (CM_REAL)(e[CM_RING_RADIUS]), w = (CM_REAL)(e[CM_RING_W]);
     sum = cm_add(sum, quantity == CM_QUANTITY_A ? cm_ring_A(r, c, n, radius, w) : cm_ring_B(r, c, n, radius, w));
   }
+#ifdef CM_LANES
+  if (quantity == CM_QUANTITY_A) {
+    sum = cm_add(sum, cm_coil_dipoles_A(r, dipoles, n_dipoles));
+    n_dipoles = 0;
+  }
+#endif
   for (int i = 0; i < n_dipoles; ++i) {
     CM_GLOBAL const CM_SCALAR* e = dipoles + i * CM_ELEMENT_STRIDE;
     cm_vec3 p = cm_element_vec(e, CM_DIP_PX), m = cm_element_vec(e, CM_DIP_MX);

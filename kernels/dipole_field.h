@@ -6,14 +6,16 @@
 #define CM_DIPOLE_FIELD_H
 #include "cm_real.h"
 
-/* Branch-free: the singular point is masked (zero), not returned early. */
+/* The factor of A = f (m x d): f = 1e-1 / |d|^3 (1/mm^3, with the units above), from d2 = |d|^2 in
+   mm^2. Branch-free: at the dipole d2 is replaced by infinity, which makes f exactly 0 (one select). */
+static inline CM_REAL cm_dipole_A_factor(CM_REAL d2) {
+  CM_REAL d2s = d2 < CM_WIRE_EPS_MM * CM_WIRE_EPS_MM ? CM_C(INFINITY) : d2;
+  return CM_C(1e-1) / (d2s * sqrt(d2s));
+}
+
 static inline cm_vec3 cm_dipole_A(cm_vec3 r, cm_vec3 p, cm_vec3 m) {
   cm_vec3 d = cm_sub(r, p);
-  CM_REAL d2 = cm_dot(d, d);
-  CM_MASK at_dipole = d2 < CM_WIRE_EPS_MM * CM_WIRE_EPS_MM;
-  CM_REAL d2s = at_dipole ? CM_C(1) : d2;
-  CM_REAL f = at_dipole ? CM_C(0) : CM_C(1e-1) / (d2s * sqrt(d2s));
-  return cm_scale(cm_cross(m, d), f);
+  return cm_scale(cm_cross(m, d), cm_dipole_A_factor(cm_dot(d, d)));
 }
 
 static inline cm_vec3 cm_dipole_B(cm_vec3 r, cm_vec3 p, cm_vec3 m) {

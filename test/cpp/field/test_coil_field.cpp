@@ -223,3 +223,29 @@ TEST(CoilField, OpenClSegmentPotentialMatchesCpuFarAndNearTheWindings) {
     EXPECT_LE(worst, 3e-5) << (p == &far ? "far" : p == &near ? "near" : "mixed");
   }
 }
+
+TEST(CoilField, OpenClDipolePotentialMatchesCpuForAnyCountAndAtADipole) {
+  // The device's dipole loop computes each factor one dipole ahead (cm_coil_dipoles_A): 1, 2 and 40
+  // dipoles against the double reference, at points that include two of the dipoles' positions (where
+  // that dipole contributes exactly 0, the others their field); measured 3e-7, 2e-7 and 7.5e-6 of
+  // max(|A|, 1 % of the largest).
+  if (!cm::opencl::available()) GTEST_SKIP() << "no OpenCL platform";
+  const Coil all = dipole_coil();
+  for (int n : {1, 2, 40}) {
+    Coil c;
+    c.dipoles.assign(all.dipoles.begin(), all.dipoles.begin() + n);
+    PointMatrix p = sample_points(1000, 40, 2, 60, 10);
+    p.row(3) = c.dipoles[0].position.transpose();
+    p.row(500) = c.dipoles[n - 1].position.transpose();
+    const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
+    const PointMatrix cpu = coil_field_cpu(c, p, I, request(Quantity::A, Device::Cpu));
+    const PointMatrix gpu = coil_field_opencl(c, p, I, request(Quantity::A, Device::OpenCL));
+    ASSERT_TRUE(gpu.allFinite());
+    if (n == 1) EXPECT_EQ(gpu.row(3).norm(), 0.0);
+    const double floor = 0.01 * cpu.rowwise().norm().maxCoeff();
+    double worst = 0;
+    for (int i = 0; i < cpu.rows(); ++i)
+      worst = std::max(worst, (gpu.row(i) - cpu.row(i)).norm() / std::max(cpu.row(i).norm(), floor));
+    EXPECT_LE(worst, 2e-5) << n << " dipoles";
+  }
+}

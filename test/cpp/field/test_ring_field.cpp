@@ -118,3 +118,11 @@ TEST(RingField, OnTheWireIsFiniteZero) {
   auto [A2, B2] = ring_fields(Vec(10 + 1e-5, 0, 0), 10.0);
   EXPECT_TRUE(A2.allFinite() && B2.allFinite());
 }
+
+TEST(DipoleField, FactorIsATenthOfTheInverseCubeAndZeroAtTheDipole) {
+  // cm_dipole_A_factor(|d|^2) = 0.1 / |d|^3 (1/mm^3), exactly 0 closer than CM_WIRE_EPS_MM.
+  for (double d : {1e-5, 0.3, 2.0, 75.0})
+    EXPECT_NEAR(cm_dipole_A_factor(d * d), 0.1 / (d * d * d), 1e-15 / (d * d * d));
+  EXPECT_EQ(cm_dipole_A_factor(0.0), 0.0);
+  EXPECT_EQ(cm_dipole_A_factor(0.5e-12), 0.0);
+}
