@@ -8,9 +8,10 @@ how bench/cost_model.cpp's counts were read off what the device executes.
 The binary is disassembled with objdump; a loop is a backward jump and the instructions between its
 target and the jump; innermost loops (no other loop inside) are reported once per distinct body
 (PoCL emits several copies of a kernel). This holds for loops laid out contiguously (the dipole loop,
-the loops of machine_limits.cl); a loop with branches inside (the segment loop's uniform far-side
-and series tests, the ring's series/AGM choice) is spread over the binary, and its ranges here are
-not its body. Each instruction counts the lanes it processes (ymm 8, xmm
+the segments' far-form loops, the square roots and the divisions + series of cm_coil_segments_A_far,
+the loops of machine_limits.cl); a loop with branches inside (the segments' general form with its
+uniform far-side and series tests, the ring's series/AGM choice) is spread over the binary, and its
+ranges here are not its body. Each instruction counts the lanes it processes (ymm 8, xmm
 packed 4, scalar 1) divided by the work-item's lanes (--lanes, CM_LANES of the kernel): e.g. one
 float16 multiply is two ymm vmulps = 1 per lane. Classes: fma (multiplies and FMAs: the FMA pipes'
 work), add (additions, subtractions), sqrt, div, rcp (vrcpps/vrsqrtps), other vector (compares,
