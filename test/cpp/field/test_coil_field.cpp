@@ -241,7 +241,9 @@ TEST(CoilField, OpenClDipolePotentialMatchesCpuForAnyCountAndAtADipole) {
     const PointMatrix cpu = coil_field_cpu(c, p, I, request(Quantity::A, Device::Cpu));
     const PointMatrix gpu = coil_field_opencl(c, p, I, request(Quantity::A, Device::OpenCL));
     ASSERT_TRUE(gpu.allFinite());
-    if (n == 1) EXPECT_EQ(gpu.row(3).norm(), 0.0);
+    if (n == 1) {
+      EXPECT_EQ(gpu.row(3).norm(), 0.0);
+    }
     const double floor = 0.01 * cpu.rowwise().norm().maxCoeff();
     double worst = 0;
     for (int i = 0; i < cpu.rows(); ++i)
