@@ -3,7 +3,9 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <fstream>
 #include <numeric>
+#include <string>
 
 #include "bench/stats_benchmark.h"
 #include "coil/load_coil.h"
@@ -17,10 +19,22 @@ namespace cm::bench {
 using namespace mapping;
 namespace {
 
+// Resets the process's resident-memory high-water mark (VmHWM) to its current resident size, so that
+// peak_rss_mb reads the peak of what follows (Linux: writing 5 to /proc/self/clear_refs); false where
+// that is not possible, and peak_rss_mb then reads the peak of the whole process (ru_maxrss).
+bool reset_peak_rss() {
+  std::ofstream clear("/proc/self/clear_refs");
+  return static_cast<bool>(clear << "5" << std::flush);
+}
+
+// Peak resident memory in MB: VmHWM of /proc/self/status, else ru_maxrss (both kilobytes on Linux).
 double peak_rss_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;  // Linux: kilobytes
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
 // The submesh of the `count` vertices nearest to p (faces whose three vertices are kept).
@@ -67,6 +81,9 @@ double time_map(const TriangleMesh& cortex, const StimulationRecords& rec, const
 
 std::map<std::string, double> run_map_benchmark(const MapBenchmarkOptions& o) {
   std::map<std::string, double> r;
+  // The peak of this benchmark alone, not of whatever ran before it in the process (the NumPy baselines
+  // of an earlier repeat of `make bench`), so that each repeat's peak_rss_mb is its own.
+  reset_peak_rss();
   TriangleMesh cortex = io::read_mesh(o.cortex), head = io::read_mesh(o.head);
   coil::Coil coil = coil::load_coil(o.coil);
   MappingSimulation sim;

@@ -32,8 +32,9 @@ inline auto options(const MapBenchmarkOptions*) {
 // (the exact path with --far-field direct, every ring's closed form: the path before issue 17),
 // tau_n1000_s_{opencl,cpu} (field + statistic) and tau_n1000_statistic_s_{opencl,cpu} (the statistic
 // alone, bench/stats_benchmark.h, on a resident synthetic field of the same size), n_vertices, n_pulses,
-// peak_rss_mb; with uncertainty (OpenCL only) r2_sigmoid_full_cortex_s (field + fit, 100 pulses, grid) and
-// permutations_1000_full_cortex_s (the resampling time of --permutations 1000).
+// peak_rss_mb (the process's peak resident memory during this call: VmHWM, reset at its start, Linux); with uncertainty
+// (OpenCL only) r2_sigmoid_full_cortex_s (field + fit, 100 pulses, grid) and permutations_1000_full_cortex_s (the
+// resampling time of --permutations 1000).
 std::map<std::string, double> run_map_benchmark(const MapBenchmarkOptions& options);
 
 }  // namespace cm::bench

@@ -132,3 +132,24 @@ def test_previous_run_that_is_not_an_earlier_result_is_exit_2_before_any_benchma
     missing = tmp_path / "none.json"
     assert bench_suite.main(["--previous", str(missing), "--repeats", "1"]) == 2
     assert str(missing) in capsys.readouterr().err
+
+
+def test_map_benchmark_peak_memory_is_that_of_the_call_not_of_the_process():
+    """peak_rss_mb of a mapping benchmark is the peak during that call (VmHWM reset at its start): 1.5 GB made
+    resident and freed between two calls must not show in the second (it did when it was ru_maxrss)."""
+    import os
+    from pathlib import Path
+
+    from corticomap import mapping
+
+    if not os.access("/proc/self/clear_refs", os.W_OK):
+        pytest.skip("no /proc/self/clear_refs (not Linux)")
+    root = Path(__file__).resolve().parents[2]
+    args = [str(root / p) for p in ("meshes/fsaverage5_pial_lh.vtp", "meshes/fsaverage_head.vtp",
+                                    "coils/MagStim-70.json")]
+    first = mapping.benchmark(*args, cpu=False, large_n=False, uncertainty=False)["peak_rss_mb"]
+    big = np.ones(int(1.5e9) // 8)  # 1.5 GB, every page touched
+    resident_mb = big.nbytes / 2**20
+    del big
+    second = mapping.benchmark(*args, cpu=False, large_n=False, uncertainty=False)["peak_rss_mb"]
+    assert 0 < second < first + 0.5 * resident_mb, (first, second)
