@@ -85,7 +85,7 @@ def test_killed_worker_is_replaced_and_the_study_completes(tmp_path, session_fil
         expected = _hashes(a)
     killed = []
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-            Client(cluster) as watcher, _store(tmp_path, session_files, "killed.db") as b:
+            Client(cluster, set_as_default=False) as watcher, _store(tmp_path, session_files, "killed.db") as b:
 
         def kill_a_busy_worker(done, total):
             if killed or done != 1:
