@@ -53,10 +53,10 @@ demo: build
 # out/bench/bench-previous.json).
 bench: build
 	@mkdir -p out/bench
-	@prev=; if [ -f out/bench/bench.json ]; then cp out/bench/bench.json out/bench/bench-previous.json; \
-	  prev="--previous out/bench/bench-previous.json"; fi; \
-	echo "$(PYTHON) -m corticomap.bench all --repeats 11 --out out/bench/bench.json --doc docs/benchmarks.md $$prev"; \
-	$(PYTHON) -m corticomap.bench all --repeats 11 --out out/bench/bench.json --doc docs/benchmarks.md $$prev
+	@if [ -f out/bench/bench.json ]; then cp out/bench/bench.json out/bench/bench-previous.json; \
+	  else rm -f out/bench/bench-previous.json; fi
+	$(PYTHON) -m corticomap.bench all --repeats 11 --out out/bench/bench.json --doc docs/benchmarks.md \
+	  $$([ -f out/bench/bench-previous.json ] && echo --previous out/bench/bench-previous.json)
 
 # Static checks: formatting (clang-format), clang-tidy over lib/ (.clang-tidy; needs the build's
 # compile_commands.json; files unchanged since their last clean check are skipped), ruff over the

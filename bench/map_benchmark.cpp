@@ -20,12 +20,9 @@ using namespace mapping;
 namespace {
 
 // Resets the process's resident-memory high-water mark (VmHWM) to its current resident size, so that
-// peak_rss_mb reads the peak of what follows (Linux: writing 5 to /proc/self/clear_refs); false where
-// that is not possible, and peak_rss_mb then reads the peak of the whole process (ru_maxrss).
-bool reset_peak_rss() {
-  std::ofstream clear("/proc/self/clear_refs");
-  return static_cast<bool>(clear << "5" << std::flush);
-}
+// peak_rss_mb reads the peak of what follows (Linux: writing 5 to /proc/self/clear_refs). Where that is
+// not possible, peak_rss_mb reads the peak of the whole process.
+void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5" << std::flush; }
 
 // Peak resident memory in MB: VmHWM of /proc/self/status, else ru_maxrss (both kilobytes on Linux).
 double peak_rss_mb() {
