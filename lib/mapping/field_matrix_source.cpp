@@ -262,22 +262,9 @@ class OpenCLSource : public FieldMatrixSource {
   // caller's order (through the buffer's host mapping).
   void read_map(const cl::Buffer& buffer, size_t row, double* out, const std::string& what) {
     if (cv_ == 0) return;
-    const float* host = map_region<const float>(buffer, CL_MAP_READ, sizeof(float) * row * cv_, cv_, what);
+    const float* host = opencl::map_buffer<const float>(buffer, CL_MAP_READ, sizeof(float) * row * cv_, cv_, what);
     for (size_t k = 0; k < cv_; ++k) out[order_[k]] = host[k];
-    unmap(buffer, host, what);
-  }
-  // `count` elements of T of a buffer from byte `offset`, mapped for the host (blocking; zero-copy on
-  // CPU devices); unmap when done.
-  template <class T>
-  T* map_region(const cl::Buffer& buffer, cl_map_flags flags, size_t offset, size_t count, const std::string& what) {
-    cl_int err = CL_SUCCESS;
-    void* p = opencl::runtime().queue.enqueueMapBuffer(buffer, CL_TRUE, flags, offset, sizeof(T) * count, nullptr,
-                                                       nullptr, &err);
-    opencl::check(err, "mapping " + what);
-    return static_cast<T*>(p);
-  }
-  void unmap(const cl::Buffer& buffer, const void* p, const std::string& what) {
-    opencl::check(opencl::runtime().queue.enqueueUnmapMemObject(buffer, const_cast<void*>(p)), "unmapping " + what);
+    opencl::unmap_buffer(buffer, host, what);
   }
 
   // The chunk in a spatially coherent order (core/spatial_order.h) on the device: work-groups and
@@ -290,24 +277,25 @@ class OpenCLSource : public FieldMatrixSource {
     cv_ = static_cast<size_t>(vertices.rows());
     if (cv_ == 0) return {};
     order_ = spatial_order(vertices);
-    float* sv = map_region<float>(vertices_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's vertices");
-    float* sn = map_region<float>(normals_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's normals");
+    float* sv =
+        opencl::map_buffer<float>(vertices_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's vertices");
+    float* sn = opencl::map_buffer<float>(normals_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's normals");
     for (size_t k = 0; k < cv_; ++k)
       for (int j = 0; j < 3; ++j) {
         sv[3 * k + j] = static_cast<float>(vertices(order_[k], j));
         sn[3 * k + j] = static_cast<float>(normals(order_[k], j));
       }
-    unmap(vertices_, sv, "the chunk's vertices");
-    unmap(normals_, sn, "the chunk's normals");
+    opencl::unmap_buffer(vertices_, sv, "the chunk's vertices");
+    opencl::unmap_buffer(normals_, sn, "the chunk's normals");
     return PulseArgs{poses_, didt_, static_cast<cl_int>(n_), vertices_, normals_, static_cast<cl_int>(cv_), kind_, X_};
   }
   // The vertices (computed order) that the last grid kernel flagged as having a pulse outside the grid.
   std::vector<cl_int> flagged_vertices() {
-    const cl_int* flags = map_region<const cl_int>(outside_, CL_MAP_READ, 0, cv_, "the grid's outside flags");
+    const cl_int* flags = opencl::map_buffer<const cl_int>(outside_, CL_MAP_READ, 0, cv_, "the grid's outside flags");
     std::vector<cl_int> list;
     for (size_t v = 0; v < cv_; ++v)
       if (flags[v]) list.push_back(static_cast<cl_int>(v));
-    unmap(outside_, flags, "the grid's outside flags");
+    opencl::unmap_buffer(outside_, flags, "the grid's outside flags");
     return list;
   }
 

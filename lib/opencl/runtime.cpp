@@ -194,6 +194,10 @@ void read_floats(const cl::Buffer& buffer, size_t count, double* out, const std:
   std::copy(host.begin(), host.end(), out);
 }
 
+void unmap_buffer(const cl::Buffer& buffer, const void* mapped, const std::string& what) {
+  check(runtime().queue.enqueueUnmapMemObject(buffer, const_cast<void*>(mapped)), "unmapping " + what);
+}
+
 PointMatrix read_points(const cl::Buffer& buffer, size_t n) {
   PointMatrix out(n, 3);
   read_floats(buffer, 3 * n, out.data(), "reading points");

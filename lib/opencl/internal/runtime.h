@@ -58,4 +58,15 @@ cl::Buffer device_buffer(size_t count, cl_mem_flags flags = CL_MEM_READ_WRITE) {
 void read_floats(const cl::Buffer& buffer, size_t count, double* out, const std::string& what);
 PointMatrix read_points(const cl::Buffer& buffer, size_t n);
 
+// `count` elements of T of `buffer` from byte `offset`, mapped for the host (blocking; zero-copy on
+// CPU devices); unmap_buffer when done. Errors name `what`.
+template <class T>
+T* map_buffer(const cl::Buffer& buffer, cl_map_flags flags, size_t offset, size_t count, const std::string& what) {
+  cl_int err = CL_SUCCESS;
+  void* p = runtime().queue.enqueueMapBuffer(buffer, CL_TRUE, flags, offset, sizeof(T) * count, nullptr, nullptr, &err);
+  check(err, "mapping " + what);
+  return static_cast<T*>(p);
+}
+void unmap_buffer(const cl::Buffer& buffer, const void* mapped, const std::string& what);
+
 }  // namespace cm::opencl
