@@ -93,7 +93,12 @@ CHECKED_FLAGS := -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEB
   "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1"
 # UBSan errors abort (the build also has -fno-sanitize-recover); leaks of uninstrumented third-party
 # libraries (PoCL, the LLVM it embeds) are suppressed by test/lsan.supp, ours are errors.
-SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+# intercept_tls_get_addr=0: GCC 12's runtime (and LLVM's up to 16) takes a dynamic TLS block whose
+# start is 16 bytes past a 4 KiB boundary for a glibc-2.19 block with a size header, reads garbage
+# as its range, and LeakSanitizer's tracer dies scanning it at exit ("Tracer caught signal 11",
+# google/sanitizers#1322): test_mapping's OpenClResamplingAgreesWithCpu did so 19 of 30 runs, 0 of
+# 30 with the flag. Dynamic TLS (PoCL's) is then not scanned for roots; static TLS still is.
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/test/lsan.supp:print_suppressions=0
 BADINPUT_TEST := test/python/test_badinput.py
 

@@ -22,6 +22,8 @@ if [ $# -gt 0 ]; then names=("$@"); else
 fi
 [ ${#names[@]} -gt 0 ] || { echo "run-fuzzers: no fuzz_* programs in $build/bin (make fuzz builds them)"; exit 2; }
 # Leaks inside uninstrumented third-party libraries are not ours to fix; see test/lsan.supp.
+# intercept_tls_get_addr=0: the tracer crash of clang 14's runtime at exit (Makefile, SANITIZER_ENV).
+export ASAN_OPTIONS="intercept_tls_get_addr=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$repo/test/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 failed=()
