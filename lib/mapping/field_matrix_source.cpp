@@ -135,6 +135,31 @@ struct GatherArgs {
   auto fields() const { return std::tie(X, V, pulses, n, out); }
 };
 
+// out_v[3k + j] = vertices(order[k], j) and out_n likewise, as floats. The rows are read in a random
+// order: each is prefetched kPrefetchRows iterations ahead, so that many cache misses are in flight
+// at once instead of the few the out-of-order window reaches.
+void gather_rows(const PointsRef& vertices, const PointsRef& normals, const std::vector<int>& order, float* out_v,
+                 float* out_n) {
+  constexpr size_t kPrefetchRows = 32;
+  const size_t n = order.size();
+  const double *v = vertices.data(), *nr = normals.data();
+  const Eigen::Index sv = vertices.outerStride(), sn = normals.outerStride();
+  for (size_t k = 0; k < n; ++k) {
+    if (k + kPrefetchRows < n) {
+      const Eigen::Index r = order[k + kPrefetchRows];
+      __builtin_prefetch(v + r * sv);  // a row of 3 doubles spans at most 2 cache lines
+      __builtin_prefetch(v + r * sv + 2);
+      __builtin_prefetch(nr + r * sn);
+      __builtin_prefetch(nr + r * sn + 2);
+    }
+    const Eigen::Index r = order[k];
+    for (int j = 0; j < 3; ++j) {
+      out_v[3 * k + j] = static_cast<float>(v[r * sv + j]);
+      out_n[3 * k + j] = static_cast<float>(nr[r * sn + j]);
+    }
+  }
+}
+
 class OpenCLSource : public FieldMatrixSource {
  public:
   OpenCLSource(const FieldMatrixInput& in, const std::vector<stats::PreparedResponses>& y, const stats::StatOptions& o,
@@ -280,11 +305,7 @@ class OpenCLSource : public FieldMatrixSource {
     float* sv =
         opencl::map_buffer<float>(vertices_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's vertices");
     float* sn = opencl::map_buffer<float>(normals_, CL_MAP_WRITE_INVALIDATE_REGION, 0, 3 * cv_, "the chunk's normals");
-    for (size_t k = 0; k < cv_; ++k)
-      for (int j = 0; j < 3; ++j) {
-        sv[3 * k + j] = static_cast<float>(vertices(order_[k], j));
-        sn[3 * k + j] = static_cast<float>(normals(order_[k], j));
-      }
+    gather_rows(vertices, normals, order_, sv, sn);
     opencl::unmap_buffer(vertices_, sv, "the chunk's vertices");
     opencl::unmap_buffer(normals_, sn, "the chunk's normals");
     return PulseArgs{poses_, didt_, static_cast<cl_int>(n_), vertices_, normals_, static_cast<cl_int>(cv_), kind_, X_};

@@ -74,3 +74,57 @@ TEST(SpatialOrder, CoarsensCellsForLargeBoxesAndKeepsDegenerateInput) {
   PointMatrix same = PointMatrix::Constant(4, 3, 2.5);
   EXPECT_EQ(spatial_order(same), (std::vector<int>{0, 1, 2, 3}));
 }
+
+namespace {
+
+// The stable sort of the rows by the Morton code of floor((p - lo) / cell), cell as spatial_order's.
+std::vector<int> brute_force_order(const PointMatrix& p, double cell_mm) {
+  const Eigen::RowVector3d lo = p.colwise().minCoeff();
+  const double cell = std::max(cell_mm, (p.colwise().maxCoeff() - lo).maxCoeff() / 1023.0);
+  std::vector<std::uint32_t> code(p.rows());
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    std::uint32_t q[3];
+    for (int k = 0; k < 3; ++k)
+      q[k] = std::min(1023u, static_cast<std::uint32_t>(std::floor((p(i, k) - lo[k]) / cell)));
+    code[i] = morton_by_bits(q[0], q[1], q[2]);
+  }
+  std::vector<int> order(p.rows());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return code[a] < code[b]; });
+  return order;
+}
+
+}  // namespace
+
+// The radix widths come from the box's far corner before the codes are computed: boxes long in each
+// axis in turn (the code's top bit from x, y or z), boxes coarsened past 1023 cells, and points
+// spread over less than one cell (every code 0).
+TEST(SpatialOrder, IsTheStableSortWhicheverAxisIsLongest) {
+  std::mt19937_64 rng(3);
+  for (int axis = 0; axis < 3; ++axis)
+    for (double half : {0.3, 3.0, 60.0, 3000.0}) {
+      std::uniform_real_distribution<double> U(-1.0, 1.0);
+      PointMatrix p(3000, 3);
+      for (Eigen::Index i = 0; i < p.rows(); ++i)
+        for (int k = 0; k < 3; ++k) p(i, k) = U(rng) * (k == axis ? half : 0.3 * half);
+      p.row(11) = p.row(5);
+      EXPECT_EQ(spatial_order(p), brute_force_order(p, 1.0)) << "axis " << axis << ", half " << half << " mm";
+    }
+}
+
+TEST(SpatialOrder, KeepsTheInputOrderWhenACoordinateIsNotFinite) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> U(-50.0, 50.0);
+  PointMatrix p(500, 3);
+  for (Eigen::Index i = 0; i < p.rows(); ++i) p.row(i) << U(rng), U(rng), U(rng);
+  std::vector<int> input(p.rows());
+  std::iota(input.begin(), input.end(), 0);
+  ASSERT_NE(spatial_order(p), input);  // finite: sorted
+  for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL})
+    for (int k = 0; k < 3; ++k)
+      for (Eigen::Index row : {Eigen::Index(0), Eigen::Index(250), p.rows() - 1}) {
+        PointMatrix q = p;
+        q(row, k) = bad;
+        EXPECT_EQ(spatial_order(q), input) << bad << " at row " << row << ", column " << k;
+      }
+}
