@@ -6,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/split_in_two.h"
+
 namespace cm {
 
 namespace {
@@ -47,30 +49,22 @@ std::uint32_t cell_code(const double* p, const double lo[3], double cell, double
   return interleave3(q[0], q[1], q[2]);
 }
 
-// One pass over the points: key[i] = (code << 32) | i and the histograms of the code's first
-// `Histograms` digits of `width` bits (count + d * 2^width for digit d). Returns the OR of all codes.
-template <bool Reciprocal, int Histograms>
-std::uint32_t keys_and_histograms(const PointsRef& points, const double lo[3], double cell, double inv_cell,
-                                  std::uint64_t* key, int* count, int width) {
-  const int n = static_cast<int>(points.rows());
+// Rows [begin, end): key[i] = (code << 32) | i and, in count, the histogram of the code's low digit
+// of `width` bits. Returns the OR of their codes.
+template <bool Reciprocal>
+std::uint32_t keys_and_histogram(const PointsRef& points, size_t begin, size_t end, const double lo[3], double cell,
+                                 double inv_cell, std::uint64_t* key, int* count, int width) {
   const double* data = points.data();
   const Eigen::Index stride = points.outerStride();
   const std::uint32_t mask = (1u << width) - 1;
   std::uint32_t used = 0;
-  for (int i = 0; i < n; ++i) {
+  for (size_t i = begin; i < end; ++i) {
     const std::uint32_t code = cell_code<Reciprocal>(data + i * stride, lo, cell, inv_cell);
     used |= code;
     key[i] = std::uint64_t(code) << 32 | static_cast<std::uint32_t>(i);
-    for (int d = 0; d < Histograms; ++d) ++count[(std::size_t(d) << width) + ((code >> (d * width)) & mask)];
+    ++count[code & mask];
   }
   return used;
-}
-
-template <bool Reciprocal>
-std::uint32_t keys_and_histograms(int histograms, const PointsRef& points, const double lo[3], double cell,
-                                  double inv_cell, std::uint64_t* key, int* count, int width) {
-  return histograms == 1 ? keys_and_histograms<Reciprocal, 1>(points, lo, cell, inv_cell, key, count, width)
-                         : keys_and_histograms<Reciprocal, 2>(points, lo, cell, inv_cell, key, count, width);
 }
 
 }  // namespace
@@ -80,28 +74,46 @@ std::uint32_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
 }
 
 std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
-  const int n = static_cast<int>(points.rows());
+  const size_t n = static_cast<size_t>(points.rows());
   std::vector<int> order(n);
   const auto input_order = [&order] {
     for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
     return order;
   };
   if (n < 2) return input_order();
-  // The box and whether some coordinate is NaN (which min and max skip) or infinite, in one pass.
-  double lo[3], hi[3];
-  bool nan = false;
-  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = points(0, k);
-  for (int i = 0; i < n; ++i) {
-    const double* p = points.data() + i * points.outerStride();
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-      nan |= p[k] != p[k];
+  // Every pass below runs in two halves of its input (core/split_in_two.h) on large inputs, each
+  // half with its own box, histograms and bucket offsets: the same result as one pass.
+  constexpr size_t kSplitRows = size_t(1) << 15;
+  const size_t mid = split_point(n, kSplitRows);
+  const auto half = [mid](size_t begin) { return begin < mid ? 0 : 1; };
+  // The box and whether some coordinate is NaN (which min and max skip) or infinite.
+  double lo[2][3], hi[2][3];
+  bool nan[2] = {false, false};
+  split_in_two(n, kSplitRows, [&](size_t begin, size_t end) {
+    double *l = lo[half(begin)], *h = hi[half(begin)];
+    bool bad = false;
+    for (int k = 0; k < 3; ++k) l[k] = h[k] = points(Eigen::Index(begin), k);
+    for (size_t i = begin; i < end; ++i) {
+      const double* p = points.data() + i * points.outerStride();
+      for (int k = 0; k < 3; ++k) {
+        l[k] = std::min(l[k], p[k]);
+        h[k] = std::max(h[k], p[k]);
+        bad |= p[k] != p[k];
+      }
     }
-  }
-  for (int k = 0; k < 3; ++k) nan |= !std::isfinite(lo[k]) || !std::isfinite(hi[k]);  // or infinite
-  if (nan) return input_order();                                                      // not finite
-  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    nan[half(begin)] = bad;
+  });
+  const int halves = mid < n ? 2 : 1;
+  bool not_finite = nan[0] || nan[1];
+  for (int t = 1; t < halves; ++t)
+    for (int k = 0; k < 3; ++k) {
+      lo[0][k] = std::min(lo[0][k], lo[t][k]);
+      hi[0][k] = std::max(hi[0][k], hi[t][k]);
+    }
+  for (int k = 0; k < 3; ++k) not_finite |= !std::isfinite(lo[0][k]) || !std::isfinite(hi[0][k]);  // or infinite
+  if (not_finite) return input_order();
+  const double* box_lo = lo[0];
+  const double extent = std::max({hi[0][0] - box_lo[0], hi[0][1] - box_lo[1], hi[0][2] - box_lo[2]});
   const double cell = std::max(cell_mm, extent / 1023.0);
   if (!(cell > 0) || !std::isfinite(cell)) return input_order();  // all points equal, or no usable cell
   int exponent = 0;
@@ -110,40 +122,59 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
   // The code's highest bit comes from the largest cell coordinate on some axis, that of hi (cell_code
   // is monotone in each coordinate): the radix widths are known before the codes are computed.
   const std::uint32_t top =
-      reciprocal ? cell_code<true>(hi, lo, cell, inv_cell) : cell_code<false>(hi, lo, cell, inv_cell);
+      reciprocal ? cell_code<true>(hi[0], box_lo, cell, inv_cell) : cell_code<false>(hi[0], box_lo, cell, inv_cell);
   int bits = 0;
   while (bits < 30 && (top >> bits) != 0) ++bits;
   if (bits == 0) return input_order();  // every point in one cell
   // LSD radix sort of the (code, row) pairs by code, over the code's used bits only, in as few passes
   // of at most 12 bits as they need (a brain at 1 mm cells: 24 bits, 2 passes; at most 30 bits, 3).
   // Each pass is stable, so ties keep input order; the pairs carry their code, so each pass reads
-  // them in sequence. The first two digits' histograms come with the codes, a third's after; the
-  // last pass writes the rows straight into the order.
+  // them in sequence. Each half's histogram of a pass's digit comes from the pass before (of the
+  // first digit, with the codes); the half of the input from mid on starts each bucket after the
+  // first half's entries. The last pass writes the rows straight into the order.
   const int passes = (bits + 11) / 12, width = (bits + passes - 1) / passes;
-  const std::uint64_t mask = (std::uint64_t(1) << width) - 1;
+  const size_t buckets = size_t(1) << width;
+  const std::uint64_t mask = buckets - 1;
   std::unique_ptr<std::uint64_t[]> key(new std::uint64_t[n]), next(new std::uint64_t[n]);
-  std::vector<int> count(std::size_t(passes) << width, 0);
-  const int histograms = std::min(passes, 2);
-  const std::uint32_t used =
-      reciprocal ? keys_and_histograms<true>(histograms, points, lo, cell, inv_cell, key.get(), count.data(), width)
-                 : keys_and_histograms<false>(histograms, points, lo, cell, inv_cell, key.get(), count.data(), width);
-  if ((used >> bits) != 0) throw std::logic_error("spatial_order: a cell code above the box's largest");
-  for (int p = histograms; p < passes; ++p)
-    for (int i = 0; i < n; ++i) ++count[(std::size_t(p) << width) + ((key[i] >> (32 + p * width)) & mask)];
+  // count[t][h]: entries of half t of a pass's input that land in half h of its output, by digit of
+  // the next pass (for the first pass, h = t: the codes' low digits).
+  std::vector<int> count(4 * buckets, 0), offset(2 * buckets);
+  const auto counts = [&](int t, int h) { return count.data() + (2 * t + h) * buckets; };
+  std::uint32_t used[2] = {0, 0};
+  split_in_two(n, kSplitRows, [&](size_t begin, size_t end) {
+    const int t = half(begin);
+    used[t] =
+        reciprocal
+            ? keys_and_histogram<true>(points, begin, end, box_lo, cell, inv_cell, key.get(), counts(t, t), width)
+            : keys_and_histogram<false>(points, begin, end, box_lo, cell, inv_cell, key.get(), counts(t, t), width);
+  });
+  if (((used[0] | used[1]) >> bits) != 0) throw std::logic_error("spatial_order: a cell code above the box's largest");
   for (int p = 0; p < passes; ++p) {
-    int* c = count.data() + (std::size_t(p) << width);
-    for (int b = 0, start = 0; b < (1 << width); ++b) {
-      const int m = c[b];
-      c[b] = start;
-      start += m;
-    }
+    // Input half h's entries of bucket b start at offset[h][b].
+    for (size_t b = 0, start = 0; b < buckets; ++b)
+      for (int h = 0; h < 2; ++h) {
+        offset[h * buckets + b] = static_cast<int>(start);
+        start += static_cast<size_t>(counts(0, h)[b] + counts(1, h)[b]);
+      }
+    std::fill(count.begin(), count.end(), 0);
     const int shift = 32 + p * width;
-    if (p + 1 < passes) {
-      for (int k = 0; k < n; ++k) next[c[(key[k] >> shift) & mask]++] = key[k];
-      key.swap(next);
-    } else {
-      for (int k = 0; k < n; ++k) order[c[(key[k] >> shift) & mask]++] = static_cast<int>(key[k] & 0xffffffffu);
-    }
+    const bool last = p + 1 == passes;
+    split_in_two(n, kSplitRows, [&](size_t begin, size_t end) {
+      const int t = half(begin);
+      int* at = offset.data() + t * buckets;
+      if (last) {
+        for (size_t k = begin; k < end; ++k)
+          order[at[(key[k] >> shift) & mask]++] = static_cast<int>(key[k] & 0xffffffffu);
+        return;
+      }
+      int* c = counts(t, 0);  // counts(t, 1) follows it
+      for (size_t k = begin; k < end; ++k) {
+        const size_t pos = static_cast<size_t>(at[(key[k] >> shift) & mask]++);
+        next[pos] = key[k];
+        ++c[(pos >= mid ? buckets : 0) + ((key[k] >> (shift + width)) & mask)];
+      }
+    });
+    if (!last) key.swap(next);
   }
   return order;
 }

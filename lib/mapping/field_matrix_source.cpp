@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/spatial_order.h"
+#include "core/split_in_two.h"
 #include "field/internal/device_field.h"
 #include "field/internal/packed_coil.h"
 #include "opencl/internal/kernel_args.h"
@@ -135,29 +136,44 @@ struct GatherArgs {
   auto fields() const { return std::tie(X, V, pulses, n, out); }
 };
 
-// out_v[3k + j] = vertices(order[k], j) and out_n likewise, as floats. The rows are read in a random
-// order: each is prefetched kPrefetchRows iterations ahead, so that many cache misses are in flight
-// at once instead of the few the out-of-order window reaches.
+// Host loops over a chunk's vertices (split_in_two): in two halves at once from this many on.
+constexpr size_t kSplitVertices = size_t(1) << 15;
+// The rows below are read or written in a random order: each is prefetched this many iterations
+// ahead, so that many cache misses are in flight at once instead of the few the out-of-order window
+// reaches.
+constexpr size_t kPrefetchRows = 32;
+
+// out_v[3k + j] = vertices(order[k], j) and out_n likewise, as floats.
 void gather_rows(const PointsRef& vertices, const PointsRef& normals, const std::vector<int>& order, float* out_v,
                  float* out_n) {
-  constexpr size_t kPrefetchRows = 32;
-  const size_t n = order.size();
   const double *v = vertices.data(), *nr = normals.data();
   const Eigen::Index sv = vertices.outerStride(), sn = normals.outerStride();
-  for (size_t k = 0; k < n; ++k) {
-    if (k + kPrefetchRows < n) {
-      const Eigen::Index r = order[k + kPrefetchRows];
-      __builtin_prefetch(v + r * sv);  // a row of 3 doubles spans at most 2 cache lines
-      __builtin_prefetch(v + r * sv + 2);
-      __builtin_prefetch(nr + r * sn);
-      __builtin_prefetch(nr + r * sn + 2);
+  split_in_two(order.size(), kSplitVertices, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      if (k + kPrefetchRows < end) {
+        const Eigen::Index r = order[k + kPrefetchRows];
+        __builtin_prefetch(v + r * sv);  // a row of 3 doubles spans at most 2 cache lines
+        __builtin_prefetch(v + r * sv + 2);
+        __builtin_prefetch(nr + r * sn);
+        __builtin_prefetch(nr + r * sn + 2);
+      }
+      const Eigen::Index r = order[k];
+      for (int j = 0; j < 3; ++j) {
+        out_v[3 * k + j] = static_cast<float>(v[r * sv + j]);
+        out_n[3 * k + j] = static_cast<float>(nr[r * sn + j]);
+      }
     }
-    const Eigen::Index r = order[k];
-    for (int j = 0; j < 3; ++j) {
-      out_v[3 * k + j] = static_cast<float>(v[r * sv + j]);
-      out_n[3 * k + j] = static_cast<float>(nr[r * sn + j]);
+  });
+}
+
+// out[order[k]] = values[k].
+void scatter_values(const float* values, const std::vector<int>& order, double* out) {
+  split_in_two(order.size(), kSplitVertices, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      if (k + kPrefetchRows < end) __builtin_prefetch(out + order[k + kPrefetchRows], 1);
+      out[order[k]] = values[k];
     }
-  }
+  });
 }
 
 class OpenCLSource : public FieldMatrixSource {
@@ -288,7 +304,7 @@ class OpenCLSource : public FieldMatrixSource {
   void read_map(const cl::Buffer& buffer, size_t row, double* out, const std::string& what) {
     if (cv_ == 0) return;
     const float* host = opencl::map_buffer<const float>(buffer, CL_MAP_READ, sizeof(float) * row * cv_, cv_, what);
-    for (size_t k = 0; k < cv_; ++k) out[order_[k]] = host[k];
+    scatter_values(host, order_, out);
     opencl::unmap_buffer(buffer, host, what);
   }
 

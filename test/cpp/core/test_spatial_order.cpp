@@ -112,6 +112,28 @@ TEST(SpatialOrder, IsTheStableSortWhicheverAxisIsLongest) {
     }
 }
 
+// From 2^15 points on, every pass runs in two halves (core/split_in_two.h): the same order. A NaN or
+// an infinite coordinate in either half keeps the input order.
+TEST(SpatialOrder, IsTheStableSortWhenSortedInTwoHalves) {
+  std::mt19937_64 rng(5);
+  for (double half : {40.0, 200.0, 2000.0}) {  // 1 mm cells: 2 passes, 3 passes; coarsened cells: 3
+    std::uniform_real_distribution<double> U(-half, half);
+    PointMatrix p(100001, 3);
+    for (Eigen::Index i = 0; i < p.rows(); ++i) p.row(i) << U(rng), U(rng), U(rng);
+    for (Eigen::Index i = 0; i < 300; ++i) p.row(50000 + i) = p.row(i);  // ties across the halves
+    EXPECT_EQ(spatial_order(p), brute_force_order(p, 1.0)) << "half " << half << " mm";
+    std::vector<int> input(p.rows());
+    std::iota(input.begin(), input.end(), 0);
+    for (Eigen::Index row : {Eigen::Index(7), p.rows() - 7}) {
+      PointMatrix q = p;
+      q(row, 1) = std::nan("");
+      EXPECT_EQ(spatial_order(q), input) << "NaN at row " << row;
+      q(row, 1) = -HUGE_VAL;
+      EXPECT_EQ(spatial_order(q), input) << "-inf at row " << row;
+    }
+  }
+}
+
 TEST(SpatialOrder, KeepsTheInputOrderWhenACoordinateIsNotFinite) {
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> U(-50.0, 50.0);

@@ -154,6 +154,37 @@ TEST(MotorMap, OpenClFieldIsReturnedInVertexOrder) {
       }
 }
 
+// A chunk of 40,962 vertices: the OpenCL source's host loops (Z-order, gathering the vertices,
+// scattering the maps back) run in two halves (core/split_in_two.h, from 2^15 vertices on). The field
+// comes back in vertex order (against the CPU, as above), and the fused tau map equals the one from
+// the kept field matrix.
+TEST(MotorMap, OpenClMapsOfChunksSplitInTwoAreInVertexOrder) {
+  if (!opencl::available()) GTEST_SKIP() << "no OpenCL platform";
+  Session s = make_session(20, 12);
+  TriangleMesh cortex = test_mapping::icosphere(70, 6);
+  ASSERT_GE(cortex.vertices.rows(), 1 << 15);
+  MapOptions o = options(field::Device::Cpu, FieldMode::Grid);
+  o.field_summary = true;
+  const MotorMap cpu = compute_motor_map(cortex, s.records, s.coil, o);
+  o.device = field::Device::OpenCL;
+  const MotorMap kept = compute_motor_map(cortex, s.records, s.coil, o);
+  double worst = 0;
+  for (size_t v = 0; v < cpu.field_max.size(); ++v) {
+    worst = std::max(worst, std::abs(kept.field_max[v] - cpu.field_max[v]) / cpu.field_max[v]);
+    worst = std::max(worst, std::abs(kept.field_mean[v] - cpu.field_mean[v]) / cpu.field_mean[v]);
+  }
+  EXPECT_LE(worst, 1e-4);
+  o.field_summary = false;
+  const MotorMap fused = compute_motor_map(cortex, s.records, s.coil, o);
+  size_t differ = 0, nonzero = 0;
+  for (size_t v = 0; v < kept.layers[0].values.size(); ++v) {
+    differ += fused.layers[0].values[v] != kept.layers[0].values[v];
+    nonzero += kept.layers[0].values[v] != 0;
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(nonzero, kept.layers[0].values.size() / 2);
+}
+
 // One muscle and tau on the OpenCL grid path map straight from the field (kernels/grid_kendall_map.cl,
 // the field matrix in private memory only); the field summary makes the engine keep the field matrix
 // instead (field_matrix_grid + stats_kendall_pairs). Both give the same map, for amplitudes and for
