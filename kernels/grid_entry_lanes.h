@@ -10,27 +10,27 @@
 #include "field_matrix_entry.h"
 #include "grid_sample.h"
 
-/* m . p + b per lane (three multiply-adds). */
-static inline float16 cm_affine_row_lanes(float3 m, float b, cm_vec3 p) {
-  return fma((float16)(m.z), p.z, fma((float16)(m.y), p.y, fma((float16)(m.x), p.x, (float16)(b))));
+/* mx px + my py + mz pz + b per lane (three multiply-adds). */
+static inline float16 cm_affine_row_lanes(float mx, float my, float mz, float b, cm_vec3 p) {
+  return fma((float16)(mz), p.z, fma((float16)(my), p.y, fma((float16)(mx), p.x, (float16)(b))));
 }
 
 static inline float16 cm_grid_entry_lanes(cm_grid g, __global const float* grid_values, __global const float* pose,
                                           float didt, cm_vec3 p, cm_vec3 n, int kind, CM_MASK* inside) {
   /* The point in grid units, (R^T (p - t) - origin) / h, as one affine map of p: row k of R^T / h and
-     -(R^T t + origin) / h (cm_world_to_coil's transform, then grid_sample.h's scaling). */
-  const float ih = 1.0f / g.h.s0;
-  const float3 o = (float3)(g.ox.s0, g.oy.s0, g.oz.s0), t = (float3)(pose[9], pose[10], pose[11]);
-  const float3 r0 = (float3)(pose[0], pose[3], pose[6]), r1 = (float3)(pose[1], pose[4], pose[7]),
-               r2 = (float3)(pose[2], pose[5], pose[8]);
-  const float3 m0 = r0 * ih, m1 = r1 * ih, m2 = r2 * ih;
-  const float3 b = -((float3)(dot(r0, t), dot(r1, t), dot(r2, t)) + o) * ih;
-  const cm_vec3 f =
-      cm_v(cm_affine_row_lanes(m0, b.x, p), cm_affine_row_lanes(m1, b.y, p), cm_affine_row_lanes(m2, b.z, p));
+     -(R^T t + origin) / h (cm_world_to_coil's transform, then grid_sample.h's scaling), in scalars (the
+     float3 form compiled to shuffles in every pulse). */
+  const float ih = 1.0f / g.h.s0, tx = pose[9], ty = pose[10], tz = pose[11];
+  const float b0 = -(fma(pose[6], tz, fma(pose[3], ty, pose[0] * tx)) + g.ox.s0) * ih;
+  const float b1 = -(fma(pose[7], tz, fma(pose[4], ty, pose[1] * tx)) + g.oy.s0) * ih;
+  const float b2 = -(fma(pose[8], tz, fma(pose[5], ty, pose[2] * tx)) + g.oz.s0) * ih;
+  const cm_vec3 f = cm_v(cm_affine_row_lanes(pose[0] * ih, pose[3] * ih, pose[6] * ih, b0, p),
+                         cm_affine_row_lanes(pose[1] * ih, pose[4] * ih, pose[7] * ih, b1, p),
+                         cm_affine_row_lanes(pose[2] * ih, pose[5] * ih, pose[8] * ih, b2, p));
   const cm_vec3 a = cm_grid_sample_lanes(g, grid_values, f, inside);
-  /* The magnitude needs no normal: skip its rotation (kind is uniform). */
-  const cm_vec3 nc = kind == CM_FIELD_MAGNITUDE ? n : cm_rotate_to_coil(pose, n);
-  return cm_field_quantity(cm_scale(a, (float16)(-didt)), nc, kind);
+  /* The magnitude needs neither the normal nor E's components: |E| = |didt| |A| (kind is uniform). */
+  if (kind == CM_FIELD_MAGNITUDE) return sqrt(cm_dot(a, a)) * fabs(didt);
+  return cm_field_quantity(cm_scale(a, (float16)(-didt)), cm_rotate_to_coil(pose, n), kind);
 }
 
 #endif

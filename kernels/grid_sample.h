@@ -88,16 +88,22 @@ static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* valu
   CM_REAL fx = f.x, fy = f.y, fz = f.z;
   const float mx = (float)(g.nx - 1), my = (float)(g.ny - 1), mz = (float)(g.nz - 1);
   *inside = fx >= 0.0f & fy >= 0.0f & fz >= 0.0f & fx <= mx & fy <= my & fz <= mz;
-  fx = fmin(fmax(fx, 0.0f), mx);
-  fy = fmin(fmax(fy, 0.0f), my);
-  fz = fmin(fmax(fz, 0.0f), mz);
+  /* Clamped by selects, not fmin / fmax (whose NaN rule costs a compare and a blend each): a NaN
+     coordinate (outside) fails both tests and becomes 0, as with fmax. */
+  fx = fx > 0.0f ? fx : 0.0f;
+  fy = fy > 0.0f ? fy : 0.0f;
+  fz = fz > 0.0f ? fz : 0.0f;
+  fx = fx < mx ? fx : mx;
+  fy = fy < my ? fy : my;
+  fz = fz < mz ? fz : mz;
   CM_INT ix = min(convert_int16(fx), g.nx - 2), iy = min(convert_int16(fy), g.ny - 2),
          iz = min(convert_int16(fz), g.nz - 2);
   const int sx = CM_GRID_NODE_STRIDE, sy = sx * g.nx, sz = sy * g.ny;
   CM_REAL tx = fx - convert_float16(ix), ty = fy - convert_float16(iy), tz = fz - convert_float16(iz);
   CM_REAL uy = 1.0f - ty, uz = 1.0f - tz;
-  int base[CM_LANES];
-  float w[4][CM_LANES], t[CM_LANES], r[3][CM_LANES];
+  int base[CM_LANES] __attribute__((aligned(64)));
+  float w[4][CM_LANES] __attribute__((aligned(64))), t[CM_LANES] __attribute__((aligned(64)));
+  float4 e[CM_LANES];
   vstore16(ix * sx + iy * sy + iz * sz, 0, base);
   vstore16(uy * uz, 0, w[0]); /* nodes (0,0,0), (1,0,0) */
   vstore16(ty * uz, 0, w[1]); /* (0,1,0), (1,1,0) */
@@ -108,12 +114,21 @@ static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* valu
     __global const float* v = values + base[k];
     const float8 c = (w[0][k] * vload8(0, v) + w[1][k] * vload8(0, v + sy)) +
                      (w[2][k] * vload8(0, v + sz) + w[3][k] * vload8(0, v + sz + sy));
-    const float4 e = fma(t[k], c.hi - c.lo, c.lo);
-    r[0][k] = e.x;
-    r[1][k] = e.y;
-    r[2][k] = e.z;
+    e[k] = fma(t[k], c.hi - c.lo, c.lo);
   }
-  return cm_v(vload16(0, r[0]), vload16(0, r[1]), vload16(0, r[2]));
+  /* The lanes' (x, y, z, -) as x, y and z vectors by 4 x 4 transposes: one 16-byte store per lane, read
+     back whole (measured faster than three 4-byte stores per lane read back as vectors, loads that store
+     forwarding cannot serve). */
+  float4 q[3][CM_LANES / 4];
+  for (int j = 0; j < CM_LANES / 4; ++j) {
+    const float4 a = e[4 * j], b = e[4 * j + 1], c = e[4 * j + 2], d = e[4 * j + 3];
+    const float4 ab = (float4)(a.x, b.x, a.y, b.y), cd = (float4)(c.x, d.x, c.y, d.y);
+    q[0][j] = (float4)(ab.s01, cd.s01);
+    q[1][j] = (float4)(ab.s23, cd.s23);
+    q[2][j] = (float4)(a.z, b.z, c.z, d.z);
+  }
+  return cm_v((float16)(q[0][0], q[0][1], q[0][2], q[0][3]), (float16)(q[1][0], q[1][1], q[1][2], q[1][3]),
+              (float16)(q[2][0], q[2][1], q[2][2], q[2][3]));
 }
 #endif
 
