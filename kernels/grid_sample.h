@@ -87,7 +87,15 @@ static inline int cm_grid_sample(cm_grid g, CM_GLOBAL const float* values, cm_ve
 static inline cm_vec3 cm_grid_sample_lanes(cm_grid g, __global const float* values, cm_vec3 f, CM_MASK* inside) {
   CM_REAL fx = f.x, fy = f.y, fz = f.z;
   const float mx = (float)(g.nx - 1), my = (float)(g.ny - 1), mz = (float)(g.nz - 1);
-  *inside = fx >= 0.0f & fy >= 0.0f & fz >= 0.0f & fx <= mx & fy <= my & fz <= mz;
+  /* Inside iff f (m - f) >= 0 on every axis: the sign of a rounded difference and of a product is exact
+     (an underflow to 0 aside, for coordinates within ~1e-45 of the box). One compare of their minimum,
+     not six compares and five ands of lane masks (which compiled to packs and blends); the sum times 0
+     is NaN, hence outside, when a product is NaN, a case the selects of the minimum may drop. */
+  {
+    const CM_REAL px = fx * (mx - fx), py = fy * (my - fy), pz = fz * (mz - fz);
+    const CM_REAL pxy = px < py ? px : py, p = pxy < pz ? pxy : pz;
+    *inside = p + 0.0f * (px + py + pz) >= 0.0f;
+  }
   /* Clamped by selects, not fmin / fmax (whose NaN rule costs a compare and a blend each): a NaN
      coordinate (outside) fails both tests and becomes 0, as with fmax. */
   fx = fx > 0.0f ? fx : 0.0f;
