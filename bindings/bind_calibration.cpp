@@ -54,7 +54,6 @@ void bind_calibration(py::module_& m) {
           "A"_a, "B"_a, "C"_a, "X0"_a = py::none(), "Y0"_a = py::none(), "Z0"_a = py::none(), "max_iterations"_a = 100,
           nogil,
           "Levenberg-Marquardt over rigid X, Y, Z minimising the squared Eq. 7 residual; starts from QR36 by default.");
-  bind_option_classes<RobustOptions, CalibrationSimulationOptions>(cal);
   def_options<RobustOptions>(cal, "robust", &solve_qr36_robust,
                              "IRLS-robust QR36 (Tukey weights per pose); outliers are 0-based pose indices.", "A"_a,
                              "B"_a, "C"_a);

@@ -27,7 +27,6 @@ void bind_navigator(py::module_& m) {
       "writes the stimulation records CSV (the input of `corticomap map`)");
 
   using NO = NavigatorImportOptions;
-  bind_option_classes<NO>(nv);
   nv.attr("DEFAULT_LOCALITE_FRAME") = localite_frame_name(NO{}.localite_frame);  // for the CLI's --localite-frame
   def_options<NO>(nv, "read", &read_navigator,
                   "reads a Localite TriggerMarkers/InstrumentMarkers XML or a Brainsight text export", "path"_a);

@@ -48,7 +48,6 @@ void bind_planning(py::module_& m) {
       "robot"_a, "a"_a, "b"_a, tool_arg, "intervals"_a = PathRequest{}.coc_intervals,
       "S of Eq. (3.17) for the joint-interpolated move a -> b, degrees.");
   using PR = PathRequest;
-  bind_option_classes<PR>(p);
   def_options<PR>(p, "optimal_path", planner(std::nullopt),
                   "Joint solutions along coil poses (n, 4, 4) ^R T_C minimising coc or rjm: a RobotPath (the CLI's "
                   "`plan path`).",

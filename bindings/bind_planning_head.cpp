@@ -40,8 +40,6 @@ void bind_planning_head(py::module_& m) {
   auto pl = m.def_submodule("planning");
   bind_results<CoilTarget, GridTarget, TargetGrid, HeuristicTrajectory, PathCollision, TrajectoryPlan>(pl);
 
-  bind_option_classes<TargetSpec, TargetFrame, GridSpec, TrajectoryRequest>(pl);
-
   def_options<TargetSpec, TargetFrame>(
       pl, "target",
       [](const HeadSurface& head, const V3& point, TargetSpec s, const TargetFrame& f) {

@@ -22,7 +22,6 @@ void bind_planning_safety(py::module_& m) {
   bind_result<LoopResult>(pl).def(
       "to_dict", [](const LoopResult& r, bool samples) { return to_json(r, samples); }, "samples"_a = true,
       "the JSON of `corticomap simulate compensation` (without its motion and robot keys)");
-  bind_option_classes<HeadMotionScript, LoopSettings, ForceSensorModel, ApproachSettings>(pl);
   def_options<HeadMotionScript, LoopSettings>(
       pl, "simulate_compensation_loop",
       [](const std::optional<Eigen::Vector3d>& direction, const HeadMotionScript& h, const LoopSettings& s) {

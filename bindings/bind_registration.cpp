@@ -16,7 +16,6 @@ void bind_registration(py::module_& m) {
   auto reg =
       m.def_submodule("registration", "head-to-image registration: Horn landmarks, ICP, 3 x RMS outlier deletion");
   bind_results<LandmarkTransform, IcpResult, HeadRegistration, NamedPointPairs, Digitization>(reg);
-  bind_option_classes<IcpOptions, DigitizationOptions>(reg);
 
   reg.def(
       "horn",

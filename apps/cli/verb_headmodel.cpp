@@ -43,8 +43,6 @@ int run_headmodel(const std::vector<std::string>& args) {
   if (vm.count("mri") == vm.count("points")) throw InputError("give exactly one of --mri and --points");
   io::mesh_output_format(vm["out"].as<std::string>(), "--out");
   if (vm.count("smooth") && vm["smooth"].as<int>() < 0) throw InputError("--smooth: expected >= 0 iterations");
-  const double decimate = vm["decimate"].as<double>();
-  if (!(decimate >= 0 && decimate < 1)) throw InputError("--decimate must lie in [0, 1)");
   OutputFiles outputs(option_paths(vm, {"mri", "points", "compare-to"}), option_paths(vm, {"out"}));
   TriangleMesh mesh;
   if (vm.count("mri")) {
@@ -70,8 +68,8 @@ int run_headmodel(const std::vector<std::string>& args) {
     headmodel::PointsHeadOptions o;
     read_struct_options(vm, o);
     if (vm.count("smooth")) o.smooth_iterations = vm["smooth"].as<int>();
+    o.decimate = vm["decimate"].as<double>();  // MriHeadOptions' --decimate, for both paths
     mesh = headmodel::head_from_points(registration::read_xyz_points(vm["points"].as<std::string>()), o);
-    mesh = headmodel::decimate_surface(mesh, decimate);
   }
   io::write_mesh(vm["out"].as<std::string>(), mesh);
   const headmodel::EdgeCounts e = headmodel::count_edges(mesh);

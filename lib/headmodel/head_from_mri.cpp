@@ -65,7 +65,7 @@ MriHead head_from_mri(const std::string& path, const MriHeadOptions& o) {
   check_declared_size(path, io::read_nifti_header(path), o.max_voxels);
   if (o.median_kernel < 1 || o.median_kernel % 2 == 0)
     throw InputError("headmodel: the median kernel must be an odd number of voxels >= 1");
-  if (o.decimate < 0 || o.decimate >= 1) throw InputError("headmodel: --decimate must lie in [0, 1)");
+  require_decimation_fraction(o.decimate);
   auto reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
   if (!reader->CanReadFile(path.c_str())) throw_input_error(path, 0, "not a NIfTI-1 file (bad header)");
   {

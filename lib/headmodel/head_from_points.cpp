@@ -22,6 +22,7 @@ TriangleMesh head_from_points(const PointsRef& points, const PointsHeadOptions& 
   if (points.rows() < 10)
     throw InputError("headmodel: need at least 10 digitised points, got " + std::to_string(points.rows()));
   if (!points.allFinite()) throw InputError("headmodel: a digitised point has a non-finite coordinate");
+  require_decimation_fraction(o.decimate);
   TriangleMesh m;
   switch (o.method) {
     case Reconstruction::advancing_front:
@@ -36,7 +37,7 @@ TriangleMesh head_from_points(const PointsRef& points, const PointsHeadOptions& 
   }
   if (m.faces.rows() == 0) throw InputError("headmodel: the surface reconstruction produced no triangles");
   orient_outward(m);
-  return smooth_surface(m, o.smooth_iterations);
+  return decimate_surface(smooth_surface(m, o.smooth_iterations), o.decimate);
 }
 
 }  // namespace cm::headmodel

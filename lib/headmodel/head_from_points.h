@@ -8,7 +8,7 @@
 //                    meshed by advancing front, and moved back to their original positions;
 //   poisson          Kazhdan et al.: a watertight implicit surface from points with normals
 //                    (jet-estimated, flipped to point away from the centroid; heads are star-shaped).
-// Afterwards windowed-sinc smoothing (surface_cleanup.h) and outward normals. Points N x 3, mm.
+// Afterwards windowed-sinc smoothing and decimation (surface_cleanup.h) and outward normals. Points N x 3, mm.
 #include <string>
 
 #include "core/option_table.h"
@@ -29,6 +29,7 @@ struct PointsHeadOptions {
   int neighbours = 18;         // k for jet normal estimation / smoothing (poisson, scale_space)
   double max_edge = 0;         // advancing front, scale space: longest triangle edge (mm); 0: 3 x the
                                // mean distance to the 6 nearest points
+  double decimate = 0;         // fraction of triangles removed after smoothing, [0, 1)
 };
 inline auto options(const PointsHeadOptions*) {
   using O = PointsHeadOptions;
@@ -39,10 +40,12 @@ inline auto options(const PointsHeadOptions*) {
       option("smooth", &O::smooth_iterations, "windowed-sinc smoothing iterations").cli(""),
       option("neighbours", &O::neighbours, "k for jet normal estimation / smoothing (poisson, scale-space)").cli(""),
       option("max_edge", &O::max_edge,
-             "--points: longest triangle edge (mm) for advancing-front/scale-space; 0: 3 x mean point spacing"));
+             "--points: longest triangle edge (mm) for advancing-front/scale-space; 0: 3 x mean point spacing"),
+      option("decimate", &O::decimate, "fraction of triangles to remove, [0, 1)").cli(""));
 }
 
-// Throws InputError for fewer than 10 points, non-finite coordinates, or an empty reconstruction.
+// Throws InputError for fewer than 10 points, non-finite coordinates, a decimate fraction outside
+// [0, 1), or an empty reconstruction.
 TriangleMesh head_from_points(const PointsRef& points, const PointsHeadOptions& options = {});
 
 // The raw reconstructions (no smoothing, orientation not fixed); implemented in the CGAL files.

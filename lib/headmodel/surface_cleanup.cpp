@@ -31,6 +31,11 @@ TriangleMesh smooth_surface(const TriangleMesh& mesh, int iterations, double pas
   return out;
 }
 
+void require_decimation_fraction(double reduction) {
+  if (!(reduction >= 0 && reduction < 1))
+    throw InputError("headmodel: --decimate (decimate) must lie in [0, 1), got " + std::to_string(reduction));
+}
+
 TriangleMesh decimate_surface(const TriangleMesh& mesh, double reduction) {
   if (reduction <= 0) return mesh;
   auto f = vtkSmartPointer<vtkQuadricDecimation>::New();

@@ -15,6 +15,8 @@ TriangleMesh smooth_surface(const TriangleMesh& mesh, int iterations, double pas
 
 // Removes the fraction `reduction` in [0, 1) of the triangles (0: unchanged).
 TriangleMesh decimate_surface(const TriangleMesh& mesh, double reduction);
+// InputError unless 0 <= reduction < 1 (NaN included); both head-model paths check it before any work.
+void require_decimation_fraction(double reduction);
 
 // Flips every face when sum_f ((b - a) x (c - a)) . (centroid_f - centroid of all vertices) < 0
 // (for a closed surface that sum is 6 x its signed volume), then recomputes the normals, so a

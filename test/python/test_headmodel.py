@@ -1,6 +1,8 @@
 """corticomap.headmodel against independent references: Otsu vs a NumPy brute force, the MRI path on
 synthetic heads written by nibabel (rotated sform, qform-only) and by corticomap.io, the points path
 on a synthetic head (distances by corticomap.registration.closest_points, itself checked by brute force)."""
+import subprocess
+
 import nibabel as nib
 import numpy as np
 import pytest
@@ -9,6 +11,7 @@ from scipy.spatial.transform import Rotation
 import corticomap.headmodel as hm
 import corticomap.io as cio
 import corticomap.registration as reg
+from cli_support import corticomap_cli
 from test_registration import synthetic_head
 
 AXES, CENTRE = np.array([60.0, 75.0, 70.0]), np.array([5.0, -10.0, 20.0])
@@ -99,3 +102,31 @@ def test_from_points_reconstructions_lie_on_the_head():
         assert (np.einsum("ij,ij->i", nn, vv) > 0).mean() > 0.98
     with pytest.raises(ValueError, match="unknown reconstruction"):
         hm.from_points(pts, method="powercrust")
+
+
+def test_from_points_decimates_as_the_cli(tmp_path):
+    """decimate removes that fraction of the triangles (VTK's quadric decimation, target reduction) after the
+    smoothing, the surface stays on the head, bad fractions are refused, and `corticomap headmodel --points
+    --decimate` gives such a mesh too. (Not compared face by face: CGAL's advancing front breaks some ties by
+    memory address, so two calls in one process can differ in a few facets; docs/registration.md.)"""
+    v, f, _ = synthetic_head(6000)
+    rng = np.random.default_rng(4)
+    pts = v[rng.choice(len(v), 1200, replace=False)] + rng.normal(0, 0.3, (1200, 3))
+    full = hm.from_points(pts)
+    vv, ff, nn = hm.from_points(pts, decimate=0.5)
+    assert abs(len(ff) / len(full[1]) - 0.5) < 0.05
+    _, dist = reg.closest_points(v, f, vv)
+    assert dist.mean() < 0.5
+    assert (np.einsum("ij,ij->i", nn, vv) > 0).mean() > 0.98
+    for bad in (1.0, -0.1, float("nan")):
+        with pytest.raises(ValueError, match=r"decimate.*\[0, 1\)"):
+            hm.from_points(pts, decimate=bad)
+    csv = tmp_path / "scalp.csv"
+    np.savetxt(csv, pts, delimiter=",", header="x,y,z", comments="", fmt="%.17g")
+    out = tmp_path / "head.vtp"
+    subprocess.run([corticomap_cli("headmodel"), "headmodel", "--points", str(csv), "--decimate", "0.5", "--out",
+                    str(out)], check=True, capture_output=True)
+    cv, cf = cio.read_mesh(str(out))[:2]
+    assert abs(len(cf) / len(full[1]) - 0.5) < 0.05
+    _, dist = reg.closest_points(v, f, cv)
+    assert dist.mean() < 0.5

@@ -169,6 +169,31 @@ TEST(HeadFromPoints, ReconstructionsLieOnTheSampledSurface) {
   EXPECT_THROW(parse_reconstruction("powercrust"), InputError);
 }
 
+// decimate removes that fraction of the triangles after the smoothing (VTK's quadric decimation: its
+// target reduction) and is checked before any work.
+TEST(HeadFromPoints, DecimationRemovesTheFractionAndIsChecked) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  PointMatrix p(800, 3);
+  for (int i = 0; i < p.rows(); ++i) {
+    Eigen::Vector3d d(g(rng), g(rng), g(rng));
+    p.row(i) = (test::synthetic_head_point(d) + 0.3 * Eigen::Vector3d(g(rng), g(rng), g(rng))).transpose();
+  }
+  for (auto method : {Reconstruction::advancing_front, Reconstruction::scale_space, Reconstruction::poisson}) {
+    PointsHeadOptions o;
+    o.method = method;
+    const TriangleMesh a = head_from_points(p, o);
+    o.decimate = 0.5;
+    const TriangleMesh d = head_from_points(p, o);
+    EXPECT_NEAR(double(d.faces.rows()) / double(a.faces.rows()), 0.5, 0.05) << int(method);
+  }
+  PointsHeadOptions bad;
+  for (double f : {1.0, -0.1, std::nan("")}) {
+    bad.decimate = f;
+    EXPECT_THROW(head_from_points(p, bad), InputError) << f;
+  }
+}
+
 // Hat + face points leave a gap (eyes, temples): the edge bound keeps the advancing front from
 // bridging it, so every triangle, not only every vertex, lies on the skin.
 TEST(HeadFromPoints, NoTrianglesBridgeTheGapBetweenFaceAndScalp) {
