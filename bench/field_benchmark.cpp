@@ -10,6 +10,7 @@
 
 #include "bench/cost_model.h"
 #include "bench/machine_limits.h"
+#include "core/input_error.h"
 #include "field/coil_field.h"
 #include "field/sampled_grid.h"
 #include "opencl/opencl_runtime.h"
@@ -110,6 +111,10 @@ double calls_per_second(const std::function<void()>& call, double min_seconds, d
 }  // namespace
 
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& o) {
+  if (o.points < 1)
+    throw InputError("bench field: points (--points) must be positive, got " + std::to_string(o.points));
+  if (!(o.min_seconds > 0) || !std::isfinite(o.min_seconds))
+    throw InputError("bench field: seconds (--seconds) must be a positive time, got " + std::to_string(o.min_seconds));
   std::map<std::string, double> r;
   const coil::Coil seg = segment_benchmark_coil(), ring = ring_benchmark_coil(), dip = dipole_benchmark_coil();
   const PointMatrix pts = benchmark_points(o.points);

@@ -34,6 +34,7 @@ inline auto options(const FieldBenchmarkOptions*) {
 // interleaved air/sphere repeats. With OpenCL <path>_points_per_s_opencl_best (the fastest call of
 // segment, ring, dipole), the cost model's machine_* limits and <path>_bound_per_s_opencl,
 // <path>_fraction_of_bound_opencl (fastest call / bound; bench/cost_model.h).
+// InputError when points < 1 or min_seconds is not a positive finite time.
 std::map<std::string, double> run_field_benchmark(const FieldBenchmarkOptions& options);
 
 // The benchmark's cases (also read by the cost model, bench/cost_model.h): 2712 dipoles, 180 rings

@@ -50,8 +50,6 @@ int bench_field(const std::vector<std::string>& args) {
   if (parse_options(args, "corticomap bench field [--points N] [--seconds S] [--json]", opts, vm)) return 0;
   bench::FieldBenchmarkOptions o;
   read_struct_options(vm, o);
-  if (o.points < 1) throw InputError("--points must be positive");
-  if (!(o.min_seconds > 0) || !std::isfinite(o.min_seconds)) throw InputError("--seconds must be a positive time");
   print_figures(bench::run_field_benchmark(o), vm["json"].as<bool>(), "field");
   return 0;
 }

@@ -64,6 +64,13 @@ def test_coil_from_elements_rejects_overflowing_and_zero_weights():
         corticomap.Coil.from_elements()
 
 
+def test_field_benchmark_checks_its_options_as_the_cli():
+    with pytest.raises(ValueError, match=r"points \(--points\) must be positive, got 0"):
+        corticomap.field.benchmark(points=0)
+    with pytest.raises(ValueError, match=r"seconds \(--seconds\) must be a positive time"):
+        corticomap.field.benchmark(seconds=float("nan"))
+
+
 def test_efield_rejects_an_empty_coil():
     with pytest.raises(ValueError, match="no elements"):
         corticomap.efield(corticomap.Coil(), np.array([[0, 0, 10.0]]))
