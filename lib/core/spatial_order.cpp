@@ -90,7 +90,7 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
   double lo[2][3], hi[2][3];
   bool nan[2] = {false, false};
   split_in_two(n, kSplitRows, [&](size_t begin, size_t end) {
-    double *l = lo[half(begin)], *h = hi[half(begin)];
+    double l[3], h[3];  // local: the halves' results share a cache line
     bool bad = false;
     for (int k = 0; k < 3; ++k) l[k] = h[k] = points(Eigen::Index(begin), k);
     for (size_t i = begin; i < end; ++i) {
@@ -101,6 +101,8 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
         bad |= p[k] != p[k];
       }
     }
+    std::copy(l, l + 3, lo[half(begin)]);
+    std::copy(h, h + 3, hi[half(begin)]);
     nan[half(begin)] = bad;
   });
   const int halves = mid < n ? 2 : 1;

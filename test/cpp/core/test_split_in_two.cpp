@@ -1,11 +1,15 @@
 // split_in_two (core/split_in_two.h): which calls it makes, that they cover [0, n) once, and that an
-// exception of either half reaches the caller after both halves have ended.
+// exception of either half reaches the caller after both halves have ended; that the halves run at
+// once, and each once whoever takes the second.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -65,5 +69,35 @@ TEST(SplitInTwo, RethrowsAfterBothHalvesEnded) {
     ADD_FAILURE() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "half at 0");
+  }
+}
+
+// The second half runs on the helper while the first is still running: the first half waits (up to
+// 20 s) for the second to start, which only the helper can do then.
+TEST(SplitInTwo, RunsTheHalvesAtOnce) {
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one hardware thread: the halves run in turn";
+  std::mutex m;
+  std::condition_variable cv;
+  bool second_started = false, first_saw_it = false;
+  split_in_two(2, 2, [&](size_t begin, size_t) {
+    std::unique_lock<std::mutex> lock(m);
+    if (begin == 0) {
+      first_saw_it = cv.wait_for(lock, std::chrono::seconds(20), [&] { return second_started; });
+    } else {
+      second_started = true;
+      cv.notify_all();
+    }
+  });
+  EXPECT_TRUE(first_saw_it);
+}
+
+// Whoever takes the second half (the helper, or the caller when the helper has not started yet), each
+// half runs once per call.
+TEST(SplitInTwo, EachHalfRunsOnceWhoeverTakesIt) {
+  for (int call = 0; call < 2000; ++call) {
+    std::atomic<int> runs[2] = {{0}, {0}};
+    split_in_two(2, 2, [&](size_t begin, size_t) { ++runs[begin]; });
+    ASSERT_EQ(runs[0].load(), 1) << "call " << call;
+    ASSERT_EQ(runs[1].load(), 1) << "call " << call;
   }
 }
