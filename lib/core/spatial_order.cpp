@@ -49,11 +49,11 @@ std::uint32_t cell_code(const double* p, const double lo[3], double cell, double
   return interleave3(q[0], q[1], q[2]);
 }
 
-// Rows [begin, end): key[i] = (code << 32) | i and, in count, the histogram of the code's low digit
-// of `width` bits. Returns the OR of their codes.
-template <bool Reciprocal>
-std::uint32_t keys_and_histogram(const PointsRef& points, size_t begin, size_t end, const double lo[3], double cell,
-                                 double inv_cell, std::uint64_t* key, int* count, int width) {
+// Rows [begin, end): key[i] = (code << 32) | i and, in count + d * 2^width, the histogram of the
+// code's digit d of `width` bits for d < Histograms. Returns the OR of their codes.
+template <bool Reciprocal, int Histograms>
+std::uint32_t keys_and_histograms(const PointsRef& points, size_t begin, size_t end, const double lo[3], double cell,
+                                  double inv_cell, std::uint64_t* key, int* count, int width) {
   const double* data = points.data();
   const Eigen::Index stride = points.outerStride();
   const std::uint32_t mask = (1u << width) - 1;
@@ -62,9 +62,17 @@ std::uint32_t keys_and_histogram(const PointsRef& points, size_t begin, size_t e
     const std::uint32_t code = cell_code<Reciprocal>(data + i * stride, lo, cell, inv_cell);
     used |= code;
     key[i] = std::uint64_t(code) << 32 | static_cast<std::uint32_t>(i);
-    ++count[code & mask];
+    for (int d = 0; d < Histograms; ++d) ++count[(size_t(d) << width) + ((code >> (d * width)) & mask)];
   }
   return used;
+}
+
+template <bool Reciprocal>
+std::uint32_t keys_and_histograms(int histograms, const PointsRef& points, size_t begin, size_t end, const double lo[3],
+                                  double cell, double inv_cell, std::uint64_t* key, int* count, int width) {
+  return histograms == 1
+             ? keys_and_histograms<Reciprocal, 1>(points, begin, end, lo, cell, inv_cell, key, count, width)
+             : keys_and_histograms<Reciprocal, 2>(points, begin, end, lo, cell, inv_cell, key, count, width);
 }
 
 }  // namespace
@@ -131,51 +139,55 @@ std::vector<int> spatial_order(const PointsRef& points, double cell_mm) {
   // LSD radix sort of the (code, row) pairs by code, over the code's used bits only, in as few passes
   // of at most 12 bits as they need (a brain at 1 mm cells: 24 bits, 2 passes; at most 30 bits, 3).
   // Each pass is stable, so ties keep input order; the pairs carry their code, so each pass reads
-  // them in sequence. Each half's histogram of a pass's digit comes from the pass before (of the
-  // first digit, with the codes); the half of the input from mid on starts each bucket after the
-  // first half's entries. The last pass writes the rows straight into the order.
+  // them in sequence. The first two digits' histograms come with the codes (per half), a third's
+  // after. The first pass runs in halves, the half from mid on starting each bucket after the first
+  // half's entries; the others run on this thread (in halves they gained nothing measurable on two
+  // free cores and cost a counting of the next digit by output half). The last pass writes the rows
+  // straight into the order.
   const int passes = (bits + 11) / 12, width = (bits + passes - 1) / passes;
   const size_t buckets = size_t(1) << width;
   const std::uint64_t mask = buckets - 1;
   std::unique_ptr<std::uint64_t[]> key(new std::uint64_t[n]), next(new std::uint64_t[n]);
-  // count[t][h]: entries of half t of a pass's input that land in half h of its output, by digit of
-  // the next pass (for the first pass, h = t: the codes' low digits).
-  std::vector<int> count(4 * buckets, 0), offset(2 * buckets);
-  const auto counts = [&](int t, int h) { return count.data() + (2 * t + h) * buckets; };
+  // count[t][d]: half t's histogram of digit d (d < 2); count[2][0]: all rows' of digit 2.
+  std::vector<int> count(6 * buckets, 0), offset(2 * buckets);
+  const auto counts = [&](int t, int d) { return count.data() + (2 * t + d) * buckets; };
+  const int histograms = std::min(passes, 2);
   std::uint32_t used[2] = {0, 0};
   split_in_two(n, kSplitRows, [&](size_t begin, size_t end) {
     const int t = half(begin);
-    used[t] =
-        reciprocal
-            ? keys_and_histogram<true>(points, begin, end, box_lo, cell, inv_cell, key.get(), counts(t, t), width)
-            : keys_and_histogram<false>(points, begin, end, box_lo, cell, inv_cell, key.get(), counts(t, t), width);
+    used[t] = reciprocal ? keys_and_histograms<true>(histograms, points, begin, end, box_lo, cell, inv_cell, key.get(),
+                                                     counts(t, 0), width)
+                         : keys_and_histograms<false>(histograms, points, begin, end, box_lo, cell, inv_cell, key.get(),
+                                                      counts(t, 0), width);
   });
   if (((used[0] | used[1]) >> bits) != 0) throw std::logic_error("spatial_order: a cell code above the box's largest");
+  if (passes == 3)
+    for (size_t i = 0; i < n; ++i) ++counts(2, 0)[(key[i] >> (32 + 2 * width)) & mask];
   for (int p = 0; p < passes; ++p) {
-    // Input half h's entries of bucket b start at offset[h][b].
-    for (size_t b = 0, start = 0; b < buckets; ++b)
-      for (int h = 0; h < 2; ++h) {
-        offset[h * buckets + b] = static_cast<int>(start);
-        start += static_cast<size_t>(counts(0, h)[b] + counts(1, h)[b]);
+    // The bucket offsets: of each half for the first pass, of all rows (offset[0]) for the others.
+    for (size_t b = 0, start = 0; b < buckets; ++b) {
+      offset[b] = static_cast<int>(start);
+      if (p == 0) {
+        offset[buckets + b] = static_cast<int>(start + static_cast<size_t>(counts(0, 0)[b]));
+        start += static_cast<size_t>(counts(0, 0)[b] + counts(1, 0)[b]);
+      } else {
+        start += static_cast<size_t>(p == 1 ? counts(0, 1)[b] + counts(1, 1)[b] : counts(2, 0)[b]);
       }
-    std::fill(count.begin(), count.end(), 0);
+    }
     const int shift = 32 + p * width;
     const bool last = p + 1 == passes;
-    split_in_two(n, kSplitRows, [&](size_t begin, size_t end) {
-      const int t = half(begin);
-      int* at = offset.data() + t * buckets;
-      if (last) {
+    const auto scatter = [&](size_t begin, size_t end) {
+      int* at = offset.data() + (p == 0 ? half(begin) : 0) * buckets;
+      if (last)
         for (size_t k = begin; k < end; ++k)
           order[at[(key[k] >> shift) & mask]++] = static_cast<int>(key[k] & 0xffffffffu);
-        return;
-      }
-      int* c = counts(t, 0);  // counts(t, 1) follows it
-      for (size_t k = begin; k < end; ++k) {
-        const size_t pos = static_cast<size_t>(at[(key[k] >> shift) & mask]++);
-        next[pos] = key[k];
-        ++c[(pos >= mid ? buckets : 0) + ((key[k] >> (shift + width)) & mask)];
-      }
-    });
+      else
+        for (size_t k = begin; k < end; ++k) next[at[(key[k] >> shift) & mask]++] = key[k];
+    };
+    if (p == 0)
+      split_in_two(n, kSplitRows, scatter);
+    else
+      scatter(0, n);
     if (!last) key.swap(next);
   }
   return order;

@@ -2,9 +2,9 @@
 // A spatially coherent order of points: the Z-order (Morton) curve over cubic cells of `cell_mm`,
 // ties in input order, so that points close in the order are close in space. Used to hand GPU and CPU
 // OpenCL work-groups (and 16-lane vectors) neighbouring points, whose lookups then share cache lines.
-// Deterministic; O(n) (radix sort; from 2^15 points on, each pass in two halves on two threads,
-// core/split_in_two.h, with the same result). The cells are coarsened until the box fits 1024 per
-// axis. Points with a NaN or infinite coordinate (or all in one cell) keep the input order.
+// Deterministic; O(n) (radix sort; from 2^15 points on, the box, the codes and the first radix pass
+// in two halves on two threads, core/split_in_two.h, with the same result). The cells are coarsened until the box fits
+// 1024 per axis. Points with a NaN or infinite coordinate (or all in one cell) keep the input order.
 #include <cstdint>
 #include <vector>
 
