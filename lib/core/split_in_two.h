@@ -39,7 +39,8 @@ void split_in_two(size_t n, size_t min_split, const Body& body) {
     std::exception_ptr error;
   };
   const auto second = std::make_shared<Second>();
-  if (std::thread::hardware_concurrency() >= 2) {
+  static const bool two_threads = std::thread::hardware_concurrency() >= 2;  // a file read in glibc: once
+  if (two_threads) {
     try {
       const Body* b = &body;  // dereferenced only once the helper has the half, while the caller waits
       std::thread([second, b, mid, n] {
