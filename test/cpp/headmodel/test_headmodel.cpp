@@ -137,17 +137,23 @@ TEST(HeadFromMri, BadInputIsAnInputError) {
   std::filesystem::remove(text);
 }
 
-// 1500 points (sigma 0.3 mm) over the synthetic head: every reconstruction stays close to it.
-TEST(HeadFromPoints, ReconstructionsLieOnTheSampledSurface) {
-  const TriangleMesh truth = test::synthetic_head(5);
-  registration::SurfaceClosestPoint surface(truth);
-  std::mt19937_64 rng(2);
+// n points over the synthetic head in random directions, with Gaussian noise of sigma 0.3 mm.
+PointMatrix noisy_head_points(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0, 1);
-  PointMatrix p(1500, 3);
+  PointMatrix p(n, 3);
   for (int i = 0; i < p.rows(); ++i) {
     Eigen::Vector3d d(g(rng), g(rng), g(rng));
     p.row(i) = (test::synthetic_head_point(d) + 0.3 * Eigen::Vector3d(g(rng), g(rng), g(rng))).transpose();
   }
+  return p;
+}
+
+// 1500 points (sigma 0.3 mm) over the synthetic head: every reconstruction stays close to it.
+TEST(HeadFromPoints, ReconstructionsLieOnTheSampledSurface) {
+  const TriangleMesh truth = test::synthetic_head(5);
+  registration::SurfaceClosestPoint surface(truth);
+  const PointMatrix p = noisy_head_points(1500, 2);
   for (auto method : {Reconstruction::advancing_front, Reconstruction::scale_space, Reconstruction::poisson}) {
     PointsHeadOptions o;
     o.method = method;
@@ -172,13 +178,7 @@ TEST(HeadFromPoints, ReconstructionsLieOnTheSampledSurface) {
 // decimate removes that fraction of the triangles after the smoothing (VTK's quadric decimation: its
 // target reduction) and is checked before any work.
 TEST(HeadFromPoints, DecimationRemovesTheFractionAndIsChecked) {
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> g(0, 1);
-  PointMatrix p(800, 3);
-  for (int i = 0; i < p.rows(); ++i) {
-    Eigen::Vector3d d(g(rng), g(rng), g(rng));
-    p.row(i) = (test::synthetic_head_point(d) + 0.3 * Eigen::Vector3d(g(rng), g(rng), g(rng))).transpose();
-  }
+  const PointMatrix p = noisy_head_points(800, 3);
   for (auto method : {Reconstruction::advancing_front, Reconstruction::scale_space, Reconstruction::poisson}) {
     PointsHeadOptions o;
     o.method = method;
