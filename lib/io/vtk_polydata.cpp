@@ -18,7 +18,36 @@
 
 namespace cm::io {
 
+namespace {
+
+// Every cell of `cells` refers to an existing point: vtkTriangleFilter reads the points of each
+// cell unchecked, so a file whose connectivity outruns its points would crash it (fuzz_vtp found
+// a Piece with NumberOfPoints="0" and four triangles).
+void require_cells_refer_to_points(vtkCellArray* cells, vtkIdType n_points, const char* kind,
+                                   const std::string& source) {
+  if (!cells || cells->GetNumberOfCells() == 0) return;
+  if (!cells->IsValid()) throw_input_error(source, 0, std::string(kind) + ": offsets do not describe the connectivity");
+  vtkDataArray* connectivity = cells->GetConnectivityArray();
+  if (connectivity->GetNumberOfTuples() == 0) return;
+  double range[2];
+  connectivity->GetRange(range, 0);
+  if (range[0] >= 0 && range[1] < static_cast<double>(n_points)) return;
+  const auto id = [](double v) { return std::to_string(static_cast<long long>(v)); };
+  throw_input_error(source, 0,
+                    std::string(kind) + " refer to point ids " + id(range[0]) + " to " + id(range[1]) +
+                        (n_points == 0 ? std::string(" but the file has no points")
+                                       : ", expected 0 to " + id(static_cast<double>(n_points - 1)) +
+                                             " (the file has " + id(static_cast<double>(n_points)) + " points)"));
+}
+
+}  // namespace
+
 TriangleMesh mesh_from_polydata(vtkPolyData* polydata, const std::string& source) {
+  const vtkIdType n_points = polydata->GetNumberOfPoints();
+  require_cells_refer_to_points(polydata->GetPolys(), n_points, "polygons", source);
+  require_cells_refer_to_points(polydata->GetStrips(), n_points, "triangle strips", source);
+  require_cells_refer_to_points(polydata->GetVerts(), n_points, "vertices", source);
+  require_cells_refer_to_points(polydata->GetLines(), n_points, "lines", source);
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(polydata);
   triangulate->PassVertsOff();
@@ -26,7 +55,7 @@ TriangleMesh mesh_from_polydata(vtkPolyData* polydata, const std::string& source
   triangulate->Update();
   vtkPolyData* tri = triangulate->GetOutput();
   TriangleMesh mesh;
-  const vtkIdType n = polydata->GetNumberOfPoints();
+  const vtkIdType n = n_points;
   mesh.vertices.resize(n, 3);
   for (vtkIdType i = 0; i < n; ++i) polydata->GetPoint(i, &mesh.vertices(i, 0));
   // vtkTriangleFilter keeps the input points and their order, so face indices refer to them.

@@ -191,6 +191,40 @@ TEST(VtkFormats, NanCoordinateNamesTheVertex) {
   }
 }
 
+// fuzz_vtp's finding: cells referring to points the file does not have crashed vtkTriangleFilter.
+TEST(VtkFormats, FacesBeyondThePointsAreInputErrors) {
+  const std::string dir = test::temp_dir();
+  const std::string polys =
+      "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 2 1 0 1 3</DataArray>"
+      "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3 6</DataArray></Polys>";
+  const auto vtp = [&](int n_points, const std::string& coords) {
+    return "<?xml version=\"1.0\"?><VTKFile type=\"PolyData\" version=\"0.1\"><PolyData>"
+           "<Piece NumberOfPoints=\"" +
+           std::to_string(n_points) +
+           "\" NumberOfPolys=\"2\">"
+           "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">" +
+           coords + "</DataArray></Points>" + polys + "</Piece></PolyData></VTKFile>";
+  };
+  test::write_text(dir + "/none.vtp", vtp(0, ""));
+  test::write_text(dir + "/three.vtp", vtp(3, "0 0 0 1 0 0 0 1 0"));
+  test::write_text(dir + "/four.vtp", vtp(4, "0 0 0 1 0 0 0 1 0 0 0 1"));
+  EXPECT_EQ(io::read_mesh(dir + "/four.vtp").faces.rows(), 2);  // the same file, consistent
+  for (const auto& [file, expected] : {std::pair{"none.vtp", "point ids 0 to 3 but the file has no points"},
+                                       std::pair{"three.vtp", "point ids 0 to 3, expected 0 to 2"}}) {
+    try {
+      io::read_mesh(dir + "/" + file);
+      ADD_FAILURE() << "expected InputError for " << file;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+  test::write_text(dir + "/three.vtk",
+                   "# vtk DataFile Version 3.0\nq\nASCII\nDATASET POLYDATA\nPOINTS 3 double\n"
+                   "0 0 0 1 0 0 0 1 0\nPOLYGONS 2 8\n3 0 2 1\n3 0 1 3\n");
+  EXPECT_THROW(io::read_mesh(dir + "/three.vtk"), InputError);
+}
+
 TEST(VtkFormats, UnreadableMissingAndUnknownFilesAreInputErrors) {
   const std::string dir = test::temp_dir();
   EXPECT_THROW(io::read_mesh(dir + "/does_not_exist.vtp"), InputError);
