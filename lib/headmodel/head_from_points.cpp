@@ -37,6 +37,7 @@ TriangleMesh head_from_points(const PointsRef& points, const PointsHeadOptions& 
   }
   if (m.faces.rows() == 0) throw InputError("headmodel: the surface reconstruction produced no triangles");
   orient_outward(m);
+  sort_faces(m);  // after the orientation, which may flip every face
   return decimate_surface(smooth_surface(m, o.smooth_iterations), o.decimate);
 }
 

@@ -8,6 +8,8 @@
 #include <CGAL/compute_average_spacing.h>
 
 #include <array>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "headmodel/head_from_points.h"
@@ -34,7 +36,27 @@ struct MaxEdgePriority {
       if (CGAL::squared_distance(c->vertex((index + i) % 4)->point(), c->vertex((index + i % 3 + 1) % 4)->point()) >
           bound * bound)
         return adv.infinity();
-    return adv.smallest_radius_delaunay_sphere(c, index);
+    return adv.smallest_radius_delaunay_sphere(c, index) * (1 + 1e-9 * tie_break(c, index));
+  }
+  // The facets of a sliver tetrahedron share its circumsphere as their smallest empty sphere, so
+  // their priorities tie exactly, and CGAL orders ties by memory address (its border set holds
+  // (priority, pointer) pairs): two calls in one process could pick different diagonals. A number in
+  // [0, 1) from the facet's vertex coordinates, independent of their order, makes such ties
+  // deterministic without reordering any priorities more than 1e-9 apart (relative).
+  template <typename Cell_handle>
+  static double tie_break(Cell_handle& c, int index) {
+    std::uint64_t h = 0;
+    for (int i = 1; i <= 3; ++i) {
+      const auto& p = c->vertex((index + i) % 4)->point();
+      std::uint64_t v = 1469598103934665603ull;  // FNV-1a over the coordinates' bits
+      for (const double x : {p.x(), p.y(), p.z()}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        v = (v ^ bits) * 1099511628211ull;
+      }
+      h += v;  // a sum: the same for any vertex order
+    }
+    return double(h >> 11) * 0x1p-53;
   }
 };
 

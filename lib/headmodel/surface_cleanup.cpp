@@ -4,7 +4,10 @@
 #include <vtkWindowedSincPolyDataFilter.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <map>
+#include <vector>
 
 #include "core/input_error.h"
 #include "core/json_members.h"
@@ -56,6 +59,19 @@ void orient_outward(TriangleMesh& m) {
     s += (b - a).cross(c - a).dot((a + b + c) / 3 - centre);
   }
   if (s < 0) m.faces.col(1).swap(m.faces.col(2));
+  m.normals = io::per_vertex_normals(m.vertices, m.faces);
+}
+
+void sort_faces(TriangleMesh& m) {
+  std::vector<std::array<int, 3>> faces(size_t(m.faces.rows()));
+  for (size_t f = 0; f < faces.size(); ++f) {
+    auto& t = faces[f];
+    for (int k = 0; k < 3; ++k) t[size_t(k)] = m.faces(Eigen::Index(f), k);
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) m.faces(Eigen::Index(f), k) = faces[f][size_t(k)];
   m.normals = io::per_vertex_normals(m.vertices, m.faces);
 }
 

@@ -23,6 +23,12 @@ void require_decimation_fraction(double reduction);
 // closed or head-like open surface ends up with outward normals.
 void orient_outward(TriangleMesh& mesh);
 
+// The faces in one canonical order: each face rotated to start at its smallest vertex index
+// (orientation kept), the faces sorted, then the normals recomputed (their sums follow the face
+// order). CGAL's reconstructions emit faces in an order that follows memory addresses, and so do the
+// sums of the smoothing and the normals, so without this two calls in one process gave different meshes.
+void sort_faces(TriangleMesh& mesh);
+
 struct EdgeCounts {
   long boundary = 0, non_manifold = 0, total = 0;
 };

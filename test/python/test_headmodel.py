@@ -107,8 +107,7 @@ def test_from_points_reconstructions_lie_on_the_head():
 def test_from_points_decimates_as_the_cli(tmp_path):
     """decimate removes that fraction of the triangles (VTK's quadric decimation, target reduction) after the
     smoothing, the surface stays on the head, bad fractions are refused, and `corticomap headmodel --points
-    --decimate` gives such a mesh too. (Not compared face by face: CGAL's advancing front breaks some ties by
-    memory address, so two calls in one process can differ in a few facets; docs/registration.md.)"""
+    --decimate` gives such a mesh too."""
     v, f, _ = synthetic_head(6000)
     rng = np.random.default_rng(4)
     pts = v[rng.choice(len(v), 1200, replace=False)] + rng.normal(0, 0.3, (1200, 3))

@@ -2,9 +2,14 @@
 // (ellipsoid + noise + a small separate blob), the points path on a synthetic head surface, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <random>
+#include <set>
+#include <tuple>
 
 #include "core/input_error.h"
 #include "headmodel/head_from_mri.h"
@@ -16,6 +21,7 @@
 #include "registration/simulate_digitization.h"
 #include "registration/surface_closest_point.h"
 #include "registration/synthetic_head.h"
+#include "support/meshes.h"
 
 namespace cm::headmodel {
 namespace {
@@ -173,6 +179,60 @@ TEST(HeadFromPoints, ReconstructionsLieOnTheSampledSurface) {
   }
   EXPECT_THROW(head_from_points(PointMatrix(5, 3)), InputError);
   EXPECT_THROW(parse_reconstruction("powercrust"), InputError);
+}
+
+// CGAL emits the faces in an order that follows memory addresses and breaks exact priority ties
+// (the facets of a sliver) by them: the advancing front and scale space must still give the same
+// mesh on every call in one process (Poisson does not yet: docs/registration.md).
+TEST(HeadFromPoints, InterpolatingReconstructionsAreTheSameOnEveryCall) {
+  const PointMatrix p = noisy_head_points(1200, 4);
+  for (auto method : {Reconstruction::advancing_front, Reconstruction::scale_space}) {
+    PointsHeadOptions o;
+    o.method = method;
+    const TriangleMesh first = head_from_points(p, o);
+    for (int call = 1; call < 4; ++call) {
+      const TriangleMesh again = head_from_points(p, o);
+      EXPECT_EQ(again.vertices, first.vertices) << int(method) << " call " << call;
+      EXPECT_EQ(again.faces, first.faces) << int(method) << " call " << call;
+      EXPECT_EQ(again.normals, first.normals) << int(method) << " call " << call;
+    }
+  }
+}
+
+// sort_faces keeps every face's cyclic order (orientation) and the set of faces, sorts the rows,
+// and gives the same result for any order and rotation of the input faces.
+TEST(SortFaces, CanonicalForAnyFaceOrderAndRotation) {
+  TriangleMesh m = test::icosphere(1);
+  std::mt19937 rng(7);
+  TriangleMesh shuffled = m;
+  std::vector<Eigen::Index> order(size_t(m.faces.rows()));
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  for (Eigen::Index f = 0; f < m.faces.rows(); ++f) {
+    const int r = int(rng() % 3);  // a cyclic rotation keeps the orientation
+    for (int k = 0; k < 3; ++k) shuffled.faces(f, k) = m.faces(order[size_t(f)], (k + r) % 3);
+  }
+  sort_faces(m);
+  sort_faces(shuffled);
+  EXPECT_EQ(shuffled.faces, m.faces);
+  std::set<std::array<int, 3>> oriented;  // each face as its rotation starting at the smallest index
+  for (Eigen::Index f = 0; f < m.faces.rows(); ++f) {
+    const int a = m.faces(f, 0), b = m.faces(f, 1), c = m.faces(f, 2);
+    EXPECT_LT(a, b);
+    EXPECT_LT(a, c);
+    if (f > 0) {
+      EXPECT_LT(std::tie(m.faces(f - 1, 0), m.faces(f - 1, 1)), std::tie(a, b));
+    }
+    oriented.insert({a, b, c});
+  }
+  TriangleMesh original = test::icosphere(1);
+  for (Eigen::Index f = 0; f < original.faces.rows(); ++f) {
+    std::array<int, 3> t{original.faces(f, 0), original.faces(f, 1), original.faces(f, 2)};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    EXPECT_EQ(oriented.count(t), 1u);
+  }
+  EXPECT_EQ(long(oriented.size()), long(original.faces.rows()));
+  EXPECT_EQ(m.normals.rows(), m.vertices.rows());
 }
 
 // decimate removes that fraction of the triangles after the smoothing (VTK's quadric decimation: its
