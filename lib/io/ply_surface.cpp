@@ -28,6 +28,7 @@ struct Element {
   std::string name;
   long count = 0;
   std::vector<Property> properties;
+  int line = 0;  // of its "element" header line
 };
 
 size_t type_size(const std::string& t) {
@@ -133,8 +134,10 @@ TriangleMesh read_ply_surface(const std::string& path) {
         throw_input_error(path, line_no, "unknown PLY format \"" + format + "\"");
     } else if (key == "element") {
       Element e;
-      if (!(words >> e.name >> e.count) || e.count < 0)
+      std::string rest;
+      if (!(words >> e.name >> e.count) || e.count < 0 || (words >> rest))
         throw_input_error(path, line_no, "expected \"element <name> <count>\"");
+      e.line = line_no;
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throw_input_error(path, line_no, "property before any element");
@@ -156,6 +159,12 @@ TriangleMesh read_ply_surface(const std::string& path) {
     }
   }
   if (!ended || format.empty()) throw_input_error(path, 0, "PLY header without format or end_header");
+  // Rows without properties hold no bytes, so the size check below cannot bound their count, and
+  // reading 10^14 empty rows would not end (fuzz_ply).
+  for (const Element& e : elements)
+    if (e.count > 0 && e.properties.empty())
+      throw_input_error(path, e.line,
+                        "element \"" + e.name + "\" declares " + std::to_string(e.count) + " rows but no properties");
 
   // Declared element counts against the bytes that are there, before anything is allocated: each
   // element needs at least its scalars (binary) or a digit and a separator per property (ASCII).

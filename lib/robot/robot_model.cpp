@@ -26,6 +26,15 @@ double number_field(const nlohmann::json& obj, const char* key, const std::strin
   return v.get<double>();
 }
 
+// The text of `key`, or `fallback` when the key is absent.
+std::string text_field(const nlohmann::json& obj, const char* key, const std::string& fallback,
+                       const std::string& path) {
+  if (!obj.contains(key)) return fallback;
+  const auto& v = obj.at(key);
+  if (!v.is_string()) fail(path, std::string("'") + key + "' must be a string, got " + v.type_name());
+  return v.get<std::string>();
+}
+
 std::array<double, 6> six_numbers(const nlohmann::json& obj, const char* key, const std::string& path) {
   if (!obj.contains(key)) fail(path, std::string("missing array '") + key + "' of 6 numbers");
   const auto& v = obj.at(key);
@@ -52,8 +61,8 @@ Robot parse_robot_json(const std::string& text, const std::string& path) {
   const nlohmann::json j = parse_json(text, path);
   if (!j.is_object()) fail(path, "robot definition must be a JSON object");
   Robot r;
-  r.name = j.value("name", std::filesystem::path(path).stem().string());
-  r.source = j.value("source", std::string());
+  r.name = text_field(j, "name", std::filesystem::path(path).stem().string(), path);
+  r.source = text_field(j, "source", "", path);
   if (!j.contains("opw")) fail(path, "missing object 'opw' with a1, a2, b, c1, c2, c3, c4 (mm)");
   const auto& o = j.at("opw");
   r.opw.a1 = number_field(o, "a1", path, "opw");

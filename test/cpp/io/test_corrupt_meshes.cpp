@@ -106,6 +106,14 @@ TEST(CorruptMeshes, PlyCountsAreCheckedAgainstTheFileSize) {
                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
                        "3 0 1 3\n");
   expect_error(dir + "/index.ply", {"index.ply", "face 0 refers to vertex 3"});
+  // fuzz_ply: rows without properties have no bytes to check the count against (10^14 rows did not end).
+  const std::string vertices =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  cm::test::write_text(dir + "/empty-rows.ply", vertices + "element junk 455555555555555\nend_header\n0 0 0\n");
+  expect_error(dir + "/empty-rows.ply",
+               {"empty-rows.ply:7", "\"junk\" declares 455555555555555 rows but no properties"});
+  cm::test::write_text(dir + "/count-junk.ply", "ply\nformat ascii 1.0\nelement vertex 3ices\nend_header\n");
+  expect_error(dir + "/count-junk.ply", {"count-junk.ply:3", "expected \"element <name> <count>\""});
 }
 
 TEST(CorruptMeshes, FacesFromIndicesRejectsWrappingValues) {

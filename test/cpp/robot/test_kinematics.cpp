@@ -82,6 +82,14 @@ TEST(Robot, BadDefinitionsAreInputErrors) {
   EXPECT_THROW(Robot::load("no-such-robot"), cm::InputError);
   EXPECT_THROW(parse_robot_json("{\"opw\": {\"a1\": 1}}", "x.json"), cm::InputError);
   EXPECT_THROW(parse_robot_json("not json", "x.json"), cm::InputError);
+  for (const char* text : {R"({"name": 5.5})", R"({"source": ["a"]})"}) {  // fuzz_robot: not strings
+    try {
+      parse_robot_json(text, "x.json");
+      ADD_FAILURE() << text;
+    } catch (const cm::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("must be a string"), std::string::npos) << e.what();
+    }
+  }
   try {
     parse_robot_json(R"({"opw": {"a1":0,"a2":0,"b":0,"c1":1,"c2":1,"c3":1,"c4":1}, "signs": [1,1,2,1,1,1],
       "joint_lower_deg": [-1,-1,-1,-1,-1,-1], "joint_upper_deg": [1,1,1,1,1,1]})",
