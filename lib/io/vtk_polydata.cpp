@@ -55,9 +55,8 @@ TriangleMesh mesh_from_polydata(vtkPolyData* polydata, const std::string& source
   triangulate->Update();
   vtkPolyData* tri = triangulate->GetOutput();
   TriangleMesh mesh;
-  const vtkIdType n = n_points;
-  mesh.vertices.resize(n, 3);
-  for (vtkIdType i = 0; i < n; ++i) polydata->GetPoint(i, &mesh.vertices(i, 0));
+  mesh.vertices.resize(n_points, 3);
+  for (vtkIdType i = 0; i < n_points; ++i) polydata->GetPoint(i, &mesh.vertices(i, 0));
   // vtkTriangleFilter keeps the input points and their order, so face indices refer to them.
   vtkCellArray* polys = tri->GetPolys();
   mesh.faces.resize(polys->GetNumberOfCells(), 3);
@@ -67,7 +66,7 @@ TriangleMesh mesh_from_polydata(vtkPolyData* polydata, const std::string& source
     if (ids->GetNumberOfIds() != 3) throw_input_error(source, 0, "triangulation left a non-triangle cell");
     for (int k = 0; k < 3; ++k) mesh.faces(f, k) = static_cast<int>(ids->GetId(k));
   }
-  if (tri->GetNumberOfPoints() != n) throw_input_error(source, 0, "triangulation changed the point set");
+  if (tri->GetNumberOfPoints() != n_points) throw_input_error(source, 0, "triangulation changed the point set");
   return mesh;
 }
 
